@@ -1,1 +1,447 @@
-fn main() {}
+//! slm-dem: LIGGGHTS 3.8 as a separate MPI program of slm-couple.
+//!
+//! `slm-dem --case <case dir> --script <file in case/DEM> [--log <file>]`
+//!
+//! Stand-alone (not spawned): runs the script like `liggghts -in <script>` and exits.
+//! Spawned by the driver (MPI_Comm_get_parent is not null): runs the script (set-up), sends
+//! HELLO, then serves ADVANCE / FORCES / MELT / STOP as described in `ffi/include/slm_couple.h`.
+//! Only rank 0 talks to the driver; it broadcasts every request to the other ranks with a
+//! sleeping broadcast, so no rank spins while the CFD works.
+
+mod shim {
+    #![allow(non_camel_case_types, non_upper_case_globals, dead_code, clippy::all)]
+    include!(concat!(env!("OUT_DIR"), "/liggghts_shim.rs"));
+}
+
+use mpi::ffi;
+use mpi::traits::*;
+use slm_ffi::transport::{bcast_nospin, header, recv_header, recv_payload, send_msg};
+use slm_ffi::wire::*;
+use std::ffi::{CStr, CString};
+use std::os::raw::c_int;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to case/DEM> [--log <file>]\n\
+  Runs a LIGGGHTS 3.8 input script in <case>/DEM. Stand-alone it behaves like\n\
+  `liggghts -in <script>`; spawned by slm-couple it speaks the slm_couple protocol.\n\
+  --log  LIGGGHTS log file, relative to case/DEM (default log.<script>)";
+
+struct Args {
+    case: PathBuf,
+    script: String,
+    log: Option<String>,
+}
+
+fn parse_args() -> Result<Args, String> {
+    let mut case = None;
+    let mut script = None;
+    let mut log = None;
+    let mut it = std::env::args().skip(1);
+    while let Some(a) = it.next() {
+        let mut val = |name: &str| it.next().ok_or_else(|| format!("{name} needs a value"));
+        match a.as_str() {
+            "--case" => case = Some(PathBuf::from(val("--case")?)),
+            "--script" => script = Some(val("--script")?),
+            "--log" => log = Some(val("--log")?),
+            "-h" | "--help" => return Err(String::new()),
+            other => return Err(format!("unknown argument '{other}'")),
+        }
+    }
+    Ok(Args {
+        case: case.ok_or("--case is required")?,
+        script: script.ok_or("--script is required")?,
+        log,
+    })
+}
+
+/// A failure: the text for the driver, and whether LIGGGHTS died on one rank only
+/// (then the other ranks may be stuck in LIGGGHTS and the world must be aborted).
+struct Failure {
+    text: String,
+    one_rank: bool,
+}
+
+impl Failure {
+    fn bridge(text: impl Into<String>) -> Self {
+        Failure { text: text.into(), one_rank: false }
+    }
+}
+
+fn shim_error() -> String {
+    unsafe { CStr::from_ptr(shim::slm_lig_error()) }.to_string_lossy().into_owned()
+}
+
+fn check(rc: c_int) -> Result<(), Failure> {
+    match rc as u32 {
+        shim::SLM_LIG_OK => Ok(()),
+        shim::SLM_LIG_ERR_ONE => Err(Failure { text: shim_error(), one_rank: true }),
+        _ => Err(Failure { text: shim_error(), one_rank: false }),
+    }
+}
+
+/// The open LIGGGHTS instance.
+struct Dem {
+    h: *mut shim::slm_lig,
+}
+
+impl Dem {
+    fn open(world: ffi::MPI_Comm, log: &str, screen_to_stdout: bool) -> Result<Self, Failure> {
+        let log = CString::new(log).map_err(|_| Failure::bridge("log file name has a NUL"))?;
+        let comm_f = unsafe { ffi::RSMPI_Comm_c2f(world) };
+        let mut h = std::ptr::null_mut();
+        check(unsafe { shim::slm_lig_open(comm_f as i32, log.as_ptr(), screen_to_stdout as c_int, &mut h) })?;
+        Ok(Dem { h })
+    }
+    fn file(&self, path: &str) -> Result<(), Failure> {
+        let p = CString::new(path).map_err(|_| Failure::bridge("script name has a NUL"))?;
+        check(unsafe { shim::slm_lig_file(self.h, p.as_ptr()) })
+    }
+    fn run(&self, n: i64) -> Result<(), Failure> {
+        check(unsafe { shim::slm_lig_run(self.h, n) })
+    }
+    fn timestep(&self) -> f64 {
+        unsafe { shim::slm_lig_timestep(self.h) }
+    }
+    fn time(&self) -> f64 {
+        unsafe { shim::slm_lig_time(self.h) }
+    }
+    fn gather(&self, root: bool) -> Result<Vec<slm_particle>, Failure> {
+        let cap = unsafe { shim::slm_lig_natoms(self.h) }.max(0);
+        let mut out = vec![slm_particle::default(); if root { cap as usize } else { 0 }];
+        let mut n: i64 = 0;
+        let ptr = if root { out.as_mut_ptr() } else { std::ptr::null_mut() };
+        check(unsafe { shim::slm_lig_gather(self.h, ptr, cap, &mut n) })?;
+        out.truncate(n.max(0) as usize);
+        Ok(out)
+    }
+    fn set_forces(&self, f: &[slm_particle_force]) -> Result<(), Failure> {
+        check(unsafe { shim::slm_lig_set_forces(self.h, f.as_ptr(), f.len() as i64) })
+    }
+    fn delete(&self, ids: &[i64]) -> Result<(), Failure> {
+        check(unsafe { shim::slm_lig_delete(self.h, ids.as_ptr(), ids.len() as i64) })
+    }
+    fn has_restart_output(&self) -> bool {
+        unsafe { shim::slm_lig_has_restart_output(self.h) != 0 }
+    }
+    fn write_restart(&self, path: &str) -> Result<(), Failure> {
+        let p = CString::new(path).map_err(|_| Failure::bridge("restart name has a NUL"))?;
+        check(unsafe { shim::slm_lig_write_restart(self.h, p.as_ptr()) })
+    }
+    fn close(self) {
+        unsafe { shim::slm_lig_close(self.h) }
+    }
+    fn abort(&self, code: i32) -> ! {
+        unsafe { shim::slm_lig_abort(self.h, code) };
+        std::process::exit(code)
+    }
+}
+
+fn user_cpu_seconds() -> f64 {
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut ru) };
+    ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
+}
+
+fn rank_info(rank: i32) -> slm_rank_info {
+    let mut info = slm_rank_info { rank, pid: std::process::id() as i32, ..Default::default() };
+    let mut buf = [0u8; 256];
+    unsafe { libc::gethostname(buf.as_mut_ptr() as *mut libc::c_char, buf.len()) };
+    let n = buf.iter().position(|&c| c == 0).unwrap_or(buf.len()).min(info.host.len() - 1);
+    for (d, s) in info.host.iter_mut().zip(&buf[..n]) {
+        *d = *s as libc::c_char;
+    }
+    info
+}
+
+/// Gather one record per rank on rank 0 (plain MPI_Gather: a few bytes, once).
+fn gather_rank_info(world: ffi::MPI_Comm, me: i32, n: i32) -> Vec<slm_rank_info> {
+    let mine = rank_info(me);
+    let mut all = vec![slm_rank_info::default(); if me == 0 { n as usize } else { 0 }];
+    let sz = std::mem::size_of::<slm_rank_info>() as c_int;
+    unsafe {
+        ffi::MPI_Gather(
+            &mine as *const _ as *const _,
+            sz,
+            ffi::RSMPI_UINT8_T,
+            all.as_mut_ptr() as *mut _,
+            sz,
+            ffi::RSMPI_UINT8_T,
+            0,
+            world,
+        );
+    }
+    all
+}
+
+type NoErr = std::convert::Infallible;
+
+fn no_check() -> Result<(), NoErr> {
+    Ok(())
+}
+
+/// Rank 0 receives the next request from the driver; every rank returns it (header + payload
+/// bytes) after a sleeping broadcast.
+fn next_request(world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32) -> (slm_msg_header, Vec<u8>) {
+    let mut hdr = slm_msg_header::default();
+    let mut payload: Vec<u8> = Vec::new();
+    if me == 0 {
+        hdr = match recv_header::<NoErr>(parent, 0, &mut no_check) {
+            Ok(h) => h,
+            Err(_) => too_large_request(),
+        };
+        let size = record_size(hdr.kind);
+        if hdr.count > 0 && size > 0 {
+            // Receive as bytes: count * record size.
+            let mut h2 = hdr;
+            h2.count = hdr.count * size as i64;
+            match recv_payload::<u8, NoErr>(parent, 0, &h2, &mut no_check) {
+                Ok(p) => payload = p,
+                Err(_) => hdr = too_large_request(),
+            }
+        }
+    }
+    bcast_nospin(world, 0, std::slice::from_mut(&mut hdr));
+    let size = record_size(hdr.kind);
+    if hdr.count > 0 && size > 0 {
+        payload.resize(hdr.count as usize * size, 0);
+        bcast_nospin(world, 0, &mut payload);
+    }
+    (hdr, payload)
+}
+
+/// Marks a request rank 0 could not receive (payload over 2 GiB); every rank then fails.
+const KIND_TOO_LARGE: i32 = -2;
+
+fn too_large_request() -> slm_msg_header {
+    slm_msg_header { kind: KIND_TOO_LARGE, ..Default::default() }
+}
+
+fn record_size(kind: i32) -> usize {
+    match kind as u32 {
+        SLM_MSG_FORCES => std::mem::size_of::<slm_particle_force>(),
+        SLM_MSG_MELT => std::mem::size_of::<slm_melt_event>(),
+        SLM_MSG_PARTICLES => std::mem::size_of::<slm_particle>(),
+        _ => 0,
+    }
+}
+
+fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
+    let n = bytes.len() / std::mem::size_of::<T>();
+    let mut v = vec![T::default(); n];
+    unsafe {
+        std::ptr::copy_nonoverlapping(bytes.as_ptr(), v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>());
+    }
+    v
+}
+
+fn kind_name(kind: i32) -> &'static str {
+    match kind as u32 {
+        SLM_MSG_HELLO => "HELLO",
+        SLM_MSG_ADVANCE => "ADVANCE",
+        SLM_MSG_PARTICLES => "PARTICLES",
+        SLM_MSG_FORCES => "FORCES",
+        SLM_MSG_MELT => "MELT",
+        SLM_MSG_DONE => "DONE",
+        SLM_MSG_STOP => "STOP",
+        SLM_MSG_ERROR => "ERROR",
+        _ => "unknown",
+    }
+}
+
+/// Serve the driver until STOP. Returns Ok after STOP (restart written).
+fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks: i32) -> Result<(), Failure> {
+    let infos = gather_rank_info(world, me, nranks);
+    if me == 0 {
+        let mut h = header(SLM_MSG_HELLO, -1);
+        h.flags = SLM_ROLE_DEM as i32;
+        h.nsteps = SLM_PROTOCOL_VERSION as i64;
+        h.t0 = dem.timestep();
+        let _ = send_msg::<_, NoErr>(parent, 0, h, &infos);
+    }
+    loop {
+        let (hdr, payload) = next_request(world, parent, me);
+        match hdr.kind as u32 {
+            SLM_MSG_ADVANCE => {
+                if hdr.nsteps < 0 {
+                    return Err(Failure::bridge(format!(
+                        "ADVANCE of step {} asks for {} DEM steps",
+                        hdr.step, hdr.nsteps
+                    )));
+                }
+                let wall = Instant::now();
+                let cpu = user_cpu_seconds();
+                let t0 = dem.time();
+                dem.run(hdr.nsteps)?;
+                let t_run = wall.elapsed().as_secs_f64();
+                let parts = dem.gather(me == 0)?;
+                if me == 0 {
+                    let mut h = header(SLM_MSG_PARTICLES, hdr.step);
+                    h.t0 = t0;
+                    h.t1 = dem.time();
+                    h.nsteps = hdr.nsteps;
+                    let _ = send_msg::<_, NoErr>(parent, 0, h, &parts);
+                    let report = slm_step_report {
+                        wall_seconds: wall.elapsed().as_secs_f64(),
+                        cpu_seconds: user_cpu_seconds() - cpu,
+                        coupling_seconds: wall.elapsed().as_secs_f64() - t_run,
+                        sub_steps: hdr.nsteps,
+                        n_particles: parts.len() as i64,
+                        ..Default::default()
+                    };
+                    let mut d = header(SLM_MSG_DONE, hdr.step);
+                    d.t0 = t0;
+                    d.t1 = dem.time();
+                    let _ = send_msg::<_, NoErr>(parent, 0, d, std::slice::from_ref(&report));
+                }
+            }
+            SLM_MSG_FORCES => {
+                let f: Vec<slm_particle_force> = records(&payload);
+                dem.set_forces(&f)?;
+            }
+            SLM_MSG_MELT => {
+                let m: Vec<slm_melt_event> = records(&payload);
+                let ids: Vec<i64> = m.iter().map(|e| e.id).collect();
+                dem.delete(&ids)?;
+            }
+            SLM_MSG_STOP => {
+                if !dem.has_restart_output() {
+                    if me == 0 {
+                        std::fs::create_dir_all("post").map_err(|e| {
+                            Failure::bridge(format!("cannot create DEM/post for the final restart: {e}"))
+                        })?;
+                    }
+                    dem.write_restart("post/restart.final")?;
+                }
+                return Ok(());
+            }
+            _ if hdr.kind == KIND_TOO_LARGE => {
+                return Err(Failure::bridge("a message from the driver is larger than 2 GiB"))
+            }
+            other => {
+                return Err(Failure::bridge(format!(
+                    "slm-dem got message kind {} ({}) from the driver; it expects ADVANCE, FORCES, MELT or STOP",
+                    other,
+                    kind_name(hdr.kind)
+                )))
+            }
+        }
+    }
+}
+
+fn send_error(parent: ffi::MPI_Comm, text: &str) {
+    let mut h = header(SLM_MSG_ERROR, -1);
+    h.flags = SLM_ROLE_DEM as i32;
+    let _ = send_msg::<_, NoErr>(parent, 0, h, text.as_bytes());
+}
+
+fn main() -> ExitCode {
+    let args = match parse_args() {
+        Ok(a) => a,
+        Err(e) => {
+            if !e.is_empty() {
+                eprintln!("slm-dem: {e}");
+            }
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    let universe = match mpi::initialize() {
+        Some(u) => u,
+        None => {
+            eprintln!("slm-dem: MPI was already initialised");
+            return ExitCode::from(2);
+        }
+    };
+    let world_c = universe.world();
+    let me = world_c.rank();
+    let nranks = world_c.size();
+    let world = world_c.as_raw();
+    let mut parent: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
+    unsafe { ffi::MPI_Comm_get_parent(&mut parent) };
+    let spawned = parent != unsafe { ffi::RSMPI_COMM_NULL };
+
+    let fail_early = |text: String| -> ExitCode {
+        if me == 0 {
+            eprintln!("slm-dem: {text}");
+            if spawned {
+                send_error(parent, &text);
+            }
+        }
+        ExitCode::from(1)
+    };
+
+    let dem_dir = args.case.join("DEM");
+    if let Err(e) = std::env::set_current_dir(&dem_dir) {
+        return fail_early(format!("cannot enter {}: {e}", dem_dir.display()));
+    }
+    if !std::path::Path::new(&args.script).is_file() {
+        return fail_early(format!("no DEM script {}/{}", dem_dir.display(), args.script));
+    }
+    let log = args.log.clone().unwrap_or_else(|| {
+        let base = std::path::Path::new(&args.script)
+            .file_name()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "liggghts".into());
+        format!("log.{base}")
+    });
+
+    let result = (|| -> Result<Option<Dem>, (Failure, Option<Dem>)> {
+        let dem = Dem::open(world, &log, !spawned).map_err(|f| (f, None))?;
+        if let Err(f) = dem.file(&args.script) {
+            return Err((f, Some(dem)));
+        }
+        if spawned {
+            if let Err(f) = serve(&dem, world, parent, me, nranks) {
+                return Err((f, Some(dem)));
+            }
+        }
+        Ok(Some(dem))
+    })();
+
+    match result {
+        Ok(dem) => {
+            if let Some(d) = dem {
+                d.close();
+            }
+            if spawned {
+                unsafe { ffi::MPI_Comm_disconnect(&mut parent) };
+            }
+            drop(universe);
+            ExitCode::SUCCESS
+        }
+        Err((f, dem)) => {
+            let text = format!("slm-dem (LIGGGHTS, {} rank(s)): {}\n  log: {}/{}", nranks, f.text, dem_dir.display(), log);
+            if f.one_rank {
+                // LIGGGHTS stopped on this rank only: tell the driver from here, then take
+                // the whole DEM world down (the other ranks may wait inside LIGGGHTS).
+                eprintln!("{text}");
+                if spawned {
+                    send_error(parent, &text);
+                }
+                match &dem {
+                    Some(d) => d.abort(1),
+                    None => unsafe {
+                        ffi::MPI_Abort(world, 1);
+                        std::process::exit(1)
+                    },
+                }
+            }
+            if me == 0 {
+                eprintln!("{text}");
+                if spawned {
+                    send_error(parent, &text);
+                }
+            }
+            // Collective error: every rank is here. The LIGGGHTS instance is not closed (its
+            // state is undefined after Error::all); leave the driver and MPI cleanly.
+            if spawned {
+                unsafe { ffi::MPI_Comm_disconnect(&mut parent) };
+            }
+            std::mem::forget(dem);
+            drop(universe);
+            ExitCode::from(1)
+        }
+    }
+}

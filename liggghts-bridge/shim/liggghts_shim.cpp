@@ -1,0 +1,674 @@
+// liggghts_shim.cpp -- C ABI over libliggghts (LIGGGHTS 3.8) for slm-dem. See liggghts_shim.h.
+//
+// How LIGGGHTS errors are caught
+// ------------------------------
+// LIGGGHTS reports a fatal error with Error::all (collective: prints "ERROR: ...", closes the
+// log, MPI_Finalize(), exit(1)) or Error::one (one rank: prints, MPI_Abort()). Neither is a
+// hook, and neither is virtual. This file defines MPI_Finalize and MPI_Abort (the MPI
+// profiling interface: the real work is PMPI_*); the executable exports them, so libliggghts
+// binds to them. While a shim call is inside LIGGGHTS they throw a C++ exception instead,
+// which unwinds through LIGGGHTS back to the shim call, and the call returns an error code
+// with LIGGGHTS's message. Outside LIGGGHTS they are the plain MPI calls.
+//
+// The message itself: LIGGGHTS's `screen` is replaced by a FILE* (fopencookie) that keeps
+// the last 64 KiB in memory (and, stand-alone, echoes rank 0's output to stdout); the input
+// script is read through a counting FILE*, so the error names the script line.
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lammps.h"
+#include "input.h"
+#include "atom.h"
+#include "update.h"
+#include "modify.h"
+#include "fix.h"
+#include "output.h"
+#include "comm.h"
+#include "error.h"
+
+#include "liggghts_shim.h"
+
+using namespace LAMMPS_NS;
+
+namespace
+{
+
+// ------------------------------------------------------------------ error interception
+
+struct LigAllError {};   // Error::all (reached MPI_Finalize)
+struct LigOneError {};   // Error::one (reached MPI_Abort)
+
+thread_local int g_inside = 0;  // > 0 while a shim call runs LIGGGHTS code
+std::string g_error;             // last error text of this rank
+
+struct Inside
+{
+    Inside() { ++g_inside; }
+    ~Inside() { --g_inside; }
+};
+
+// ------------------------------------------------------------------ screen capture
+
+struct Capture
+{
+    std::string tail;
+    bool toStdout = false;
+    static const size_t keep = 65536;
+};
+
+ssize_t captureWrite(void *c, const char *buf, size_t n)
+{
+    Capture *cap = static_cast<Capture *>(c);
+    cap->tail.append(buf, n);
+    if (cap->tail.size() > 2 * Capture::keep)
+    {
+        cap->tail.erase(0, cap->tail.size() - Capture::keep);
+    }
+    if (cap->toStdout)
+    {
+        fwrite(buf, 1, n, stdout);
+        fflush(stdout);
+    }
+    return static_cast<ssize_t>(n);
+}
+
+int captureClose(void *) { return 0; }  // the Capture belongs to the handle
+
+// ------------------------------------------------------------------ counting script reader
+
+struct ScriptReader
+{
+    FILE *fp = nullptr;
+    long newlines = 0;  // newlines handed to LIGGGHTS so far
+};
+
+ssize_t scriptRead(void *c, char *buf, size_t n)
+{
+    ScriptReader *r = static_cast<ScriptReader *>(c);
+    size_t got = fread(buf, 1, n, r->fp);
+    for (size_t i = 0; i < got; ++i)
+    {
+        if (buf[i] == '\n') ++r->newlines;
+    }
+    return static_cast<ssize_t>(got);
+}
+
+int scriptClose(void *c)
+{
+    ScriptReader *r = static_cast<ScriptReader *>(c);
+    if (r->fp) fclose(r->fp);
+    r->fp = nullptr;
+    return 0;
+}
+
+// Read access to Input's protected members (current line, open-file stack).
+struct InputPeek : public Input
+{
+    static char *&lineOf(Input *in) { return static_cast<InputPeek *>(in)->line; }
+    static int &nfileOf(Input *in) { return static_cast<InputPeek *>(in)->nfile; }
+    static FILE **&infilesOf(Input *in) { return static_cast<InputPeek *>(in)->infiles; }
+};
+
+} // namespace
+
+// ------------------------------------------------------------------ MPI interposers
+
+extern "C" int MPI_Finalize(void)
+{
+    if (g_inside > 0) throw LigAllError();
+    return PMPI_Finalize();
+}
+
+extern "C" int MPI_Abort(MPI_Comm comm, int code)
+{
+    if (g_inside > 0) throw LigOneError();
+    return PMPI_Abort(comm, code);
+}
+
+// ------------------------------------------------------------------ the handle
+
+struct slm_lig
+{
+    LAMMPS *lmp = nullptr;
+    MPI_Comm comm = MPI_COMM_NULL;
+    int me = 0;
+    int nprocs = 1;
+    Capture capture;
+    FILE *screen = nullptr;
+    ScriptReader script;
+    std::string scriptPath;
+    bool inScript = false;
+    bool needSetup = true;  // next run must be a full `run N` (first run, after deletion)
+    bool dead = false;      // LIGGGHTS hit Error::all / one
+    bool scriptHasRestart = false;  // the script has a `restart` command (Output's flag is private)
+};
+
+namespace
+{
+
+// The ERROR lines LIGGGHTS printed last (from the captured screen output).
+std::string lastErrorLines(const std::string &tail)
+{
+    size_t pos = tail.rfind("ERROR");
+    if (pos == std::string::npos) return std::string();
+    size_t start = tail.rfind('\n', pos);
+    start = (start == std::string::npos) ? 0 : start + 1;
+    std::string s = tail.substr(start);
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+}
+
+void describeLigError(slm_lig *h, const char *what, bool one)
+{
+    std::string msg = lastErrorLines(h->capture.tail);
+    if (msg.empty())
+    {
+        msg = one ? "LIGGGHTS aborted on this rank (no ERROR text was printed)"
+                  : "LIGGGHTS stopped with an error (no ERROR text was printed)";
+    }
+    if (h->inScript && h->me == 0 && h->lmp && h->lmp->input)
+    {
+        char *line = InputPeek::lineOf(h->lmp->input);
+        int nfile = InputPeek::nfileOf(h->lmp->input);
+        msg += "\n  in " + h->scriptPath;
+        if (nfile <= 1)
+        {
+            msg += ", line " + std::to_string(h->script.newlines);
+        }
+        else
+        {
+            msg += " (in a file it includes)";
+        }
+        if (line && line[0]) msg += ": " + std::string(line);
+    }
+    else if (what && what[0])
+    {
+        msg += "\n  while running: " + std::string(what);
+    }
+    g_error = msg;
+}
+
+// Run f() inside LIGGGHTS, turning Error::all / Error::one into return codes.
+template<class F>
+int guarded(slm_lig *h, const char *what, F f)
+{
+    if (h == nullptr)
+    {
+        g_error = "LIGGGHTS is not open";
+        return SLM_LIG_ERR_BRIDGE;
+    }
+    if (h->dead)
+    {
+        g_error = "LIGGGHTS already stopped with an error";
+        return SLM_LIG_ERR_ALL;
+    }
+    try
+    {
+        Inside in;
+        f();
+    }
+    catch (LigAllError &)
+    {
+        h->dead = true;
+        describeLigError(h, what, false);
+        return SLM_LIG_ERR_ALL;
+    }
+    catch (LigOneError &)
+    {
+        h->dead = true;
+        describeLigError(h, what, true);
+        return SLM_LIG_ERR_ONE;
+    }
+    catch (std::exception &e)
+    {
+        h->dead = true;
+        g_error = std::string("LIGGGHTS threw: ") + e.what();
+        if (what && what[0]) g_error += "\n  while running: " + std::string(what);
+        return SLM_LIG_ERR_ONE;
+    }
+    return SLM_LIG_OK;
+}
+
+// The same decision on every rank: refuse if any rank found a problem.
+int agree(slm_lig *h, const std::string &localError)
+{
+    int bad = localError.empty() ? 0 : 1;
+    int anyBad = 0;
+    MPI_Allreduce(&bad, &anyBad, 1, MPI_INT, MPI_MAX, h->comm);
+    if (!anyBad) return SLM_LIG_OK;
+    // Rank 0 collects the first message (lowest rank that has one).
+    int len = static_cast<int>(localError.size());
+    std::vector<int> lens(h->nprocs);
+    MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, h->comm);
+    int owner = 0;
+    while (owner < h->nprocs && lens[owner] == 0) ++owner;
+    std::string text(lens[owner], '\0');
+    if (h->me == owner) text = localError;
+    MPI_Bcast(&text[0], lens[owner], MPI_CHAR, owner, h->comm);
+    g_error = text;
+    return SLM_LIG_ERR_BRIDGE;
+}
+
+Fix *findFixStyle(LAMMPS *lmp, const char *style)
+{
+    return lmp->modify->find_fix_style_strict(style, 0);
+}
+
+} // namespace
+
+// ------------------------------------------------------------------ C API
+
+extern "C" {
+
+int slm_lig_open(int32_t comm_f, const char *log_file, int screen_to_stdout, slm_lig **out)
+{
+    *out = nullptr;
+    slm_lig *h = new slm_lig;
+    h->comm = MPI_Comm_f2c(comm_f);
+    MPI_Comm_rank(h->comm, &h->me);
+    MPI_Comm_size(h->comm, &h->nprocs);
+    h->capture.toStdout = (screen_to_stdout != 0 && h->me == 0);
+
+    std::vector<std::string> args = {"slm-dem", "-log", log_file ? log_file : "none",
+                                      "-screen", "none"};
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    argv.push_back(nullptr);
+
+    int rc = guarded(h, "opening LIGGGHTS", [&]() {
+        h->lmp = new LAMMPS(static_cast<int>(args.size()), argv.data(), h->comm);
+    });
+    if (rc != SLM_LIG_OK)
+    {
+        return rc;  // h leaks on purpose: LIGGGHTS state is undefined, the process exits
+    }
+
+    cookie_io_functions_t io = {nullptr, captureWrite, nullptr, captureClose};
+    h->screen = fopencookie(&h->capture, "w", io);
+    if (h->screen == nullptr)
+    {
+        g_error = "fopencookie failed for the LIGGGHTS screen";
+        return SLM_LIG_ERR_BRIDGE;
+    }
+    setvbuf(h->screen, nullptr, _IOLBF, 0);
+    h->lmp->screen = h->screen;
+    *out = h;
+    return SLM_LIG_OK;
+}
+
+int slm_lig_file(slm_lig *h, const char *path)
+{
+    std::string err;
+    if (h && h->me == 0)
+    {
+        h->script.fp = fopen(path, "r");
+        h->script.newlines = 0;
+        if (!h->script.fp)
+        {
+            err = std::string("cannot open input script ") + path + ": " + strerror(errno);
+        }
+    }
+    if (!h) return guarded(h, "", []() {});
+    int rc = agree(h, err);
+    if (rc != SLM_LIG_OK) return rc;
+
+    // Does the script define its own restart output? (first word `restart` on a line)
+    int hasRestart = 0;
+    if (h->me == 0)
+    {
+        char buf[4096];
+        while (fgets(buf, sizeof(buf), h->script.fp))
+        {
+            char word[16] = {0};
+            if (sscanf(buf, " %15s", word) == 1 && strcmp(word, "restart") == 0) hasRestart = 1;
+        }
+        rewind(h->script.fp);
+    }
+    MPI_Bcast(&hasRestart, 1, MPI_INT, 0, h->comm);
+    h->scriptHasRestart = hasRestart != 0;
+
+    h->scriptPath = path;
+    if (h->me == 0)
+    {
+        cookie_io_functions_t io = {scriptRead, nullptr, nullptr, scriptClose};
+        FILE *in = fopencookie(&h->script, "r", io);
+        // Unbuffered, so every byte LIGGGHTS has read is one it asked for: the newline
+        // count is the line number of the command being executed.
+        setvbuf(in, nullptr, _IONBF, 0);
+        h->lmp->infile = in;
+        InputPeek::nfileOf(h->lmp->input) = 1;
+        InputPeek::infilesOf(h->lmp->input)[0] = in;
+    }
+    h->inScript = true;
+    rc = guarded(h, path, [&]() { h->lmp->input->file(); });
+    h->inScript = false;
+    h->needSetup = true;
+    return rc;
+}
+
+int slm_lig_command(slm_lig *h, const char *cmd)
+{
+    int rc = guarded(h, cmd, [&]() { h->lmp->input->one(cmd); });
+    if (h) h->needSetup = true;
+    return rc;
+}
+
+int slm_lig_run(slm_lig *h, int64_t nsteps)
+{
+    if (!h) return guarded(h, "", []() {});
+    if (nsteps < 0)
+    {
+        g_error = "cannot run a negative number of steps";
+        return SLM_LIG_ERR_BRIDGE;
+    }
+    bool full = h->needSetup || h->lmp->update->first_update == 0;
+    std::string cmd = "run " + std::to_string(nsteps) + (full ? "" : " pre no post no");
+    int rc = guarded(h, cmd.c_str(), [&]() { h->lmp->input->one(cmd.c_str()); });
+    if (rc == SLM_LIG_OK) h->needSetup = false;
+    return rc;
+}
+
+double slm_lig_timestep(slm_lig *h) { return (h && h->lmp) ? h->lmp->update->dt : 0.0; }
+
+double slm_lig_time(slm_lig *h)
+{
+    return (h && h->lmp) ? h->lmp->update->get_cur_time() : 0.0;
+}
+
+int64_t slm_lig_ntimestep(slm_lig *h)
+{
+    return (h && h->lmp) ? static_cast<int64_t>(h->lmp->update->ntimestep) : 0;
+}
+
+int64_t slm_lig_natoms(slm_lig *h)
+{
+    return (h && h->lmp) ? static_cast<int64_t>(h->lmp->atom->natoms) : 0;
+}
+
+int slm_lig_gather(slm_lig *h, slm_particle *out, int64_t cap, int64_t *n)
+{
+    if (!h) return guarded(h, "", []() {});
+    Atom *atom = h->lmp->atom;
+    std::string err;
+    if (!atom->radius_flag || !atom->omega_flag || !atom->rmass_flag)
+    {
+        err = "atom style has no radius/omega/rmass: slm-dem needs atom_style granular (sphere)";
+    }
+    int rc = agree(h, err);
+    if (rc != SLM_LIG_OK) return rc;
+
+    const int nlocal = atom->nlocal;
+    std::vector<slm_particle> mine(nlocal);
+    for (int i = 0; i < nlocal; ++i)
+    {
+        slm_particle &p = mine[i];
+        std::memset(&p, 0, sizeof(p));
+        p.id = atom->tag[i];
+        p.type = atom->type[i];
+        for (int k = 0; k < 3; ++k)
+        {
+            p.x[k] = atom->x[i][k];
+            p.v[k] = atom->v[i][k];
+            p.omega[k] = atom->omega[i][k];
+        }
+        p.radius = atom->radius[i];
+        if (atom->density_flag && atom->density)
+        {
+            p.density = atom->density[i];
+        }
+        else
+        {
+            const double r = atom->radius[i];
+            p.density = atom->rmass[i] / (4.0 / 3.0 * M_PI * r * r * r);
+        }
+    }
+
+    int bytes = nlocal * static_cast<int>(sizeof(slm_particle));
+    std::vector<int> counts(h->nprocs), displs(h->nprocs);
+    MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, h->comm);
+    long total = 0;
+    if (h->me == 0)
+    {
+        for (int r = 0; r < h->nprocs; ++r)
+        {
+            displs[r] = static_cast<int>(total);
+            total += counts[r];
+        }
+    }
+    const long nrec = total / static_cast<long>(sizeof(slm_particle));
+    int fits = (h->me != 0) || (out != nullptr && nrec <= cap);
+    MPI_Bcast(&fits, 1, MPI_INT, 0, h->comm);
+    if (!fits)
+    {
+        g_error = "particle buffer too small: " + std::to_string(nrec) + " particles, room for "
+                + std::to_string(cap);
+        return SLM_LIG_ERR_BRIDGE;
+    }
+    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, out, counts.data(), displs.data(), MPI_BYTE, 0,
+                h->comm);
+    if (h->me == 0)
+    {
+        std::sort(out, out + nrec,
+                  [](const slm_particle &a, const slm_particle &b) { return a.id < b.id; });
+        *n = nrec;
+    }
+    else if (n)
+    {
+        *n = 0;
+    }
+    return SLM_LIG_OK;
+}
+
+int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
+{
+    if (!h) return guarded(h, "", []() {});
+    LAMMPS *lmp = h->lmp;
+    Atom *atom = lmp->atom;
+
+    bool anyLoad = false, anyTorque = false;
+    for (int64_t j = 0; j < n; ++j)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            if (f[j].force[k] != 0.0) anyLoad = true;
+            if (f[j].torque[k] != 0.0) anyLoad = anyTorque = true;
+        }
+    }
+
+    Fix *coupling = findFixStyle(lmp, "couple/cfd");
+    Fix *forceFix = findFixStyle(lmp, "couple/cfd/force");
+    int idrag = lmp->modify->find_fix("dragforce");
+    int itorque = lmp->modify->find_fix("hdtorque");
+    double **drag = (idrag >= 0) ? lmp->modify->fix[idrag]->array_atom : nullptr;
+    double **hdt = (itorque >= 0) ? lmp->modify->fix[itorque]->array_atom : nullptr;
+
+    std::string err;
+    if (!coupling || !forceFix || !drag)
+    {
+        if (anyLoad)
+        {
+            err = "hydrodynamic forces were sent, but the DEM script does not declare the "
+                  "CFD coupling fixes. Add to the script (after the particles' fixes):\n"
+                  "  fix cfd all couple/cfd couple_every 0 mpi\n"
+                  "  fix cfd2 all couple/cfd/force";
+        }
+        int rc = agree(h, err);
+        if (rc != SLM_LIG_OK) return rc;
+        return SLM_LIG_OK;  // all zero and nowhere to put them: nothing to do
+    }
+    if (anyTorque && !hdt)
+    {
+        err = "hydrodynamic torques were sent, but fix couple/cfd/force has transfer_torque no";
+    }
+    if (atom->map_style == 0)
+    {
+        err = "the DEM script needs 'atom_modify map array' (fix couple/cfd requires it)";
+    }
+    int rc = agree(h, err);
+    if (rc != SLM_LIG_OK) return rc;
+
+    // Check every id first (owned by exactly one rank), then apply.
+    const int nlocal = atom->nlocal;
+    std::vector<int> local(n, -1);
+    std::vector<int> owned(n, 0), ownedSum(n, 0);
+    for (int64_t j = 0; j < n; ++j)
+    {
+        const int64_t id = f[j].id;
+        int i = -1;
+        if (id > 0 && id <= atom->map_tag_max) i = atom->map(static_cast<int>(id));
+        if (i >= 0 && i < nlocal)
+        {
+            local[j] = i;
+            owned[j] = 1;
+        }
+    }
+    if (n > 0)
+    {
+        MPI_Allreduce(owned.data(), ownedSum.data(), static_cast<int>(n), MPI_INT, MPI_SUM,
+                      h->comm);
+    }
+    std::string missing;
+    int nmissing = 0;
+    for (int64_t j = 0; j < n; ++j)
+    {
+        if (ownedSum[j] != 1)
+        {
+            if (nmissing < 10) missing += " " + std::to_string(f[j].id);
+            ++nmissing;
+        }
+    }
+    if (nmissing > 0)
+    {
+        g_error = "FORCES for " + std::to_string(nmissing) + " particle id(s) the DEM does not "
+                  "have:" + missing + (nmissing > 10 ? " ..." : "");
+        return SLM_LIG_ERR_BRIDGE;  // same on every rank (from the reduced table)
+    }
+
+    for (int i = 0; i < nlocal; ++i)
+    {
+        for (int k = 0; k < 3; ++k)
+        {
+            drag[i][k] = 0.0;
+            if (hdt) hdt[i][k] = 0.0;
+        }
+    }
+    for (int64_t j = 0; j < n; ++j)
+    {
+        const int i = local[j];
+        if (i < 0) continue;
+        for (int k = 0; k < 3; ++k)
+        {
+            drag[i][k] = f[j].force[k];
+            if (hdt) hdt[i][k] = f[j].torque[k];
+        }
+    }
+    return SLM_LIG_OK;
+}
+
+int slm_lig_delete(slm_lig *h, const int64_t *ids, int64_t n)
+{
+    if (!h) return guarded(h, "", []() {});
+    if (n <= 0) return SLM_LIG_OK;
+    Atom *atom = h->lmp->atom;
+    const int nlocal = atom->nlocal;
+    std::string err;
+    if (atom->map_style == 0)
+    {
+        err = "deleting particles by id needs 'atom_modify map array' in the DEM script";
+    }
+    int rc = agree(h, err);
+    if (rc != SLM_LIG_OK) return rc;
+
+    std::vector<int> owned(n, 0), ownedSum(n, 0);
+    for (int64_t j = 0; j < n; ++j)
+    {
+        int i = -1;
+        if (ids[j] > 0 && ids[j] <= atom->map_tag_max) i = atom->map(static_cast<int>(ids[j]));
+        owned[j] = (i >= 0 && i < nlocal) ? 1 : 0;
+    }
+    MPI_Allreduce(owned.data(), ownedSum.data(), static_cast<int>(n), MPI_INT, MPI_SUM,
+                  h->comm);
+    std::string missing;
+    int nmissing = 0;
+    std::vector<int64_t> sorted(ids, ids + n);
+    std::sort(sorted.begin(), sorted.end());
+    for (int64_t j = 0; j < n; ++j)
+    {
+        if (ownedSum[j] != 1)
+        {
+            if (nmissing < 10) missing += " " + std::to_string(ids[j]);
+            ++nmissing;
+        }
+    }
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+        g_error = "MELT lists a particle id twice";
+        return SLM_LIG_ERR_BRIDGE;
+    }
+    if (nmissing > 0)
+    {
+        g_error = "MELT for " + std::to_string(nmissing) + " particle id(s) the DEM does not "
+                  "have:" + missing + (nmissing > 10 ? " ..." : "");
+        return SLM_LIG_ERR_BRIDGE;
+    }
+
+    // A temporary group with those ids, delete_atoms with compress no (keeps all other
+    // tags), then drop the group again.
+    const char *grp = "slm_couple_melt";
+    std::string cmd = std::string("group ") + grp + " id";
+    for (int64_t j = 0; j < n; ++j) cmd += " " + std::to_string(ids[j]);
+    std::string del = std::string("delete_atoms group ") + grp + " compress no";
+    std::string drop = std::string("group ") + grp + " delete";
+    rc = guarded(h, cmd.c_str(), [&]() { h->lmp->input->one(cmd.c_str()); });
+    if (rc != SLM_LIG_OK) return rc;
+    rc = guarded(h, del.c_str(), [&]() { h->lmp->input->one(del.c_str()); });
+    if (rc != SLM_LIG_OK) return rc;
+    rc = guarded(h, drop.c_str(), [&]() { h->lmp->input->one(drop.c_str()); });
+    h->needSetup = true;
+    return rc;
+}
+
+int slm_lig_has_restart_output(slm_lig *h)
+{
+    return (h && h->scriptHasRestart) ? 1 : 0;
+}
+
+int slm_lig_write_restart(slm_lig *h, const char *path)
+{
+    std::string cmd = std::string("write_restart ") + path;
+    return guarded(h, cmd.c_str(), [&]() { h->lmp->input->one(cmd.c_str()); });
+}
+
+const char *slm_lig_error(void) { return g_error.c_str(); }
+
+void slm_lig_close(slm_lig *h)
+{
+    if (!h) return;
+    if (h->lmp && !h->dead)
+    {
+        guarded(h, "closing LIGGGHTS", [&]() {
+            h->lmp->screen = nullptr;  // LAMMPS would fclose it; we do
+            delete h->lmp;
+        });
+        if (h->screen) fclose(h->screen);
+    }
+    h->lmp = nullptr;
+    if (!h->dead) delete h;
+}
+
+void slm_lig_abort(slm_lig *h, int code)
+{
+    fflush(nullptr);
+    PMPI_Abort(h ? h->comm : MPI_COMM_WORLD, code);
+}
+
+} // extern "C"
