@@ -1,0 +1,130 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Class
+    Foam::particlePainter
+
+Description
+    Paints DEM particles (spheres) onto the mesh as the fluid void fraction
+    eps (CFDEM convention: 1 in fluid, 0 inside a particle) and integrates
+    the hydrodynamic load on each particle over its painted volume.
+
+    Candidate cells of a particle come from a bounding-box query on the
+    mesh's cell octree (polyMesh::cellTree()), so painting costs
+    O(cells near particles), not O(particles x cells).
+
+    The solid fraction of a cell is exact 0 or 1 when its bounding box lies
+    wholly outside or inside the sphere; otherwise it is sampled on
+    nSample^3 points of the cell's bounding box (exact in the limit for
+    axis-aligned hexahedra such as blockMesh boxes).
+
+    Load (placeholder until the IB correction): the pressure force
+        F = - sum_cells (1 - eps_p) V grad(p)
+    and its torque about the particle centre.
+
+SourceFiles
+    particlePainter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef particlePainter_H
+#define particlePainter_H
+
+#include <vector>
+
+#include "slm_couple.h"
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "treeBoundBoxList.H"
+#include "DynamicList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class particlePainter Declaration
+\*---------------------------------------------------------------------------*/
+
+class particlePainter
+{
+    // Private data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- The fluid void fraction field
+        volScalarField& eps_;
+
+        //- Sub-cell samples per direction in partly covered cells
+        label nSample_;
+
+        //- Cell bounding boxes (built on first use)
+        mutable treeBoundBoxList cellBb_;
+
+        //- Per particle: its local cells and their solid fraction
+        List<DynamicList<label>> cells_;
+        List<DynamicList<scalar>> solid_;
+
+        //- Per particle: local number of cells whose centre is inside
+        labelList nCentre_;
+
+        //- Local cells with eps < 1
+        DynamicList<label> painted_;
+
+
+    // Private Member Functions
+
+        //- Cell bounding boxes
+        const treeBoundBoxList& cellBb() const;
+
+        //- Solid fraction of a box covered by a sphere
+        scalar solidFraction
+        (
+            const treeBoundBox& bb,
+            const point& centre,
+            const scalar radius
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for mesh and void fraction field
+        particlePainter
+        (
+            const fvMesh& mesh,
+            volScalarField& eps,
+            const label nSample
+        );
+
+
+    // Member Functions
+
+        //- Paint the particles (resets the previous painting)
+        void paint(const std::vector<slm_particle>& particles);
+
+        //- Number of cells with eps < 1, summed over ranks
+        label nPaintedCells() const;
+
+        //- Load on each particle (same order), summed over ranks
+        std::vector<slm_particle_force> forces
+        (
+            const std::vector<slm_particle>& particles,
+            const volScalarField& p
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Application
+    slmFoam
+
+Description
+    CFD side of the slm-couple resolved CFD-DEM simulator for selective laser
+    melting.
+
+    Two incompressible, isothermal, immiscible fluids (metal and gas) with
+    the isoAdvector geometric VoF scheme and the PIMPLE algorithm (the
+    algorithm of interIsoFoam on a static mesh).
+
+    Spawned by the slm-couple driver it runs coupling steps: receive the DEM
+    particles, paint them as the void fraction field "voidfraction", advance
+    the flow to the end of the coupling step and return the load on every
+    particle. Started any other way it is an ordinary OpenFOAM solver.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "subCycle.H"
+#include "isoAdvection.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+
+#include "couplingInterface.H"
+#include "particlePainter.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Two incompressible immiscible fluids with isoAdvector interface"
+        " capturing, resolved coupling to DEM particles through the"
+        " slm-couple driver (stand-alone when not spawned by it)"
+    );
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+
+    couplingInterface coupling(runTime);
+
+    if (coupling.active())
+    {
+        // Fatal errors become exceptions, so that the driver hears of them
+        FatalError.throwExceptions();
+        FatalIOError.throwExceptions();
+    }
+
+    try
+    {
+        #include "createMesh.H"
+        #include "createPimpleControl.H"
+        #include "createTimeControls.H"
+        #include "initContinuityErrs.H"
+        #include "createFields.H"
+
+        turbulence->validate();
+
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
+
+        Info<< "\nStarting time loop\n" << endl;
+
+        if (coupling.active())
+        {
+            while (coupling.receiveStep())
+            {
+                #include "paintParticles.H"
+
+                while (coupling.stepRunning())
+                {
+                    #include "flowStep.H"
+                }
+
+                #include "sendParticleLoads.H"
+            }
+
+            runTime.writeNow();
+        }
+        else
+        {
+            while (runTime.run())
+            {
+                #include "flowStep.H"
+            }
+        }
+    }
+    catch (const Foam::error& err)
+    {
+        const std::string errText(err.message());
+        #include "reportFatalError.H"
+    }
+    catch (const std::exception& err)
+    {
+        const std::string errText(err.what());
+        #include "reportFatalError.H"
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
