@@ -1,0 +1,226 @@
+//! Reading and checking a case before anything is spawned or written.
+//!
+//! Layout (CFDEM-like):
+//!   case/CFD/{0,constant,system}           an OpenFOAM case for slmFoam
+//!   case/CFD/constant/couplingProperties   the driver's settings (this module)
+//!   case/DEM/<demScript>                   the LIGGGHTS input script slm-dem runs
+
+use crate::env::Environment;
+use crate::error::CaseError;
+use crate::foamdict::{closest, FoamDict};
+use crate::liggghts_script;
+use std::path::{Path, PathBuf};
+
+/// Entries of couplingProperties that the driver knows, with what each expects.
+pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
+    ("couplingInterval", "the CFD-DEM exchange period in s, a whole number of DEM time steps"),
+    ("dem", "yes/no: whether the scene has particles (no: no DEM program is started)"),
+    ("cfdProcs", "number of slmFoam ranks (>= 1); > 1 decomposes the case"),
+    ("demProcs", "number of slm-dem ranks (>= 1)"),
+    ("demScript", "LIGGGHTS input script in DEM/ that slm-dem runs (default in.liggghts_run)"),
+    ("meltCriterion", "liquidus or solidus: the temperature at which a particle is deleted"),
+];
+
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub root: PathBuf,
+    pub cfd: PathBuf,
+    pub dem_dir: PathBuf,
+    pub coupling_file: PathBuf,
+    pub coupling_interval: f64,
+    pub dem: bool,
+    pub cfd_procs: i64,
+    pub dem_procs: i64,
+    pub dem_script: PathBuf,
+    /// DEM time step read from the script, s (0 without DEM).
+    pub dem_timestep: f64,
+    pub dem_steps_per_coupling: i64,
+    pub start_time: f64,
+    pub end_time: f64,
+    pub n_coupling_steps: i64,
+}
+
+/// How many whole `step`s fit in `span`, or None if it is not (close to) a whole number.
+pub fn whole_ratio(span: f64, step: f64) -> Option<i64> {
+    if step <= 0.0 || span < 0.0 {
+        return None;
+    }
+    let r = span / step;
+    let n = r.round();
+    // Relative tolerance for decimal inputs such as 1e-5 / 1e-7.
+    if (r - n).abs() <= 1e-6 * n.max(1.0) {
+        Some(n as i64)
+    } else {
+        None
+    }
+}
+
+/// Overrides from the command line.
+#[derive(Debug, Default, Clone)]
+pub struct Overrides {
+    pub cfd_procs: Option<i64>,
+    pub dem_procs: Option<i64>,
+}
+
+impl Case {
+    pub fn load(env: &Environment, path: &Path, ov: &Overrides) -> Result<Case, CaseError> {
+        if !path.is_dir() {
+            return Err(CaseError::NoCase(path.to_path_buf()));
+        }
+        let root = path.canonicalize().map_err(|_| CaseError::NoCase(path.to_path_buf()))?;
+        let cfd = root.join("CFD");
+        if !cfd.is_dir() {
+            return Err(CaseError::Missing {
+                path: root.clone(),
+                what: "CFD/ (the OpenFOAM case for slmFoam)".into(),
+            });
+        }
+        for sub in ["system", "constant"] {
+            if !cfd.join(sub).is_dir() {
+                return Err(CaseError::Missing {
+                    path: cfd.clone(),
+                    what: format!("{sub}/"),
+                });
+            }
+        }
+        let control = FoamDict::open(env, &cfd.join("system/controlDict"))?;
+        let coupling = FoamDict::open(env, &cfd.join("constant/couplingProperties"))?;
+
+        // Unknown or mistyped entries are errors: a silently ignored setting is a wrong run.
+        let known: Vec<&str> = COUPLING_ENTRIES.iter().map(|(k, _)| *k).collect();
+        for kw in coupling.keywords()? {
+            if !known.contains(&kw.as_str()) {
+                let hint = match closest(&kw, &known) {
+                    Some(k) => format!("unknown entry; did you mean '{k}'?"),
+                    None => format!("unknown entry; known entries are {}", known.join(", ")),
+                };
+                return Err(CaseError::entry(&coupling.path, &kw, hint));
+            }
+        }
+
+        let expect = |k: &str| COUPLING_ENTRIES.iter().find(|(n, _)| *n == k).unwrap().1;
+        let coupling_interval = coupling
+            .scalar("couplingInterval", expect("couplingInterval"))?
+            .ok_or_else(|| {
+                CaseError::entry(&coupling.path, "couplingInterval", format!("missing; expected {}", expect("couplingInterval")))
+            })?;
+        if !(coupling_interval > 0.0) || !coupling_interval.is_finite() {
+            return Err(CaseError::entry(&coupling.path, "couplingInterval", format!("{coupling_interval} is not positive")));
+        }
+        let dem = coupling.switch("dem")?.unwrap_or(true);
+        let cfd_procs = match ov.cfd_procs {
+            Some(n) => n,
+            None => coupling.integer("cfdProcs", expect("cfdProcs"))?.unwrap_or(1),
+        };
+        if cfd_procs < 1 {
+            return Err(CaseError::entry(&coupling.path, "cfdProcs", format!("{cfd_procs}: expected >= 1")));
+        }
+        let dem_procs = match ov.dem_procs {
+            Some(n) => n,
+            None => coupling.integer("demProcs", expect("demProcs"))?.unwrap_or(1),
+        };
+        if dem && dem_procs < 1 {
+            return Err(CaseError::entry(&coupling.path, "demProcs", format!("{dem_procs}: expected >= 1 (or dem no;)")));
+        }
+        if cfd_procs > 1 {
+            // decomposePar takes the rank count from its dictionary; it must agree.
+            let dp = FoamDict::open(env, &cfd.join("system/decomposeParDict"))?;
+            let n = dp.integer("numberOfSubdomains", "the number of slmFoam ranks")?;
+            if n != Some(cfd_procs) {
+                return Err(CaseError::entry(
+                    &dp.path,
+                    "numberOfSubdomains",
+                    format!("{n:?} does not match cfdProcs {cfd_procs} ({})", coupling.path.display()),
+                ));
+            }
+        }
+        if let Some(m) = coupling.value("meltCriterion")? {
+            if m != "liquidus" && m != "solidus" {
+                return Err(CaseError::entry(&coupling.path, "meltCriterion", format!("'{m}': expected liquidus or solidus")));
+            }
+        }
+        let script_name = coupling.value("demScript")?.unwrap_or_else(|| "in.liggghts_run".into());
+        let dem_dir = root.join("DEM");
+        let dem_script = dem_dir.join(&script_name);
+
+        let start_time = control.scalar("startTime", "the start time in s")?.unwrap_or(0.0);
+        let end_time = control
+            .scalar("endTime", "the end time in s")?
+            .ok_or_else(|| CaseError::entry(&control.path, "endTime", "missing; expected the end time in s"))?;
+        if !(end_time > start_time) {
+            return Err(CaseError::entry(&control.path, "endTime", format!("{end_time} is not after startTime {start_time}")));
+        }
+        let n_coupling_steps = whole_ratio(end_time - start_time, coupling_interval).ok_or_else(|| {
+            CaseError::entry(
+                &coupling.path,
+                "couplingInterval",
+                format!(
+                    "{coupling_interval} s does not divide the run time endTime - startTime = {} s ({}) into whole coupling steps",
+                    end_time - start_time,
+                    control.path.display()
+                ),
+            )
+        })?;
+
+        let (dem_timestep, dem_steps_per_coupling) = if dem {
+            if !dem_dir.is_dir() {
+                return Err(CaseError::Missing {
+                    path: root.clone(),
+                    what: "DEM/ (the LIGGGHTS scripts; or set 'dem no;' in CFD/constant/couplingProperties for a scene without particles)".into(),
+                });
+            }
+            if !dem_script.is_file() {
+                return Err(CaseError::entry(
+                    &coupling.path,
+                    "demScript",
+                    format!("the LIGGGHTS script {} does not exist", dem_script.display()),
+                ));
+            }
+            let dt = liggghts_script::timestep(&dem_script)?;
+            let n = whole_ratio(coupling_interval, dt).filter(|n| *n >= 1).ok_or_else(|| {
+                CaseError::entry(
+                    &coupling.path,
+                    "couplingInterval",
+                    format!(
+                        "{coupling_interval} s is not a whole number of DEM time steps (timestep {dt} s in {}): {} steps",
+                        dem_script.display(),
+                        coupling_interval / dt
+                    ),
+                )
+            })?;
+            (dt, n)
+        } else {
+            (0.0, 0)
+        };
+
+        Ok(Case {
+            root,
+            cfd,
+            dem_dir,
+            coupling_file: coupling.path.clone(),
+            coupling_interval,
+            dem,
+            cfd_procs,
+            dem_procs: if dem { dem_procs } else { 0 },
+            dem_script,
+            dem_timestep,
+            dem_steps_per_coupling,
+            start_time,
+            end_time,
+            n_coupling_steps,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::whole_ratio;
+
+    #[test]
+    fn whole_ratio_accepts_decimal_steps() {
+        assert_eq!(whole_ratio(2e-5, 1e-7), Some(200));
+        assert_eq!(whole_ratio(1e-3, 1e-5), Some(100));
+        assert_eq!(whole_ratio(2.5e-5, 1e-5), None);
+        assert_eq!(whole_ratio(1e-5, 0.0), None);
+    }
+}

@@ -1,0 +1,80 @@
+//! Where the programs are: OpenFOAM's utilities, slmFoam, slm-dem, and the variables
+//! the Debian OpenFOAM binaries need.
+
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, Clone)]
+pub struct Environment {
+    /// Parent of OpenFOAM's etc/ (Debian: /usr/share/openfoam).
+    pub wm_project_dir: PathBuf,
+    pub foam_dictionary: PathBuf,
+    /// slmFoam as built by scripts/setup.sh (build/bin/slmFoam), if found.
+    pub slm_foam: Option<PathBuf>,
+    /// slm-dem next to this executable, if found.
+    pub slm_dem: Option<PathBuf>,
+    /// The repository this executable was built in, if it can be told.
+    pub repo: Option<PathBuf>,
+}
+
+fn which(name: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+}
+
+fn first_file(cands: impl IntoIterator<Item = PathBuf>) -> Option<PathBuf> {
+    cands.into_iter().find(|p| p.is_file())
+}
+
+impl Environment {
+    pub fn discover() -> Environment {
+        let exe = std::env::current_exe().ok();
+        let exe_dir = exe.as_ref().and_then(|e| e.parent().map(Path::to_path_buf));
+        // target/<profile>/slm-couple -> the repository is two levels up.
+        let repo = std::env::var_os("SLM_COUPLE_HOME")
+            .map(PathBuf::from)
+            .or_else(|| {
+                exe_dir
+                    .as_ref()
+                    .and_then(|d| d.parent()?.parent().map(Path::to_path_buf))
+                    .filter(|r| r.join("of-solver").is_dir())
+            });
+        let wm_project_dir = std::env::var_os("WM_PROJECT_DIR")
+            .map(PathBuf::from)
+            .filter(|p| p.join("etc/controlDict").is_file())
+            .unwrap_or_else(|| PathBuf::from("/usr/share/openfoam"));
+        let foam_dictionary = which("foamDictionary").unwrap_or_else(|| "/usr/bin/foamDictionary".into());
+        let slm_foam = first_file(
+            std::env::var_os("SLM_FOAM").map(PathBuf::from).into_iter()
+                .chain(repo.iter().map(|r| r.join("build/bin/slmFoam")))
+                .chain(exe_dir.iter().map(|d| d.join("slmFoam")))
+                .chain(which("slmFoam")),
+        );
+        let slm_dem = first_file(
+            std::env::var_os("SLM_DEM").map(PathBuf::from).into_iter()
+                .chain(exe_dir.iter().map(|d| d.join("slm-dem")))
+                .chain(which("slm-dem")),
+        );
+        Environment {
+            wm_project_dir,
+            foam_dictionary,
+            slm_foam,
+            slm_dem,
+            repo,
+        }
+    }
+
+    /// Variables every OpenFOAM program started by the driver gets.
+    pub fn foam_vars(&self) -> Vec<(String, String)> {
+        vec![(
+            "WM_PROJECT_DIR".to_string(),
+            self.wm_project_dir.to_string_lossy().to_string(),
+        )]
+    }
+
+    /// An OpenFOAM utility by name (blockMesh, setFields, decomposePar, ...).
+    pub fn foam_tool(&self, name: &str) -> PathBuf {
+        which(name).unwrap_or_else(|| PathBuf::from("/usr/bin").join(name))
+    }
+}

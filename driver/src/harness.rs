@@ -1,0 +1,175 @@
+//! What validations and benchmarks share: a scratch copy of a tutorial case, a run of
+//! `slm-couple run` on it as a separate process (the user's own code path), its summary.
+
+use crate::error::Failure;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+/// The repository's tutorials/ folder.
+pub fn tutorials() -> Result<PathBuf, Failure> {
+    let env = crate::env::Environment::discover();
+    env.repo
+        .map(|r| r.join("tutorials"))
+        .filter(|t| t.is_dir())
+        .ok_or_else(|| Failure::Environment("cannot find the tutorials/ folder (set SLM_COUPLE_HOME to the repository)".into()))
+}
+
+pub fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)? {
+        let e = e?;
+        let dst = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_tree(&e.path(), &dst)?;
+        } else {
+            std::fs::copy(e.path(), dst)?;
+        }
+    }
+    Ok(())
+}
+
+/// A scratch copy of tutorials/<rel>, removed when dropped unless SLM_KEEP_SCRATCH is set.
+pub struct Scratch {
+    pub dir: tempfile::TempDir,
+    pub case: PathBuf,
+}
+
+impl Scratch {
+    pub fn of(rel: &str) -> Result<Scratch, Failure> {
+        let src = tutorials()?.join(rel);
+        let dir = tempfile::Builder::new().prefix("slm-couple-").tempdir()?;
+        let case = dir.path().join(Path::new(rel).file_name().unwrap());
+        copy_tree(&src, &case)?;
+        Ok(Scratch { dir, case })
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if std::env::var_os("SLM_KEEP_SCRATCH").is_some() {
+            let p = self.dir.path().to_path_buf();
+            eprintln!("slm-couple: kept {}", p.display());
+            std::mem::forget(std::mem::replace(&mut self.dir, tempfile::tempdir().unwrap()));
+        }
+    }
+}
+
+/// Run `slm-couple run case args...`; returns (summary.json, wall seconds).
+pub fn run_case(case: &Path, args: &[&str]) -> Result<(Value, f64), Failure> {
+    let exe = std::env::current_exe()?;
+    let t0 = Instant::now();
+    let out = Command::new(exe).arg("run").arg(case).args(args).arg("--quiet").output()?;
+    let wall = t0.elapsed().as_secs_f64();
+    if !out.status.success() {
+        return Err(Failure::Run(format!(
+            "slm-couple run {} failed ({}):\n{}",
+            case.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr)
+        )));
+    }
+    let s = std::fs::read_to_string(case.join("summary.json"))?;
+    let v: Value = serde_json::from_str(&s).map_err(|e| Failure::Run(format!("summary.json: {e}")))?;
+    Ok((v, wall))
+}
+
+/// One validation figure, printed as the line architecture.md defines.
+pub struct Figure {
+    pub name: String,
+    pub metric: String,
+    pub value: f64,
+    pub reference: f64,
+    /// Relative error in %, or an absolute error when the reference is 0 (then in its unit).
+    pub tolerance_pct: f64,
+    pub wall: f64,
+}
+
+impl Figure {
+    pub fn error_pct(&self) -> f64 {
+        if self.reference == 0.0 {
+            (self.value - self.reference).abs()
+        } else {
+            100.0 * (self.value - self.reference).abs() / self.reference.abs()
+        }
+    }
+
+    pub fn pass(&self) -> bool {
+        self.value.is_finite() && self.error_pct() <= self.tolerance_pct
+    }
+
+    pub fn line(&self) -> String {
+        format!(
+            "{} {} value={:.6e} reference={:.6e} error={:.3}% tolerance={}% wall={:.2}s {}",
+            self.name,
+            self.metric,
+            self.value,
+            self.reference,
+            self.error_pct(),
+            self.tolerance_pct,
+            self.wall,
+            if self.pass() { "PASS" } else { "FAIL" }
+        )
+    }
+}
+
+/// Cell centres of an OpenFOAM case, written by OpenFOAM's own `postProcess -func
+/// writeCellCentres` (an independent code path from slmFoam's painting).
+pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, Failure> {
+    let env = crate::env::Environment::discover();
+    let out = Command::new(env.foam_tool("postProcess"))
+        .args(["-func", "writeCellCentres", "-latestTime", "-case"])
+        .arg(cfd)
+        .envs(env.foam_vars())
+        .output()?;
+    if !out.status.success() {
+        return Err(Failure::Run(format!("postProcess writeCellCentres failed: {}", String::from_utf8_lossy(&out.stdout))));
+    }
+    // The newest time directory holds C.
+    let mut best: Option<(f64, PathBuf)> = None;
+    for e in std::fs::read_dir(cfd)?.flatten() {
+        if let Ok(t) = e.file_name().to_string_lossy().parse::<f64>() {
+            if e.path().join("C").is_file() && best.as_ref().map_or(true, |(b, _)| t > *b) {
+                best = Some((t, e.path().join("C")));
+            }
+        }
+    }
+    let file = best.ok_or_else(|| Failure::Run("writeCellCentres wrote no C field".into()))?.1;
+    parse_vector_internal_field(&std::fs::read_to_string(&file)?)
+        .ok_or_else(|| Failure::Run(format!("{}: cannot read internalField", file.display())))
+}
+
+fn parse_vector_internal_field(s: &str) -> Option<Vec<[f64; 3]>> {
+    let start = s.find("internalField")?;
+    let rest = &s[start..];
+    let open = rest.find('(')?;
+    let n: usize = rest[..open].split_whitespace().last()?.parse().ok()?;
+    let mut out = Vec::with_capacity(n);
+    for line in rest[open + 1..].lines() {
+        let l = line.trim();
+        if l.starts_with('(') {
+            let v: Vec<f64> = l.trim_matches(|c| c == '(' || c == ')').split_whitespace().filter_map(|x| x.parse().ok()).collect();
+            if v.len() == 3 {
+                out.push([v[0], v[1], v[2]]);
+            }
+            if out.len() == n {
+                break;
+            }
+        } else if l == ")" {
+            break;
+        }
+    }
+    (out.len() == n).then_some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn reads_a_vector_field() {
+        let s = "internalField   nonuniform List<vector> \n3\n(\n(1 2 3)\n(4 5 6)\n(7 8 9e-1)\n)\n;";
+        let v = super::parse_vector_internal_field(s).unwrap();
+        assert_eq!(v.len(), 3);
+        assert_eq!(v[2], [7.0, 8.0, 0.9]);
+    }
+}

@@ -1,0 +1,104 @@
+//! What the driver needs to know from a LIGGGHTS input script before starting it:
+//! its time step. LIGGGHTS itself runs the script; this only reads `timestep` (and a
+//! `variable NAME equal VALUE` it may refer to) so a bad coupling interval is caught
+//! before anything is spawned.
+
+use crate::error::CaseError;
+use std::collections::HashMap;
+use std::path::Path;
+
+/// Logical lines: comments stripped, '&' continuations joined.
+fn logical_lines(text: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let mut acc = String::new();
+    let mut first = 0;
+    for (i, raw) in text.lines().enumerate() {
+        let line = match raw.find('#') {
+            Some(p) => &raw[..p],
+            None => raw,
+        };
+        if acc.is_empty() {
+            first = i + 1;
+        }
+        let t = line.trim_end();
+        if let Some(s) = t.strip_suffix('&') {
+            acc.push_str(s);
+            acc.push(' ');
+            continue;
+        }
+        acc.push_str(t);
+        if !acc.trim().is_empty() {
+            out.push((first, acc.trim().to_string()));
+        }
+        acc.clear();
+    }
+    out
+}
+
+/// The DEM time step of a script, in s.
+pub fn timestep(script: &Path) -> Result<f64, CaseError> {
+    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
+        file: script.to_path_buf(),
+        message: format!("cannot read: {e}"),
+    })?;
+    let mut vars: HashMap<String, String> = HashMap::new();
+    let mut found = None;
+    for (lineno, line) in logical_lines(&text) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            ["variable", name, "equal", value, ..] => {
+                vars.insert(name.to_string(), value.to_string());
+            }
+            ["timestep", value, ..] => {
+                let v = expand(value, &vars);
+                let dt: f64 = v.parse().map_err(|_| CaseError::Entry {
+                    file: script.to_path_buf(),
+                    entry: format!("timestep (line {lineno})"),
+                    problem: format!("'{value}' is not a number the driver can read; write the time step as a number or as 'variable NAME equal NUMBER'"),
+                })?;
+                if !(dt > 0.0) {
+                    return Err(CaseError::Entry {
+                        file: script.to_path_buf(),
+                        entry: format!("timestep (line {lineno})"),
+                        problem: format!("{dt} is not positive"),
+                    });
+                }
+                found = Some(dt);
+            }
+            _ => {}
+        }
+    }
+    found.ok_or_else(|| CaseError::Entry {
+        file: script.to_path_buf(),
+        entry: "timestep".into(),
+        problem: "no 'timestep' command: the driver needs the DEM time step to check couplingInterval".into(),
+    })
+}
+
+fn expand(value: &str, vars: &HashMap<String, String>) -> String {
+    let name = value
+        .strip_prefix("${")
+        .and_then(|s| s.strip_suffix('}'))
+        .or_else(|| value.strip_prefix('$').filter(|s| s.len() == 1));
+    match name {
+        Some(n) => vars.get(n).cloned().unwrap_or_else(|| value.to_string()),
+        None => value.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_timestep_directly_and_through_a_variable() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("in");
+        std::fs::write(&p, "atom_style granular\ntimestep 1e-7 # dt\n").unwrap();
+        assert_eq!(timestep(&p).unwrap(), 1e-7);
+        std::fs::write(&p, "variable dt equal 2e-7\ntimestep ${dt}\n").unwrap();
+        assert_eq!(timestep(&p).unwrap(), 2e-7);
+        std::fs::write(&p, "run 10\n").unwrap();
+        assert!(timestep(&p).is_err());
+    }
+}

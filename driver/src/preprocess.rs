@@ -1,0 +1,112 @@
+//! The pre-processing a case needs before slmFoam starts, done with OpenFOAM's own
+//! utilities, each recorded in the manifest and logged to case/log.<utility>:
+//! blockMesh when there is no mesh, 0.orig -> 0 (and setFields) when there is no 0/,
+//! decomposePar when slmFoam runs on more than one rank.
+
+use crate::case::Case;
+use crate::env::Environment;
+use crate::error::Failure;
+use crate::results::Manifest;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+fn run_tool(env: &Environment, case: &Case, m: &mut Manifest, tool: &str, args: &[&str]) -> Result<(), Failure> {
+    let log_rel = format!("log.{tool}");
+    let log = case.root.join(&log_rel);
+    m.record(log_rel)?;
+    let f = std::fs::File::create(&log)?;
+    let status = Command::new(env.foam_tool(tool))
+        .args(args)
+        .arg("-case")
+        .arg(&case.cfd)
+        .envs(env.foam_vars())
+        .stdin(Stdio::null())
+        .stdout(f.try_clone()?)
+        .stderr(f)
+        .status()
+        .map_err(|e| Failure::Environment(format!("cannot run {tool}: {e} (is OpenFOAM installed? see slm-couple doctor)")))?;
+    if !status.success() {
+        return Err(Failure::Run(format!(
+            "{tool} failed on {} (log: {}):\n{}",
+            case.cfd.display(),
+            log.display(),
+            crate::solver::tail(&log, 12)
+        )));
+    }
+    Ok(())
+}
+
+fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
+    std::fs::create_dir_all(to)?;
+    for e in std::fs::read_dir(from)? {
+        let e = e?;
+        let dst = to.join(e.file_name());
+        if e.file_type()?.is_dir() {
+            copy_dir(&e.path(), &dst)?;
+        } else {
+            std::fs::copy(e.path(), dst)?;
+        }
+    }
+    Ok(())
+}
+
+pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut dyn FnMut(&str)) -> Result<(), Failure> {
+    let cfd = &case.cfd;
+    if !cfd.join("constant/polyMesh/points").exists() && !cfd.join("constant/polyMesh/points.gz").exists() {
+        if !cfd.join("system/blockMeshDict").is_file() {
+            return Err(crate::error::CaseError::Missing {
+                path: cfd.clone(),
+                what: "a mesh (constant/polyMesh) or system/blockMeshDict to make one".into(),
+            }
+            .into());
+        }
+        log("blockMesh");
+        m.record("CFD/constant/polyMesh")?;
+        run_tool(env, case, m, "blockMesh", &[])?;
+    }
+    if !cfd.join("0").is_dir() {
+        let orig = cfd.join("0.orig");
+        if !orig.is_dir() {
+            return Err(crate::error::CaseError::Missing {
+                path: cfd.clone(),
+                what: "initial fields: 0/ or 0.orig/".into(),
+            }
+            .into());
+        }
+        log("0.orig -> 0");
+        m.record("CFD/0")?;
+        copy_dir(&orig, &cfd.join("0"))?;
+        if cfd.join("system/setFieldsDict").is_file() {
+            log("setFields");
+            run_tool(env, case, m, "setFields", &[])?;
+        }
+    }
+    if case.cfd_procs > 1 {
+        log(&format!("decomposePar ({} ranks)", case.cfd_procs));
+        for r in 0..case.cfd_procs {
+            m.record(format!("CFD/processor{r}"))?;
+        }
+        let n = case.cfd_procs.to_string();
+        // -force: processor dirs the manifest lists are ours to replace.
+        let dict = cfd.join("system/decomposeParDict");
+        if !dict.is_file() {
+            return Err(crate::error::CaseError::Missing {
+                path: cfd.join("system"),
+                what: format!("decomposeParDict (needed for cfdProcs {n})"),
+            }
+            .into());
+        }
+        run_tool(env, case, m, "decomposePar", &["-force", "-decomposeParDict", &dict.to_string_lossy()])?;
+        // decomposePar takes numberOfSubdomains from the dictionary; it must agree.
+        let made = (0..).take_while(|r| cfd.join(format!("processor{r}")).is_dir()).count() as i64;
+        if made != case.cfd_procs {
+            return Err(crate::error::CaseError::entry(
+                &dict,
+                "numberOfSubdomains",
+                format!("decomposePar made {made} processor directories; cfdProcs is {}", case.cfd_procs),
+            )
+            .into());
+        }
+    }
+    Ok(())
+}

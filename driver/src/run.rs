@@ -1,0 +1,394 @@
+//! `slm-couple run <case>`: check the case, spawn slmFoam and slm-dem, run the coupling
+//! loop (the paper's solution procedure, section 2.4), stop both, write the summary.
+
+use crate::case::{Case, Overrides};
+use crate::env::Environment;
+use crate::error::Failure;
+use crate::results;
+use crate::solver::{local_host, SpawnSpec, Solver};
+use crate::summary::{Exchange, ProgramCost, StepRecord, Summary};
+use mpi::ffi;
+use slm_ffi::transport::{self, TransportError};
+use slm_ffi::wire::*;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+pub struct RunOptions {
+    pub case: PathBuf,
+    pub overrides: Overrides,
+    pub overwrite: bool,
+    pub quiet: bool,
+    pub map_by: Option<String>,
+    pub hostfile: Option<PathBuf>,
+    /// Give up when a solver sends nothing for this long (0: wait as long as it lives).
+    pub stall_timeout: Duration,
+    pub startup_timeout: Duration,
+}
+
+/// Why waiting for a solver ended.
+#[derive(Debug)]
+enum WaitError {
+    Died { rank: usize, pid: i32 },
+    Stalled(Duration),
+}
+
+impl std::fmt::Display for WaitError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            WaitError::Died { rank, pid } => write!(f, "rank {rank} (pid {pid}) died"),
+            WaitError::Stalled(d) => write!(f, "sent nothing for {:.0} s", d.as_secs_f64()),
+        }
+    }
+}
+
+struct Link<'a> {
+    solver: Solver,
+    host: &'a str,
+    stall: Duration,
+}
+
+impl<'a> Link<'a> {
+    fn check(&self) -> impl FnMut() -> Result<(), WaitError> + '_ {
+        let t0 = Instant::now();
+        let mut last = Instant::now();
+        move || {
+            // Checking processes costs a syscall per rank; every 50 ms is plenty.
+            if last.elapsed() >= Duration::from_millis(50) {
+                last = Instant::now();
+                if let Some(r) = self.solver.dead_rank(self.host) {
+                    return Err(WaitError::Died { rank: r, pid: self.solver.procs[r].1 });
+                }
+            }
+            if !self.stall.is_zero() && t0.elapsed() > self.stall {
+                return Err(WaitError::Stalled(self.stall));
+            }
+            Ok(())
+        }
+    }
+
+    fn fail(&self, what: &str, e: TransportError<WaitError>) -> String {
+        format!(
+            "{} {} while the driver waited for {what}.\n  log: {}\n  last lines of the log:\n{}",
+            self.solver.name,
+            e,
+            self.solver.log.display(),
+            indent(&self.solver.log_tail(15))
+        )
+    }
+
+    /// Receive a header of `kind`; an ERROR message becomes the solver's own error text.
+    fn expect(&self, kind: u32, what: &str) -> Result<slm_msg_header, String> {
+        let mut check = self.check();
+        let h = transport::recv_header(self.solver.comm, 0, &mut check).map_err(|e| self.fail(what, e))?;
+        if h.kind == SLM_MSG_ERROR as i32 {
+            let text: Vec<u8> = transport::recv_payload(self.solver.comm, 0, &h, &mut check).map_err(|e| self.fail(what, e))?;
+            return Err(format!(
+                "{} reported an error: {}\n  log: {}",
+                self.solver.name,
+                String::from_utf8_lossy(&text).trim(),
+                self.solver.log.display()
+            ));
+        }
+        if h.kind != kind as i32 {
+            return Err(format!("{}: protocol error: expected message kind {kind} ({what}), got {}", self.solver.name, h.kind));
+        }
+        Ok(h)
+    }
+
+    fn payload<T: transport::Record>(&self, h: &slm_msg_header, what: &str) -> Result<Vec<T>, String> {
+        let mut check = self.check();
+        transport::recv_payload(self.solver.comm, 0, h, &mut check).map_err(|e| self.fail(what, e))
+    }
+
+    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T]) {
+        let _: Result<(), TransportError<()>> = transport::send_msg(self.solver.comm, 0, h, payload);
+    }
+}
+
+fn indent(s: &str) -> String {
+    s.lines().map(|l| format!("    {l}")).collect::<Vec<_>>().join("\n")
+}
+
+pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
+    let env = Environment::discover();
+    let case = Case::load(&env, &opts.case, &opts.overrides)?;
+    let slm_foam = env.slm_foam.clone().ok_or_else(|| {
+        Failure::Environment("slmFoam is not built; run scripts/setup.sh (see slm-couple doctor)".into())
+    })?;
+    let slm_dem = if case.dem {
+        Some(env.slm_dem.clone().ok_or_else(|| {
+            Failure::Environment("slm-dem is not built; run scripts/setup.sh (see slm-couple doctor)".into())
+        })?)
+    } else {
+        None
+    };
+    let mut manifest = results::prepare(&case, opts.overwrite)?;
+    let quiet = opts.quiet;
+    let mut say = |s: &str| {
+        if !quiet {
+            eprintln!("slm-couple: {s}");
+        }
+    };
+    say(&format!(
+        "case {}: {} coupling steps of {} s ({} DEM steps each), slmFoam on {} rank(s), {}",
+        case.root.display(),
+        case.n_coupling_steps,
+        case.coupling_interval,
+        case.dem_steps_per_coupling,
+        case.cfd_procs,
+        if case.dem { format!("slm-dem on {} rank(s)", case.dem_procs) } else { "no DEM (dem no)".into() }
+    ));
+    crate::preprocess::prepare_cfd(&env, &case, &mut manifest, &mut say)?;
+
+    // Results the solvers write: time directories appear as they go; record them after.
+    manifest.record("log.slmFoam")?;
+    manifest.record("summary.json")?;
+    if case.dem {
+        manifest.record("log.slm-dem")?;
+        manifest.record("DEM/post")?;
+    }
+    for r in 1..case.cfd_procs.max(case.dem_procs) {
+        manifest.record(format!("log.slmFoam.{r}"))?;
+        manifest.record(format!("log.slm-dem.{r}"))?;
+    }
+
+    let universe = mpi::initialize().ok_or_else(|| Failure::Environment("MPI is already initialised".into()))?;
+    let host = local_host();
+    let pid_dir = case.root.join(".slm-couple");
+    let t_start = Instant::now();
+    let cpu_start = own_user_cpu();
+
+    let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64| -> Result<Solver, Failure> {
+        let spec = SpawnSpec {
+            name,
+            program,
+            args,
+            nprocs: n as i32,
+            log: case.root.join(format!("log.{name}")),
+            env: env.foam_vars(),
+            pid_dir: pid_dir.clone(),
+            map_by: opts.map_by.clone(),
+            hostfile: opts.hostfile.clone(),
+        };
+        let mut s = Solver::spawn(&spec).map_err(Failure::Run)?;
+        s.read_pids(Duration::from_secs(5));
+        Ok(s)
+    };
+
+    let mut cfd_args = vec!["-case".to_string(), case.cfd.to_string_lossy().to_string()];
+    if case.cfd_procs > 1 {
+        cfd_args.push("-parallel".into());
+    }
+    let cfd = Link {
+        solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs)?,
+        host: &host,
+        stall: opts.startup_timeout,
+    };
+    let dem = match &slm_dem {
+        Some(p) => {
+            let args = vec![
+                "--case".to_string(),
+                case.root.to_string_lossy().to_string(),
+                "--script".to_string(),
+                case.dem_script.file_name().unwrap().to_string_lossy().to_string(),
+            ];
+            Some(Link {
+                solver: spawn("slm-dem", p.clone(), args, case.dem_procs)?,
+                host: &host,
+                stall: opts.startup_timeout,
+            })
+        }
+        None => None,
+    };
+
+    let mut summary = Summary::new(&case);
+    let outcome = couple(&case, cfd, dem, opts, &mut summary, &mut say);
+    match outcome {
+        Ok((mut cfd, dem)) => {
+            summary.wall_seconds = t_start.elapsed().as_secs_f64();
+            summary.programs.insert(
+                "driver".into(),
+                ProgramCost { ranks: 1, user_cpu_seconds: vec![Some(own_user_cpu() - cpu_start)], ..Default::default() },
+            );
+            cfd.solver.disconnect();
+            if let Some(mut d) = dem {
+                d.solver.disconnect();
+            }
+            record_time_dirs(&case, &mut manifest)?;
+            summary.write(&case.root.join("summary.json"))?;
+            drop(universe);
+            say(&format!(
+                "done: {} coupling steps in {:.2} s; summary in {}",
+                summary.steps_completed,
+                summary.wall_seconds,
+                case.root.join("summary.json").display()
+            ));
+            Ok(summary)
+        }
+        Err(msg) => {
+            record_time_dirs(&case, &mut manifest).ok();
+            summary.wall_seconds = t_start.elapsed().as_secs_f64();
+            summary.error = Some(msg.clone());
+            summary.write(&case.root.join("summary.json")).ok();
+            eprintln!(
+                "slm-couple: error: {msg}\nslm-couple: last completed coupling step: {} (t = {} s); ending the run",
+                summary.steps_completed.checked_sub(1).map(|s| s.to_string()).unwrap_or_else(|| "none".into()),
+                summary.t_completed
+            );
+            // MPI_Abort ends every process of the run, the other solver's included, so none
+            // is left waiting; the exit code is the driver's RUN_FAILED.
+            unsafe { ffi::MPI_Abort(ffi::RSMPI_COMM_WORLD, crate::error::exit::RUN_FAILED) };
+            unreachable!()
+        }
+    }
+}
+
+fn record_time_dirs(case: &Case, m: &mut results::Manifest) -> std::io::Result<()> {
+    for rel in results::existing_outputs(case) {
+        m.record(rel)?;
+    }
+    Ok(())
+}
+
+pub fn own_user_cpu() -> f64 {
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut ru) };
+    ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
+}
+
+fn hello(link: &Link, role: u32) -> Result<Vec<slm_rank_info>, String> {
+    let h = link.expect(SLM_MSG_HELLO, "its HELLO")?;
+    if h.nsteps != SLM_PROTOCOL_VERSION as i64 {
+        return Err(format!(
+            "{} speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
+            link.solver.name, h.nsteps, SLM_PROTOCOL_VERSION
+        ));
+    }
+    if h.flags != role as i32 {
+        return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.flags));
+    }
+    link.payload::<slm_rank_info>(&h, "its rank list")
+}
+
+type Links<'a> = (Link<'a>, Option<Link<'a>>);
+
+fn couple<'a>(
+    case: &Case,
+    mut cfd: Link<'a>,
+    mut dem: Option<Link<'a>>,
+    opts: &RunOptions,
+    summary: &mut Summary,
+    say: &mut dyn FnMut(&str),
+) -> Result<Links<'a>, String> {
+    cfd.solver.ranks = hello(&cfd, SLM_ROLE_CFD)?;
+    cfd.stall = opts.stall_timeout;
+    if let Some(d) = dem.as_mut() {
+        d.solver.ranks = hello(d, SLM_ROLE_DEM)?;
+        d.stall = opts.stall_timeout;
+    }
+
+    let mut particles: Vec<slm_particle> = Vec::new();
+    let mut last_progress = Instant::now() - Duration::from_secs(10);
+    for k in 0..case.n_coupling_steps {
+        let t0 = case.start_time + k as f64 * case.coupling_interval;
+        let t1 = if k + 1 == case.n_coupling_steps { case.end_time } else { t0 + case.coupling_interval };
+        let step_start = Instant::now();
+        let mut rec = StepRecord { step: k, t1, ..Default::default() };
+
+        // 1. DEM advances couplingInterval with the last forces and torques.
+        if let Some(d) = &dem {
+            let mut h = transport::header(SLM_MSG_ADVANCE, k);
+            h.nsteps = case.dem_steps_per_coupling;
+            h.t0 = t0;
+            h.t1 = t1;
+            d.send::<u8>(h, &[]);
+            let ph = d.expect(SLM_MSG_PARTICLES, "particle states")?;
+            particles = d.payload(&ph, "particle states")?;
+            let dh = d.expect(SLM_MSG_DONE, "the end of the DEM step")?;
+            let rep: Vec<slm_step_report> = d.payload(&dh, "the DEM step report")?;
+            if let Some(r) = rep.first() {
+                rec.dem_wall = r.wall_seconds;
+                rec.dem_cpu = r.cpu_seconds;
+            }
+        }
+        rec.n_particles = particles.len() as i64;
+
+        // 2-6. CFD paints the particles, checks melting, solves heat, interface and flow
+        // up to t1 and integrates the hydrodynamic load on each particle.
+        let mut h = transport::header(SLM_MSG_ADVANCE, k);
+        h.t0 = t0;
+        h.t1 = t1;
+        cfd.send::<u8>(h, &[]);
+        cfd.send(transport::header(SLM_MSG_PARTICLES, k), &particles);
+        let fh = cfd.expect(SLM_MSG_FORCES, "particle forces")?;
+        let forces: Vec<slm_particle_force> = cfd.payload(&fh, "particle forces")?;
+        if forces.len() != particles.len() {
+            return Err(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len()));
+        }
+        let mh = cfd.expect(SLM_MSG_MELT, "melt events")?;
+        let melts: Vec<slm_melt_event> = cfd.payload(&mh, "melt events")?;
+        let ch = cfd.expect(SLM_MSG_DONE, "the end of the CFD step")?;
+        let rep: Vec<slm_step_report> = cfd.payload(&ch, "the CFD step report")?;
+        if let Some(r) = rep.first() {
+            rec.cfd_wall = r.wall_seconds;
+            rec.cfd_cpu = r.cpu_seconds;
+            rec.cfd_coupling = r.coupling_seconds;
+            rec.cfd_sub_steps = r.sub_steps;
+            rec.cells_painted = r.n_cells_painted;
+        }
+
+        // Melted particles leave DEM; the new loads apply from the next DEM step on.
+        if let Some(d) = &dem {
+            d.send(transport::header(SLM_MSG_FORCES, k), &forces);
+            d.send(transport::header(SLM_MSG_MELT, k), &melts);
+        }
+        rec.n_melted = melts.len() as i64;
+        rec.wall = step_start.elapsed().as_secs_f64();
+        if k == 0 || k + 1 == case.n_coupling_steps {
+            let ex = Exchange::new(k, &particles, &forces);
+            if k == 0 {
+                summary.first_exchange = Some(ex);
+            } else {
+                summary.last_exchange = Some(ex);
+            }
+        }
+        summary.steps.push(rec);
+        summary.steps_completed = k + 1;
+        summary.t_completed = t1;
+        if last_progress.elapsed() >= Duration::from_secs(1) || k + 1 == case.n_coupling_steps {
+            last_progress = Instant::now();
+            say(&format!(
+                "step {}/{}  t = {:.6e} s  particles {}  melted {}  step wall {:.3} s (cfd {:.3}, dem {:.3})",
+                k + 1,
+                case.n_coupling_steps,
+                t1,
+                particles.len(),
+                melts.len(),
+                rec.wall,
+                rec.cfd_wall,
+                rec.dem_wall
+            ));
+        }
+    }
+
+    // Costs measured from /proc before the programs exit (local ranks only).
+    summary.programs.insert("slmFoam".into(), cost_of(&cfd, summary, true));
+    if let Some(d) = &dem {
+        summary.programs.insert("slm-dem".into(), cost_of(d, summary, false));
+    }
+    cfd.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[]);
+    if let Some(d) = &dem {
+        d.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[]);
+    }
+    Ok((cfd, dem))
+}
+
+fn cost_of(link: &Link, summary: &Summary, is_cfd: bool) -> ProgramCost {
+    let wall: f64 = summary.steps.iter().map(|s| if is_cfd { s.cfd_wall } else { s.dem_wall }).sum();
+    ProgramCost {
+        ranks: link.solver.nprocs,
+        user_cpu_seconds: link.solver.user_cpu(link.host),
+        working_wall_seconds: wall,
+        hosts: link.solver.procs.iter().map(|(h, p)| format!("{h}:{p}")).collect(),
+    }
+}

@@ -1,0 +1,199 @@
+//! A solver program spawned by the driver: its intercommunicator, its ranks, its log,
+//! and whether its processes are still alive.
+
+use mpi::ffi;
+use slm_ffi::wire::slm_rank_info;
+use std::ffi::CString;
+use std::os::raw::{c_char, c_int};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// How to start one solver.
+pub struct SpawnSpec {
+    /// Name used in messages (slmFoam, slm-dem).
+    pub name: &'static str,
+    pub program: PathBuf,
+    pub args: Vec<String>,
+    pub nprocs: i32,
+    /// Rank 0 writes here, rank r > 0 to `<log>.<r>`.
+    pub log: PathBuf,
+    pub env: Vec<(String, String)>,
+    /// Where each rank writes "host pid", so the driver can watch processes from the start.
+    pub pid_dir: PathBuf,
+    /// Open MPI's mapping for the spawned ranks (MPI_Info key map_by).
+    pub map_by: Option<String>,
+    pub hostfile: Option<PathBuf>,
+}
+
+pub struct Solver {
+    pub name: &'static str,
+    pub comm: ffi::MPI_Comm,
+    pub nprocs: i32,
+    pub log: PathBuf,
+    pid_dir: PathBuf,
+    /// (host, pid) per rank, as the ranks wrote them.
+    pub procs: Vec<(String, i32)>,
+    pub ranks: Vec<slm_rank_info>,
+    connected: bool,
+}
+
+fn sh_quote(s: &str) -> String {
+    format!("'{}'", s.replace('\'', "'\\''"))
+}
+
+pub fn local_host() -> String {
+    let mut buf = [0u8; 256];
+    let rc = unsafe { libc::gethostname(buf.as_mut_ptr() as *mut c_char, buf.len()) };
+    if rc != 0 {
+        return String::new();
+    }
+    let end = buf.iter().position(|&b| b == 0).unwrap_or(buf.len());
+    String::from_utf8_lossy(&buf[..end]).to_string()
+}
+
+impl Solver {
+    /// Start `spec.nprocs` ranks with MPI_Comm_spawn. Each rank is `/bin/sh -c` that records
+    /// its pid, sets the environment, sends its output to the log and `exec`s the program,
+    /// so the MPI process is the program itself.
+    pub fn spawn(spec: &SpawnSpec) -> Result<Solver, String> {
+        std::fs::create_dir_all(&spec.pid_dir).map_err(|e| format!("{}: {e}", spec.pid_dir.display()))?;
+        for r in 0..spec.nprocs {
+            std::fs::remove_file(spec.pid_dir.join(format!("{}.{r}", spec.name))).ok();
+        }
+        let mut script = String::new();
+        for (k, v) in &spec.env {
+            script.push_str(&format!("export {k}={}; ", sh_quote(v)));
+        }
+        let log = spec.log.to_string_lossy();
+        let pidf = spec.pid_dir.join(spec.name).to_string_lossy().to_string();
+        script.push_str(&format!(
+            "r=${{OMPI_COMM_WORLD_RANK:-0}}; echo \"$(uname -n) $$\" > {pid}.$r; \
+             if [ \"$r\" = 0 ]; then l={log}; else l={log}.$r; fi; exec \"$0\" \"$@\" > \"$l\" 2>&1",
+            pid = sh_quote(&pidf),
+            log = sh_quote(&log)
+        ));
+        let mut argv_s: Vec<CString> = vec![CString::new("-c").unwrap(), CString::new(script).unwrap()];
+        argv_s.push(CString::new(spec.program.to_string_lossy().as_bytes()).unwrap());
+        for a in &spec.args {
+            argv_s.push(CString::new(a.as_bytes()).map_err(|_| "argument with NUL".to_string())?);
+        }
+        let mut argv: Vec<*mut c_char> = argv_s.iter().map(|s| s.as_ptr() as *mut c_char).collect();
+        argv.push(std::ptr::null_mut());
+        let cmd = CString::new("/bin/sh").unwrap();
+
+        let mut info: ffi::MPI_Info = unsafe { ffi::RSMPI_INFO_NULL };
+        let mut inter: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
+        let mut errcodes: Vec<c_int> = vec![0; spec.nprocs as usize];
+        let rc = unsafe {
+            ffi::MPI_Info_create(&mut info);
+            let set = |k: &str, v: &str| {
+                let k = CString::new(k).unwrap();
+                let v = CString::new(v).unwrap();
+                ffi::MPI_Info_set(info, k.as_ptr(), v.as_ptr());
+            };
+            if let Some(m) = &spec.map_by {
+                set("map_by", m);
+            }
+            if let Some(h) = &spec.hostfile {
+                set("hostfile", &h.to_string_lossy());
+            }
+            ffi::MPI_Comm_set_errhandler(ffi::RSMPI_COMM_SELF, ffi::RSMPI_ERRORS_RETURN);
+            let rc = ffi::MPI_Comm_spawn(
+                cmd.as_ptr(),
+                argv.as_mut_ptr(),
+                spec.nprocs,
+                info,
+                0,
+                ffi::RSMPI_COMM_SELF,
+                &mut inter,
+                errcodes.as_mut_ptr(),
+            );
+            ffi::MPI_Info_free(&mut info);
+            rc
+        };
+        let failed = errcodes.iter().filter(|&&c| c != 0).count();
+        if rc != 0 || failed > 0 {
+            return Err(format!(
+                "MPI_Comm_spawn could not start {} ({} of {} ranks failed; see {})",
+                spec.name, failed, spec.nprocs, spec.log.display()
+            ));
+        }
+        Ok(Solver {
+            name: spec.name,
+            comm: inter,
+            nprocs: spec.nprocs,
+            log: spec.log.clone(),
+            pid_dir: spec.pid_dir.clone(),
+            procs: Vec::new(),
+            ranks: Vec::new(),
+            connected: true,
+        })
+    }
+
+    /// Read the pid files the ranks wrote (waits up to `wait` for all of them).
+    pub fn read_pids(&mut self, wait: Duration) {
+        let t0 = Instant::now();
+        loop {
+            let mut procs = Vec::new();
+            for r in 0..self.nprocs {
+                let f = self.pid_dir.join(format!("{}.{r}", self.name));
+                if let Some((h, p)) = std::fs::read_to_string(&f).ok().and_then(|s| {
+                    let mut it = s.split_whitespace();
+                    Some((it.next()?.to_string(), it.next()?.parse::<i32>().ok()?))
+                }) {
+                    procs.push((h, p));
+                }
+            }
+            if procs.len() == self.nprocs as usize || t0.elapsed() > wait {
+                self.procs = procs;
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// The first rank on this host whose process is gone, if any. Ranks on other hosts
+    /// cannot be watched this way (see README, "Faults").
+    pub fn dead_rank(&self, host: &str) -> Option<usize> {
+        self.procs.iter().position(|(h, pid)| {
+            h == host && unsafe { libc::kill(*pid, 0) } != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH)
+        })
+    }
+
+    /// User CPU seconds of each local rank so far, from /proc (None where not readable).
+    pub fn user_cpu(&self, host: &str) -> Vec<Option<f64>> {
+        let tck = unsafe { libc::sysconf(libc::_SC_CLK_TCK) } as f64;
+        self.procs
+            .iter()
+            .map(|(h, pid)| {
+                if h != host {
+                    return None;
+                }
+                let s = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+                // Fields after the ')' that closes the command name; utime is field 14.
+                let rest = &s[s.rfind(')')? + 2..];
+                let f: Vec<&str> = rest.split_whitespace().collect();
+                Some(f.get(11)?.parse::<f64>().ok()? / tck)
+            })
+            .collect()
+    }
+
+    /// The last lines of the solver's log, for error messages.
+    pub fn log_tail(&self, n: usize) -> String {
+        tail(&self.log, n)
+    }
+
+    pub fn disconnect(&mut self) {
+        if self.connected {
+            unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
+            self.connected = false;
+        }
+    }
+}
+
+pub fn tail(path: &Path, n: usize) -> String {
+    let s = std::fs::read_to_string(path).unwrap_or_default();
+    let lines: Vec<&str> = s.lines().filter(|l| !l.trim().is_empty()).collect();
+    let start = lines.len().saturating_sub(n);
+    lines[start..].join("\n")
+}
