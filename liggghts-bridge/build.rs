@@ -60,8 +60,8 @@ fn main() {
     }
     // libliggghts must bind to the shim's MPI_Finalize / MPI_Abort (they turn LIGGGHTS's
     // Error::all / Error::one into an error the bridge can report), so export them.
-    println!("cargo:rustc-link-arg=-Wl,--export-dynamic-symbol=MPI_Finalize");
-    println!("cargo:rustc-link-arg=-Wl,--export-dynamic-symbol=MPI_Abort");
+    println!("cargo:rustc-link-arg-bins=-Wl,--export-dynamic-symbol=MPI_Finalize");
+    println!("cargo:rustc-link-arg-bins=-Wl,--export-dynamic-symbol=MPI_Abort");
 
     let mut bg = bindgen::Builder::default()
         .header(shim.join("liggghts_shim.h").to_string_lossy())

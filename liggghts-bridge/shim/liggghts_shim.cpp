@@ -553,22 +553,34 @@ int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
         return SLM_LIG_ERR_BRIDGE;  // same on every rank (from the reduced table)
     }
 
-    for (int i = 0; i < nlocal; ++i)
-    {
-        for (int k = 0; k < 3; ++k)
-        {
-            drag[i][k] = 0.0;
-            if (hdt) hdt[i][k] = 0.0;
-        }
-    }
+    // New loads: listed particles get theirs, all others zero. `run N pre no` does not
+    // recompute forces before its first half-kick (LIGGGHTS 3.8 Run::command), so the
+    // total force and torque left from the last step are corrected by the change too:
+    // the new load then acts from the first step on. A full `run N` recomputes them anyway.
+    std::vector<double> newDrag(3 * nlocal, 0.0), newTorque(3 * nlocal, 0.0);
     for (int64_t j = 0; j < n; ++j)
     {
         const int i = local[j];
         if (i < 0) continue;
         for (int k = 0; k < 3; ++k)
         {
-            drag[i][k] = f[j].force[k];
-            if (hdt) hdt[i][k] = f[j].torque[k];
+            newDrag[3 * i + k] = f[j].force[k];
+            newTorque[3 * i + k] = f[j].torque[k];
+        }
+    }
+    const int groupbit = forceFix->groupbit;
+    for (int i = 0; i < nlocal; ++i)
+    {
+        const bool inGroup = (atom->mask[i] & groupbit) != 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            if (inGroup && atom->f) atom->f[i][k] += newDrag[3 * i + k] - drag[i][k];
+            drag[i][k] = newDrag[3 * i + k];
+            if (hdt)
+            {
+                if (inGroup && atom->torque) atom->torque[i][k] += newTorque[3 * i + k] - hdt[i][k];
+                hdt[i][k] = newTorque[3 * i + k];
+            }
         }
     }
     return SLM_LIG_OK;

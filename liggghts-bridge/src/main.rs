@@ -98,6 +98,10 @@ impl Dem {
         let p = CString::new(path).map_err(|_| Failure::bridge("script name has a NUL"))?;
         check(unsafe { shim::slm_lig_file(self.h, p.as_ptr()) })
     }
+    fn command(&self, cmd: &str) -> Result<(), Failure> {
+        let c = CString::new(cmd).map_err(|_| Failure::bridge("command has a NUL"))?;
+        check(unsafe { shim::slm_lig_command(self.h, c.as_ptr()) })
+    }
     fn run(&self, n: i64) -> Result<(), Failure> {
         check(unsafe { shim::slm_lig_run(self.h, n) })
     }
@@ -389,6 +393,13 @@ fn main() -> ExitCode {
 
     let result = (|| -> Result<Option<Dem>, (Failure, Option<Dem>)> {
         let dem = Dem::open(world, &log, !spawned).map_err(|f| (f, None))?;
+        if spawned {
+            // Lets a script tell the coupled run from a stand-alone one
+            // (`variable slm_coupled index 0` in the script keeps this value).
+            if let Err(f) = dem.command("variable slm_coupled index 1") {
+                return Err((f, Some(dem)));
+            }
+        }
         if let Err(f) = dem.file(&args.script) {
             return Err((f, Some(dem)));
         }

@@ -1,0 +1,316 @@
+//! slm-dem spawned by a stand-in driver (this test, a singleton MPI program), with the real
+//! LIGGGHTS and the fallingParticles DEM script, on 1 and 2 DEM ranks:
+//! HELLO, free fall z(t) = z0 - g t^2/2, a hydrodynamic force and torque that act at every
+//! step until replaced, deletion by id (other ids and states unchanged), STOP with a restart,
+//! and the ERROR messages of a bad request, of a missing coupling fix and of a script error.
+//!
+//! `harness = false`: MPI is initialised once, on the main thread.
+
+use mpi::ffi;
+use slm_ffi::transport::{header, recv_header, recv_payload, send_msg};
+use slm_ffi::wire::*;
+use std::ffi::CString;
+use std::os::raw::{c_char, c_int};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+const G: f64 = 9.81;
+const DT: f64 = 1e-7;
+const SCRIPT: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../tutorials/fallingParticles/DEM/in.liggghts_run"
+);
+
+/// Initial positions and radii of ids 1..8 in the script.
+fn initial(id: i64) -> ([f64; 3], f64) {
+    let i = (id - 1) as usize;
+    let x = if i % 2 == 0 { 2.5e-4 } else { 7.5e-4 };
+    let y = if (i / 2) % 2 == 0 { 2.5e-4 } else { 7.5e-4 };
+    let z = if i < 4 { 2.5e-4 } else { 7.5e-4 };
+    let r = [30e-6, 35e-6, 40e-6, 45e-6, 50e-6, 55e-6, 60e-6, 40e-6][i];
+    ([x, y, z], r)
+}
+
+fn mass(p: &slm_particle) -> f64 {
+    p.density * 4.0 / 3.0 * std::f64::consts::PI * p.radius.powi(3)
+}
+
+struct Child {
+    comm: ffi::MPI_Comm,
+    pids: Vec<i32>,
+}
+
+fn spawn(case: &Path, script: &str, np: i32) -> Child {
+    let exe = CString::new(env!("CARGO_BIN_EXE_slm-dem")).unwrap();
+    let args: Vec<CString> = ["--case", case.to_str().unwrap(), "--script", script, "--log", "log.test"]
+        .iter()
+        .map(|s| CString::new(*s).unwrap())
+        .collect();
+    let mut argv: Vec<*mut c_char> = args.iter().map(|a| a.as_ptr() as *mut c_char).collect();
+    argv.push(std::ptr::null_mut());
+    let mut comm: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
+    let mut errcodes = vec![0 as c_int; np as usize];
+    let rc = unsafe {
+        ffi::MPI_Comm_spawn(
+            exe.as_ptr(),
+            argv.as_mut_ptr(),
+            np,
+            ffi::RSMPI_INFO_NULL,
+            0,
+            ffi::RSMPI_COMM_SELF,
+            &mut comm,
+            errcodes.as_mut_ptr(),
+        )
+    };
+    assert_eq!(rc, 0, "MPI_Comm_spawn failed");
+    Child { comm, pids: Vec::new() }
+}
+
+impl Child {
+    /// The next message (from any DEM rank: an Error::one may come from a non-root rank).
+    fn recv(&self) -> (slm_msg_header, Vec<u8>) {
+        let deadline = Instant::now() + Duration::from_secs(120);
+        let mut check = || {
+            if Instant::now() > deadline {
+                Err("no message from slm-dem within 120 s")
+            } else {
+                Ok(())
+            }
+        };
+        let src = unsafe { ffi::RSMPI_ANY_SOURCE };
+        let hdr = recv_header(self.comm, src, &mut check).unwrap();
+        let size = match hdr.kind as u32 {
+            SLM_MSG_HELLO => std::mem::size_of::<slm_rank_info>(),
+            SLM_MSG_PARTICLES => std::mem::size_of::<slm_particle>(),
+            SLM_MSG_DONE => std::mem::size_of::<slm_step_report>(),
+            _ => 1,
+        };
+        let mut h2 = hdr;
+        h2.count = hdr.count * size as i64;
+        let bytes = recv_payload::<u8, _>(self.comm, src, &h2, &mut check).unwrap();
+        (hdr, bytes)
+    }
+
+    fn expect(&self, kind: u32) -> (slm_msg_header, Vec<u8>) {
+        let (h, b) = self.recv();
+        if h.kind as u32 == SLM_MSG_ERROR {
+            panic!("slm-dem sent ERROR: {}", String::from_utf8_lossy(&b));
+        }
+        assert_eq!(h.kind as u32, kind, "unexpected message kind");
+        (h, b)
+    }
+
+    fn expect_error(&self) -> String {
+        let (h, b) = self.recv();
+        assert_eq!(h.kind as u32, SLM_MSG_ERROR, "expected ERROR, got kind {}", h.kind);
+        String::from_utf8_lossy(&b).into_owned()
+    }
+
+    fn send<T: slm_ffi::transport::Record>(&self, h: slm_msg_header, payload: &[T]) {
+        send_msg::<T, ()>(self.comm, 0, h, payload).unwrap();
+    }
+
+    fn advance(&self, step: i64, nsteps: i64) -> (Vec<slm_particle>, slm_step_report) {
+        let mut h = header(SLM_MSG_ADVANCE, step);
+        h.nsteps = nsteps;
+        self.send::<u8>(h, &[]);
+        let (ph, pb) = self.expect(SLM_MSG_PARTICLES);
+        assert_eq!(ph.step, step);
+        let parts: Vec<slm_particle> = records(&pb);
+        assert_eq!(parts.len() as i64, ph.count);
+        let (_, db) = self.expect(SLM_MSG_DONE);
+        let rep: Vec<slm_step_report> = records(&db);
+        (parts, rep[0])
+    }
+
+    fn hello(&mut self) -> (slm_msg_header, Vec<slm_rank_info>) {
+        let (h, b) = self.expect(SLM_MSG_HELLO);
+        let ranks: Vec<slm_rank_info> = records(&b);
+        self.pids = ranks.iter().map(|r| r.pid).collect();
+        (h, ranks)
+    }
+
+    /// Disconnect, then wait until the DEM processes are gone (their slots are free again).
+    fn disconnect(mut self) {
+        unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
+        let deadline = Instant::now() + Duration::from_secs(30);
+        for &pid in &self.pids {
+            while unsafe { libc::kill(pid, 0) } == 0 {
+                assert!(Instant::now() < deadline, "slm-dem process {pid} did not exit");
+                std::thread::sleep(Duration::from_millis(20));
+            }
+        }
+    }
+}
+
+fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
+    let n = bytes.len() / std::mem::size_of::<T>();
+    let mut v = vec![T::default(); n];
+    unsafe {
+        std::ptr::copy_nonoverlapping(bytes.as_ptr(), v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>())
+    };
+    v
+}
+
+fn close(a: f64, b: f64, tol: f64, what: &str) {
+    let scale = a.abs().max(b.abs()).max(1e-300);
+    assert!(((a - b) / scale).abs() < tol, "{what}: got {a:e}, expected {b:e}");
+}
+
+fn case_dir(tmp: &Path, name: &str, edit: impl Fn(String) -> String) -> PathBuf {
+    let case = tmp.join(name);
+    std::fs::create_dir_all(case.join("DEM")).unwrap();
+    let text = std::fs::read_to_string(SCRIPT).unwrap();
+    std::fs::write(case.join("DEM/in.liggghts_run"), edit(text)).unwrap();
+    case
+}
+
+fn by_id(parts: &[slm_particle], id: i64) -> slm_particle {
+    *parts.iter().find(|p| p.id == id).unwrap_or_else(|| panic!("no particle {id}"))
+}
+
+fn coupled_run(tmp: &Path, np: i32) {
+    let case = case_dir(tmp, &format!("ok{np}"), |s| s);
+    let mut child = spawn(&case, "in.liggghts_run", np);
+
+    let (h, ranks) = child.hello();
+    assert_eq!(h.flags, SLM_ROLE_DEM as i32);
+    assert_eq!(h.nsteps, SLM_PROTOCOL_VERSION as i64);
+    assert_eq!(h.count, np as i64);
+    close(h.t0, DT, 1e-12, "DEM timestep");
+    assert_eq!(ranks.iter().map(|r| r.rank).collect::<Vec<_>>(), (0..np).collect::<Vec<_>>());
+
+    // 1. Free fall of all eight (nothing touches anything yet).
+    let (p, rep) = child.advance(0, 1000);
+    assert_eq!(rep.sub_steps, 1000);
+    assert_eq!(rep.n_particles, 8);
+    assert_eq!(p.iter().map(|q| q.id).collect::<Vec<_>>(), (1..=8).collect::<Vec<_>>());
+    let t = 1000.0 * DT;
+    for q in &p {
+        let (x0, r) = initial(q.id);
+        close(q.radius, r, 1e-12, "radius");
+        close(q.density, 4420.0, 1e-9, "density");
+        assert_eq!(q.type_, 1);
+        close(q.x[0], x0[0], 1e-12, "x");
+        close(q.x[1], x0[1], 1e-12, "y");
+        close(x0[2] - q.x[2], 0.5 * G * t * t, 1e-6, "free fall drop z0 - z");
+        close(q.v[2], -G * t, 1e-9, "free fall vz");
+    }
+    println!("np={np}: free fall after {t:e} s: drop {:e} m (exact {:e})", x0_z(8) - by_id(&p, 8).x[2], 0.5 * G * t * t);
+
+    // 2. A force on particle 5 (ax = 1 m/s^2, az = +2g - g = +g) and a torque on 6.
+    let p5 = by_id(&p, 5);
+    let p6 = by_id(&p, 6);
+    let m5 = mass(&p5);
+    let i6 = 0.4 * mass(&p6) * p6.radius * p6.radius;
+    let alpha = 1000.0; // rad/s^2
+    let forces = [
+        slm_particle_force { id: 5, force: [m5 * 1.0, 0.0, 2.0 * m5 * G], ..Default::default() },
+        slm_particle_force { id: 6, torque: [0.0, 0.0, i6 * alpha], ..Default::default() },
+    ];
+    child.send(header(SLM_MSG_FORCES, 0), &forces);
+    let (p, _) = child.advance(1, 1000);
+    let q5 = by_id(&p, 5);
+    close(q5.x[0] - p5.x[0], 0.5 * 1.0 * t * t, 1e-6, "x drift under Fx");
+    close(q5.x[2] - p5.x[2], p5.v[2] * t + 0.5 * G * t * t, 1e-6, "z under F = 2 m g up");
+    close(by_id(&p, 6).omega[2], alpha * t, 1e-6, "omega_z under torque");
+    close(x0_z(8) - by_id(&p, 8).x[2], 0.5 * G * (2.0 * t).powi(2), 1e-6, "free fall of 8 unaffected");
+
+    // 3. No new FORCES: the same load keeps acting.
+    let (p, _) = child.advance(2, 1000);
+    close(by_id(&p, 5).x[0] - p5.x[0], 0.5 * 1.0 * (2.0 * t).powi(2), 1e-6, "force persists");
+    close(by_id(&p, 6).omega[2], alpha * 2.0 * t, 1e-6, "torque persists");
+
+    // 4. Replace the loads by an empty set (all zero), then melt particle 3.
+    child.send::<slm_particle_force>(header(SLM_MSG_FORCES, 2), &[]);
+    let melt = [slm_melt_event { id: 3, ..Default::default() }];
+    child.send(header(SLM_MSG_MELT, 2), &melt);
+    let before = p.clone();
+    let (p, rep) = child.advance(3, 10);
+    assert_eq!(rep.n_particles, 7);
+    assert_eq!(p.iter().map(|q| q.id).collect::<Vec<_>>(), vec![1, 2, 4, 5, 6, 7, 8]);
+    let t4 = 3.0 * t + 10.0 * DT;
+    close(x0_z(8) - by_id(&p, 8).x[2], 0.5 * G * t4 * t4, 1e-6, "free fall of 8 after deletion");
+    // Loads are zero now: 6 spins at the rate it had, 5 moves sideways at its velocity.
+    close(by_id(&p, 6).omega[2], by_id(&before, 6).omega[2], 1e-9, "omega kept after deletion");
+    close(by_id(&p, 5).v[0], by_id(&before, 5).v[0], 1e-9, "vx kept after deletion");
+    for q in &p {
+        let (_, r) = initial(q.id);
+        close(q.radius, r, 1e-12, "radius after deletion");
+    }
+
+    // 5. STOP: restart written, clean exit.
+    child.send::<u8>(header(SLM_MSG_STOP, 4), &[]);
+    child.disconnect();
+    let restart = case.join("DEM/post/restart.final");
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while !restart.is_file() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(restart.is_file(), "no {}", restart.display());
+    println!("np={np}: coupled run OK (forces, torque, deletion, restart)");
+}
+
+fn x0_z(id: i64) -> f64 {
+    initial(id).0[2]
+}
+
+fn bad_force_id(tmp: &Path, np: i32) {
+    let case = case_dir(tmp, &format!("badid{np}"), |s| s);
+    let mut child = spawn(&case, "in.liggghts_run", np);
+    child.hello();
+    let f = [slm_particle_force { id: 99, force: [1e-9, 0.0, 0.0], ..Default::default() }];
+    child.send(header(SLM_MSG_FORCES, 0), &f);
+    let e = child.expect_error();
+    assert!(e.contains("99"), "error text: {e}");
+    println!("np={np}: ERROR for an unknown id: {}", e.lines().next().unwrap_or(""));
+    child.disconnect();
+}
+
+fn missing_fix(tmp: &Path, np: i32) {
+    let case = case_dir(tmp, &format!("nofix{np}"), |s| {
+        s.lines().filter(|l| !l.contains("couple/cfd")).collect::<Vec<_>>().join("\n")
+    });
+    let mut child = spawn(&case, "in.liggghts_run", np);
+    child.hello();
+    let f = [slm_particle_force { id: 1, force: [1e-9, 0.0, 0.0], ..Default::default() }];
+    child.send(header(SLM_MSG_FORCES, 0), &f);
+    let e = child.expect_error();
+    assert!(e.contains("fix cfd all couple/cfd couple_every 0 mpi"), "error text: {e}");
+    println!("np={np}: ERROR without the coupling fixes: {}", e.lines().next().unwrap_or(""));
+    child.disconnect();
+}
+
+fn script_error(tmp: &Path, np: i32) {
+    let case = case_dir(tmp, &format!("typo{np}"), |s| s.replace("fix             integr all nve/sphere", "fix             integr all nve/spheer"));
+    let line = std::fs::read_to_string(case.join("DEM/in.liggghts_run"))
+        .unwrap()
+        .lines()
+        .position(|l| l.contains("nve/spheer"))
+        .unwrap()
+        + 1;
+    let child = spawn(&case, "in.liggghts_run", np);
+    let e = child.expect_error();
+    assert!(e.contains("ERROR"), "error text: {e}");
+    assert!(e.contains(&format!("line {line}")), "error text should name line {line}: {e}");
+    println!("np={np}: ERROR for a script typo:\n{e}");
+    child.disconnect();
+}
+
+fn main() {
+    // The stand-in driver takes one of the machine's slots; let 2 DEM ranks share the rest.
+    std::env::set_var("OMPI_MCA_rmaps_base_oversubscribe", "1");
+    let universe = mpi::initialize().expect("MPI init");
+    let tmp = tempfile::tempdir().unwrap();
+    let nps: Vec<i32> = std::env::var("SLM_DEM_TEST_NP")
+        .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
+        .unwrap_or_else(|_| vec![1, 2]);
+    for np in nps {
+        coupled_run(tmp.path(), np);
+        bad_force_id(tmp.path(), np);
+        missing_fix(tmp.path(), np);
+        script_error(tmp.path(), np);
+    }
+    drop(universe);
+    println!("spawned: all passed");
+}
