@@ -1,0 +1,87 @@
+//! Helpers for the integration tests: the built programs, scratch copies of tutorial
+//! cases, and running `slm-couple` as a user would.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// The slm-couple binary built by scripts/setup.sh (release profile).
+pub fn slm_couple() -> PathBuf {
+    let p = repo().join("target/release/slm-couple");
+    assert!(p.is_file(), "{} is not built: run scripts/setup.sh", p.display());
+    p
+}
+
+pub fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        let dst = to.join(e.file_name());
+        if e.file_type().unwrap().is_dir() {
+            copy_tree(&e.path(), &dst);
+        } else {
+            std::fs::copy(e.path(), dst).unwrap();
+        }
+    }
+}
+
+/// A scratch copy of tutorials/<name>.
+pub fn scratch_case(name: &str) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let case = dir.path().join(name);
+    copy_tree(&repo().join("tutorials").join(name), &case);
+    (dir, case)
+}
+
+pub fn foam_env(cmd: &mut Command) -> &mut Command {
+    cmd.env("WM_PROJECT_DIR", "/usr/share/openfoam")
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+}
+
+pub fn run(args: &[&str]) -> Output {
+    let mut c = Command::new(slm_couple());
+    foam_env(&mut c).args(args);
+    c.output().unwrap()
+}
+
+/// Set a dictionary entry with OpenFOAM's own foamDictionary.
+pub fn set_entry(file: &Path, entry: &str, value: &str) {
+    let mut c = Command::new("foamDictionary");
+    let st = foam_env(&mut c)
+        .args(["-entry", entry, "-set", value])
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(st.status.success(), "foamDictionary -set {entry} {value} {}: {}", file.display(), String::from_utf8_lossy(&st.stderr));
+}
+
+/// Every file below `dir` with its size and modification time, to prove nothing changed.
+pub fn snapshot(dir: &Path) -> Vec<(PathBuf, u64, std::time::SystemTime)> {
+    let mut out = Vec::new();
+    fn walk(d: &Path, out: &mut Vec<(PathBuf, u64, std::time::SystemTime)>) {
+        for e in std::fs::read_dir(d).unwrap().flatten() {
+            let m = e.metadata().unwrap();
+            if m.is_dir() {
+                out.push((e.path(), 0, m.modified().unwrap()));
+                walk(&e.path(), out);
+            } else {
+                out.push((e.path(), m.len(), m.modified().unwrap()));
+            }
+        }
+    }
+    walk(dir, &mut out);
+    out.sort();
+    out
+}
+
+pub fn summary(case: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(case.join("summary.json")).unwrap()).unwrap()
+}
+
+pub fn text(o: &Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}

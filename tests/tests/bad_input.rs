@@ -1,0 +1,118 @@
+//! Bad input: a clear error naming the file and the entry, exit code 2, before anything is
+//! spawned, and nothing in the case changed.
+
+use slm_tests::*;
+use std::path::Path;
+
+fn expect_bad(case: &Path, needles: &[&str]) {
+    let before = snapshot(case);
+    let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
+    let t = text(&o);
+    assert_eq!(o.status.code(), Some(2), "expected exit code 2 (bad input), got {:?}:\n{t}", o.status.code());
+    for n in needles {
+        assert!(t.contains(n), "error message lacks '{n}':\n{t}");
+    }
+    assert_eq!(before, snapshot(case), "the case was changed by a run that was refused");
+    assert!(!case.join("log.slmFoam").exists());
+}
+
+#[test]
+fn case_path_that_does_not_exist() {
+    let o = run(&["run", "/nonexistent/slm-case", "--quiet"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o).contains("/nonexistent/slm-case does not exist"), "{}", text(&o));
+}
+
+#[test]
+fn case_without_cfd() {
+    let (_d, case) = scratch_case("fallingParticles");
+    std::fs::rename(case.join("CFD"), case.join("CFD.away")).unwrap();
+    expect_bad(&case, &["missing CFD/"]);
+}
+
+#[test]
+fn case_without_dem() {
+    let (_d, case) = scratch_case("fallingParticles");
+    std::fs::rename(case.join("DEM"), case.join("DEM.away")).unwrap();
+    expect_bad(&case, &["missing DEM/", "dem no;"]);
+}
+
+#[test]
+fn case_without_coupling_properties() {
+    let (_d, case) = scratch_case("fallingParticles");
+    std::fs::remove_file(case.join("CFD/constant/couplingProperties")).unwrap();
+    expect_bad(&case, &["CFD/constant/couplingProperties", "missing dictionary file"]);
+}
+
+#[test]
+fn mistyped_entry() {
+    let (_d, case) = scratch_case("fallingParticles");
+    let f = case.join("CFD/constant/couplingProperties");
+    let s = std::fs::read_to_string(&f).unwrap().replace("demProcs", "demProc");
+    std::fs::write(&f, s).unwrap();
+    expect_bad(&case, &["couplingProperties", "'demProc'", "did you mean 'demProcs'"]);
+}
+
+#[test]
+fn unknown_entry() {
+    let (_d, case) = scratch_case("fallingParticles");
+    let f = case.join("CFD/constant/couplingProperties");
+    let mut s = std::fs::read_to_string(&f).unwrap();
+    s.push_str("\nlaserPowerr 200;\n");
+    std::fs::write(&f, s).unwrap();
+    expect_bad(&case, &["couplingProperties", "'laserPowerr'", "unknown entry"]);
+}
+
+#[test]
+fn dictionary_openfoam_cannot_parse() {
+    let (_d, case) = scratch_case("fallingParticles");
+    let f = case.join("CFD/constant/couplingProperties");
+    let mut s = std::fs::read_to_string(&f).unwrap();
+    s.push_str("\ndemScript in.liggghts_run\n");
+    std::fs::write(&f, s).unwrap();
+    expect_bad(&case, &["couplingProperties", "OpenFOAM cannot read it", "line"]);
+}
+
+#[test]
+fn coupling_interval_not_a_whole_number_of_dem_steps() {
+    let (_d, case) = scratch_case("fallingParticles");
+    let f = case.join("CFD/constant/couplingProperties");
+    // The DEM timestep is read from the script; 2.5 of them cannot be a coupling step.
+    let dt = dem_timestep(&case);
+    set_entry(&f, "couplingInterval", &format!("{:e}", 2.5 * dt));
+    expect_bad(&case, &["couplingProperties", "couplingInterval", "not a whole number of DEM time steps", "in.liggghts_run"]);
+}
+
+#[test]
+fn coupling_interval_that_does_not_divide_the_run() {
+    let (_d, case) = scratch_case("fallingParticles");
+    let f = case.join("CFD/system/controlDict");
+    let end: f64 = std::fs::read_to_string(case.join("CFD/constant/couplingProperties"))
+        .unwrap()
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("couplingInterval").map(|v| v.trim().trim_end_matches(';').trim().parse().unwrap()))
+        .unwrap();
+    set_entry(&f, "endTime", &format!("{:e}", 3.5 * end));
+    expect_bad(&case, &["couplingInterval", "whole coupling steps", "controlDict"]);
+}
+
+#[test]
+fn missing_dem_script() {
+    let (_d, case) = scratch_case("fallingParticles");
+    set_entry(&case.join("CFD/constant/couplingProperties"), "demScript", "in.nothere");
+    expect_bad(&case, &["demScript", "in.nothere", "does not exist"]);
+}
+
+#[test]
+fn wrong_rank_count_for_decomposition() {
+    let (_d, case) = scratch_case("fallingParticles");
+    set_entry(&case.join("CFD/constant/couplingProperties"), "cfdProcs", "3");
+    expect_bad(&case, &["decomposeParDict", "numberOfSubdomains", "cfdProcs 3"]);
+}
+
+pub fn dem_timestep(case: &Path) -> f64 {
+    let s = std::fs::read_to_string(case.join("DEM/in.liggghts_run")).unwrap();
+    s.lines()
+        .find_map(|l| l.trim().strip_prefix("timestep").map(|v| v.split_whitespace().next().unwrap().parse().unwrap()))
+        .expect("tutorial script writes its timestep as a number")
+}

@@ -1,0 +1,100 @@
+//! A solver that dies mid-run (kill -9 one of its ranks) ends the whole run within seconds
+//! with a message naming the program, its log and the last completed coupling step; the
+//! exit code is non-zero and no process of the run is left.
+
+use slm_tests::*;
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn pids(case: &Path, name: &str) -> Vec<i32> {
+    (0..4)
+        .filter_map(|r| std::fs::read_to_string(case.join(format!(".slm-couple/{name}.{r}"))).ok())
+        .filter_map(|s| s.split_whitespace().nth(1)?.parse().ok())
+        .collect()
+}
+
+fn alive(pid: i32) -> bool {
+    // A zombie is dead for this purpose: it runs nothing and its parent reaps it.
+    match std::fs::read_to_string(format!("/proc/{pid}/stat")) {
+        Ok(s) => !s[s.rfind(')').unwrap() + 2..].starts_with('Z'),
+        Err(_) => false,
+    }
+}
+
+fn processes_mentioning(needle: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        if e.file_name().to_string_lossy().parse::<i32>().is_err() {
+            continue;
+        }
+        if let Ok(c) = std::fs::read(e.path().join("cmdline")) {
+            let c = String::from_utf8_lossy(&c).replace('\0', " ");
+            if c.contains(needle) {
+                out.push(format!("{}: {c}", e.file_name().to_string_lossy()));
+            }
+        }
+    }
+    out
+}
+
+fn kill_one_rank_of(victim: &str, cfd_procs: &str) {
+    let (_d, case) = scratch_case("fallingParticles");
+    // Long enough that the kill lands mid-run.
+    let ci: f64 = std::fs::read_to_string(case.join("CFD/constant/couplingProperties"))
+        .unwrap()
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("couplingInterval").map(|v| v.trim().trim_end_matches(';').trim().parse().unwrap()))
+        .unwrap();
+    set_entry(&case.join("CFD/system/controlDict"), "endTime", &format!("{:e}", 2000.0 * ci));
+    set_entry(&case.join("CFD/system/controlDict"), "writeInterval", &format!("{:e}", 2000.0 * ci));
+    let mut c = Command::new(slm_couple());
+    foam_env(&mut c)
+        .args(["run", case.to_str().unwrap(), "--cfd-procs", cfd_procs])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    let child = c.spawn().unwrap();
+    // Wait until both solvers run and a few coupling steps went by.
+    let t0 = Instant::now();
+    while pids(&case, "slmFoam").is_empty() || pids(&case, "slm-dem").is_empty() {
+        assert!(t0.elapsed() < Duration::from_secs(60), "the solvers did not start");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    std::thread::sleep(Duration::from_secs(3));
+    let all: Vec<i32> = pids(&case, "slmFoam").into_iter().chain(pids(&case, "slm-dem")).collect();
+    let target = *pids(&case, victim).last().unwrap();
+    unsafe { libc::kill(target, libc::SIGKILL) };
+    let killed_at = Instant::now();
+    let out = child.wait_with_output().unwrap();
+    let took = killed_at.elapsed();
+    let t = text(&out);
+    assert!(took < Duration::from_secs(15), "the run took {took:?} to end after the kill");
+    assert!(!out.status.success(), "exit code 0 after a solver died:\n{t}");
+    assert!(t.contains(&format!("{victim} rank")) && t.contains("died"), "message does not name {victim}:\n{t}");
+    assert!(t.contains(&format!("log.{victim}")), "message does not name the log:\n{t}");
+    assert!(t.contains("last completed coupling step: "), "message lacks the last completed step:\n{t}");
+    assert!(!t.contains("last completed coupling step: none"), "killed before any step completed:\n{t}");
+    // No orphans: every rank of both solvers is gone (give the MPI runtime a moment).
+    let t1 = Instant::now();
+    while all.iter().any(|p| alive(*p)) && t1.elapsed() < Duration::from_secs(5) {
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let left: Vec<i32> = all.iter().copied().filter(|p| alive(*p)).collect();
+    assert!(left.is_empty(), "processes left after the run ended: {left:?}");
+    let stray = processes_mentioning(case.to_str().unwrap());
+    assert!(stray.is_empty(), "processes of the run still there: {stray:?}");
+    // What was written stays valid: the summary records the error and the steps done.
+    let s = summary(&case);
+    assert!(s["error"].as_str().unwrap().contains(victim));
+    assert!(s["steps_completed"].as_i64().unwrap() >= 1);
+}
+
+#[test]
+fn killing_a_cfd_rank_ends_the_run() {
+    kill_one_rank_of("slmFoam", "2");
+}
+
+#[test]
+fn killing_the_dem_ends_the_run() {
+    kill_one_rank_of("slm-dem", "1");
+}
