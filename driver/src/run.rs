@@ -28,26 +28,31 @@ pub struct RunOptions {
 /// Why waiting for a solver ended.
 #[derive(Debug)]
 enum WaitError {
-    Died { rank: usize, pid: i32 },
+    Died { program: &'static str, rank: usize, pid: i32, log: PathBuf },
     Stalled(Duration),
 }
 
-impl std::fmt::Display for WaitError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            WaitError::Died { rank, pid } => write!(f, "rank {rank} (pid {pid}) died"),
-            WaitError::Stalled(d) => write!(f, "sent nothing for {:.0} s", d.as_secs_f64()),
-        }
-    }
+/// The processes of every solver of the run, watched while the driver waits for any one:
+/// the one that dies is often not the one being waited for.
+#[derive(Clone)]
+struct Watched {
+    name: &'static str,
+    procs: Vec<(String, i32)>,
+    log: PathBuf,
 }
 
 struct Link<'a> {
     solver: Solver,
     host: &'a str,
     stall: Duration,
+    watch: Vec<Watched>,
 }
 
 impl<'a> Link<'a> {
+    fn watched(&self) -> Watched {
+        Watched { name: self.solver.name, procs: self.solver.procs.clone(), log: self.solver.log.clone() }
+    }
+
     fn check(&self) -> impl FnMut() -> Result<(), WaitError> + '_ {
         let t0 = Instant::now();
         let mut last = Instant::now();
@@ -55,8 +60,10 @@ impl<'a> Link<'a> {
             // Checking processes costs a syscall per rank; every 50 ms is plenty.
             if last.elapsed() >= Duration::from_millis(50) {
                 last = Instant::now();
-                if let Some(r) = self.solver.dead_rank(self.host) {
-                    return Err(WaitError::Died { rank: r, pid: self.solver.procs[r].1 });
+                for w in &self.watch {
+                    if let Some(r) = crate::solver::dead_rank(&w.procs, self.host) {
+                        return Err(WaitError::Died { program: w.name, rank: r, pid: w.procs[r].1, log: w.log.clone() });
+                    }
                 }
             }
             if !self.stall.is_zero() && t0.elapsed() > self.stall {
@@ -67,12 +74,20 @@ impl<'a> Link<'a> {
     }
 
     fn fail(&self, what: &str, e: TransportError<WaitError>) -> String {
+        let (program, how, log) = match &e {
+            TransportError::Aborted(WaitError::Died { program, rank, pid, log }) => {
+                (*program, format!("rank {rank} (pid {pid}) died"), log.clone())
+            }
+            TransportError::Aborted(WaitError::Stalled(d)) => {
+                (self.solver.name, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
+            }
+            TransportError::TooLarge(n) => (self.solver.name, format!("sent a message of {n} bytes"), self.solver.log.clone()),
+        };
         format!(
-            "{} {} while the driver waited for {what}.\n  log: {}\n  last lines of the log:\n{}",
+            "{program} {how} while the driver waited for {what} from {}.\n  log: {}\n  last lines of the log:\n{}",
             self.solver.name,
-            e,
-            self.solver.log.display(),
-            indent(&self.solver.log_tail(15))
+            log.display(),
+            indent(&crate::solver::tail(&log, 15))
         )
     }
 
@@ -183,6 +198,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs)?,
         host: &host,
         stall: opts.startup_timeout,
+        watch: Vec::new(),
     };
     let dem = match &slm_dem {
         Some(p) => {
@@ -196,11 +212,20 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
                 solver: spawn("slm-dem", p.clone(), args, case.dem_procs)?,
                 host: &host,
                 stall: opts.startup_timeout,
+                watch: Vec::new(),
             })
         }
         None => None,
     };
 
+    let mut watch = vec![cfd.watched()];
+    watch.extend(dem.as_ref().map(|d| d.watched()));
+    let mut cfd = cfd;
+    cfd.watch = watch.clone();
+    let dem = dem.map(|mut d| {
+        d.watch = watch;
+        d
+    });
     let mut summary = Summary::new(&case);
     let outcome = couple(&case, cfd, dem, opts, &mut summary, &mut say);
     match outcome {
@@ -256,7 +281,7 @@ pub fn own_user_cpu() -> f64 {
     ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
 }
 
-fn hello(link: &Link, role: u32) -> Result<Vec<slm_rank_info>, String> {
+fn hello(link: &Link, role: u32) -> Result<(slm_msg_header, Vec<slm_rank_info>), String> {
     let h = link.expect(SLM_MSG_HELLO, "its HELLO")?;
     if h.nsteps != SLM_PROTOCOL_VERSION as i64 {
         return Err(format!(
@@ -267,7 +292,7 @@ fn hello(link: &Link, role: u32) -> Result<Vec<slm_rank_info>, String> {
     if h.flags != role as i32 {
         return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.flags));
     }
-    link.payload::<slm_rank_info>(&h, "its rank list")
+    Ok((h, link.payload::<slm_rank_info>(&h, "its rank list")?))
 }
 
 type Links<'a> = (Link<'a>, Option<Link<'a>>);
@@ -280,10 +305,21 @@ fn couple<'a>(
     summary: &mut Summary,
     say: &mut dyn FnMut(&str),
 ) -> Result<Links<'a>, String> {
-    cfd.solver.ranks = hello(&cfd, SLM_ROLE_CFD)?;
+    cfd.solver.ranks = hello(&cfd, SLM_ROLE_CFD)?.1;
     cfd.stall = opts.stall_timeout;
     if let Some(d) = dem.as_mut() {
-        d.solver.ranks = hello(d, SLM_ROLE_DEM)?;
+        let (h, ranks) = hello(d, SLM_ROLE_DEM)?;
+        d.solver.ranks = ranks;
+        // The driver checked couplingInterval against the script's timestep; LIGGGHTS
+        // must run with that same step, or the DEM would drift from the CFD.
+        if (h.t0 - case.dem_timestep).abs() > 1e-9 * case.dem_timestep {
+            return Err(format!(
+                "slm-dem runs with timestep {} s, but {} sets {} s",
+                h.t0,
+                case.dem_script.display(),
+                case.dem_timestep
+            ));
+        }
         d.stall = opts.stall_timeout;
     }
 

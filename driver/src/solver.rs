@@ -152,14 +152,6 @@ impl Solver {
         }
     }
 
-    /// The first rank on this host whose process is gone, if any. Ranks on other hosts
-    /// cannot be watched this way (see README, "Faults").
-    pub fn dead_rank(&self, host: &str) -> Option<usize> {
-        self.procs.iter().position(|(h, pid)| {
-            h == host && unsafe { libc::kill(*pid, 0) } != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH)
-        })
-    }
-
     /// User CPU seconds of each local rank so far, from /proc (None where not readable).
     pub fn user_cpu(&self, host: &str) -> Vec<Option<f64>> {
         let tck = unsafe { libc::sysconf(libc::_SC_CLK_TCK) } as f64;
@@ -178,11 +170,6 @@ impl Solver {
             .collect()
     }
 
-    /// The last lines of the solver's log, for error messages.
-    pub fn log_tail(&self, n: usize) -> String {
-        tail(&self.log, n)
-    }
-
     pub fn disconnect(&mut self) {
         if self.connected {
             unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
@@ -196,4 +183,12 @@ pub fn tail(path: &Path, n: usize) -> String {
     let lines: Vec<&str> = s.lines().filter(|l| !l.trim().is_empty()).collect();
     let start = lines.len().saturating_sub(n);
     lines[start..].join("\n")
+}
+
+/// The first rank on this host whose process is gone, if any. Ranks on other hosts cannot
+/// be watched this way (see README, "Faults"); --stall-timeout covers them.
+pub fn dead_rank(procs: &[(String, i32)], host: &str) -> Option<usize> {
+    procs.iter().position(|(h, pid)| {
+        h == host && unsafe { libc::kill(*pid, 0) } != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH)
+    })
 }
