@@ -180,6 +180,16 @@ fn coupled_run(tmp: &Path, np: i32) {
     close(h.t0, DT, 1e-12, "DEM timestep");
     assert_eq!(ranks.iter().map(|r| r.rank).collect::<Vec<_>>(), (0..np).collect::<Vec<_>>());
 
+    // 0. While the driver keeps it waiting, no DEM rank spins.
+    let cpu0: Vec<f64> = child.pids.iter().map(|&p| user_cpu(p)).collect();
+    let wait = 1.5;
+    std::thread::sleep(Duration::from_secs_f64(wait));
+    for (k, &pid) in child.pids.iter().enumerate() {
+        let used = user_cpu(pid) - cpu0[k];
+        println!("np={np}: DEM rank {k} used {used:.3} s user CPU while waiting {wait} s");
+        assert!(used < 0.15 * wait, "DEM rank {k} spins while waiting: {used} s CPU in {wait} s");
+    }
+
     // 1. Free fall of all eight (nothing touches anything yet).
     let (p, rep) = child.advance(0, 1000);
     assert_eq!(rep.sub_steps, 1000);
@@ -251,6 +261,14 @@ fn coupled_run(tmp: &Path, np: i32) {
     println!("np={np}: coupled run OK (forces, torque, deletion, restart)");
 }
 
+/// User CPU seconds of a process (from /proc/<pid>/stat, field 14).
+fn user_cpu(pid: i32) -> f64 {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
+    let after = &stat[stat.rfind(')').unwrap() + 2..];
+    let utime: f64 = after.split_whitespace().nth(11).unwrap().parse().unwrap();
+    utime / unsafe { libc::sysconf(libc::_SC_CLK_TCK) } as f64
+}
+
 fn x0_z(id: i64) -> f64 {
     initial(id).0[2]
 }
@@ -297,19 +315,41 @@ fn script_error(tmp: &Path, np: i32) {
     child.disconnect();
 }
 
+/// Error::one (one rank stops, e.g. an `include` of a missing file): the ERROR comes from
+/// that rank, then the DEM world is aborted; this stand-in driver must survive it.
+fn one_rank_error(tmp: &Path, np: i32) {
+    let case = case_dir(tmp, &format!("one{np}"), |s| {
+        s.replace("fix             integr all nve/sphere", "include         no_such_file.txt")
+    });
+    let child = spawn(&case, "in.liggghts_run", np);
+    let e = child.expect_error();
+    assert!(e.contains("no_such_file.txt"), "error text: {e}");
+    println!("np={np}: ERROR on one rank:\n{e}");
+    // No disconnect: the DEM world is aborted, not leaving collectively.
+    std::mem::forget(child);
+    std::thread::sleep(Duration::from_millis(500));
+}
+
 fn main() {
     // The stand-in driver takes one of the machine's slots; let 2 DEM ranks share the rest.
     std::env::set_var("OMPI_MCA_rmaps_base_oversubscribe", "1");
+    if unsafe { libc::geteuid() } == 0 {
+        std::env::set_var("OMPI_ALLOW_RUN_AS_ROOT", "1");
+        std::env::set_var("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
+    }
     let universe = mpi::initialize().expect("MPI init");
     let tmp = tempfile::tempdir().unwrap();
     let nps: Vec<i32> = std::env::var("SLM_DEM_TEST_NP")
         .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![1, 2]);
-    for np in nps {
+    for &np in &nps {
         coupled_run(tmp.path(), np);
         bad_force_id(tmp.path(), np);
         missing_fix(tmp.path(), np);
         script_error(tmp.path(), np);
+    }
+    if std::env::var("SLM_DEM_TEST_ABORT").is_ok() {
+        one_rank_error(tmp.path(), *nps.last().unwrap());
     }
     drop(universe);
     println!("spawned: all passed");
