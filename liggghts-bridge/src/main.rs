@@ -450,7 +450,7 @@ fn main() -> ExitCode {
             if spawned {
                 unsafe { ffi::MPI_Comm_disconnect(&mut parent) };
             }
-            std::mem::forget(dem);
+            let _ = dem; // not closed: its state is undefined after Error::all
             drop(universe);
             ExitCode::from(1)
         }

@@ -24,8 +24,8 @@ const SCRIPT: &str = concat!(
 /// Initial positions and radii of ids 1..8 in the script.
 fn initial(id: i64) -> ([f64; 3], f64) {
     let i = (id - 1) as usize;
-    let x = if i % 2 == 0 { 2.5e-4 } else { 7.5e-4 };
-    let y = if (i / 2) % 2 == 0 { 2.5e-4 } else { 7.5e-4 };
+    let x = if i.is_multiple_of(2) { 2.5e-4 } else { 7.5e-4 };
+    let y = if (i / 2).is_multiple_of(2) { 2.5e-4 } else { 7.5e-4 };
     let z = if i < 4 { 2.5e-4 } else { 7.5e-4 };
     let r = [30e-6, 35e-6, 40e-6, 45e-6, 50e-6, 55e-6, 60e-6, 40e-6][i];
     ([x, y, z], r)
@@ -188,6 +188,15 @@ fn coupled_run(tmp: &Path, np: i32) {
         let used = user_cpu(pid) - cpu0[k];
         println!("np={np}: DEM rank {k} used {used:.3} s user CPU while waiting {wait} s");
         assert!(used < 0.15 * wait, "DEM rank {k} spins while waiting: {used} s CPU in {wait} s");
+    }
+
+    // The initial state (ADVANCE with 0 steps: `run 0`), exactly as the script placed it.
+    let (p, rep) = child.advance(0, 0);
+    assert_eq!(rep.sub_steps, 0);
+    assert_eq!(p.len(), 8);
+    for q in &p {
+        assert_eq!(q.x, initial(q.id).0, "initial position of {}", q.id);
+        assert_eq!(q.v, [0.0; 3]);
     }
 
     // 1. Free fall of all eight (nothing touches anything yet).
