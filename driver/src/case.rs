@@ -19,6 +19,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("demProcs", "number of slm-dem ranks (>= 1)"),
     ("demScript", "LIGGGHTS input script in DEM/ that slm-dem runs (default in.liggghts_run)"),
     ("meltCriterion", "liquidus or solidus: the temperature at which a particle is deleted"),
+    ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
 ];
 
 #[derive(Debug, Clone)]

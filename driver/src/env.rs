@@ -73,6 +73,14 @@ impl Environment {
         )]
     }
 
+    /// A command for an OpenFOAM program, run in `dir`. OpenFOAM warns on stdout when PWD
+    /// does not name the working directory, so PWD is set to match.
+    pub fn foam_command(&self, program: &Path, dir: &Path) -> std::process::Command {
+        let mut c = std::process::Command::new(program);
+        c.envs(self.foam_vars()).current_dir(dir).env("PWD", dir);
+        c
+    }
+
     /// An OpenFOAM utility by name (blockMesh, setFields, decomposePar, ...).
     pub fn foam_tool(&self, name: &str) -> PathBuf {
         which(name).unwrap_or_else(|| PathBuf::from("/usr/bin").join(name))

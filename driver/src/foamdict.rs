@@ -4,7 +4,6 @@
 use crate::env::Environment;
 use crate::error::CaseError;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// One dictionary file, read on demand.
 pub struct FoamDict<'e> {
@@ -27,10 +26,12 @@ impl<'e> FoamDict<'e> {
     }
 
     fn run(&self, args: &[&str]) -> Result<Result<String, String>, CaseError> {
-        let out = Command::new(&self.env.foam_dictionary)
+        let dir = self.path.parent().filter(|d| d.is_dir()).unwrap_or(Path::new("/"));
+        let out = self
+            .env
+            .foam_command(&self.env.foam_dictionary, dir)
             .args(args)
             .arg(&self.path)
-            .envs(self.env.foam_vars())
             .output()
             .map_err(|e| CaseError::File {
                 file: self.path.clone(),
@@ -52,7 +53,8 @@ impl<'e> FoamDict<'e> {
             Ok(s) => Ok(s
                 .lines()
                 .map(str::trim)
-                .filter(|l| !l.is_empty() && *l != "FoamFile")
+                // Keywords only: a stray warning line is not an entry.
+                .filter(|l| !l.is_empty() && *l != "FoamFile" && !l.contains(char::is_whitespace) && !l.starts_with("-->"))
                 .map(String::from)
                 .collect()),
             Err(msg) => Err(CaseError::File {

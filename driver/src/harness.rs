@@ -118,10 +118,10 @@ impl Figure {
 /// writeCellCentres` (an independent code path from slmFoam's painting).
 pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, Failure> {
     let env = crate::env::Environment::discover();
-    let out = Command::new(env.foam_tool("postProcess"))
+    let out = env
+        .foam_command(&env.foam_tool("postProcess"), cfd)
         .args(["-func", "writeCellCentres", "-latestTime", "-case"])
         .arg(cfd)
-        .envs(env.foam_vars())
         .output()?;
     if !out.status.success() {
         return Err(Failure::Run(format!("postProcess writeCellCentres failed: {}", String::from_utf8_lossy(&out.stdout))));

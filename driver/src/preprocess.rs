@@ -8,18 +8,18 @@ use crate::env::Environment;
 use crate::error::Failure;
 use crate::results::Manifest;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 
 fn run_tool(env: &Environment, case: &Case, m: &mut Manifest, tool: &str, args: &[&str]) -> Result<(), Failure> {
     let log_rel = format!("log.{tool}");
     let log = case.root.join(&log_rel);
     m.record(log_rel)?;
     let f = std::fs::File::create(&log)?;
-    let status = Command::new(env.foam_tool(tool))
+    let status = env
+        .foam_command(&env.foam_tool(tool), &case.cfd)
         .args(args)
         .arg("-case")
         .arg(&case.cfd)
-        .envs(env.foam_vars())
         .stdin(Stdio::null())
         .stdout(f.try_clone()?)
         .stderr(f)

@@ -173,7 +173,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     let t_start = Instant::now();
     let cpu_start = own_user_cpu();
 
-    let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64| -> Result<Solver, Failure> {
+    let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64, cwd: PathBuf| -> Result<Solver, Failure> {
         let spec = SpawnSpec {
             name,
             program,
@@ -181,6 +181,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             nprocs: n as i32,
             log: case.root.join(format!("log.{name}")),
             env: env.foam_vars(),
+            cwd,
             pid_dir: pid_dir.clone(),
             map_by: opts.map_by.clone(),
             hostfile: opts.hostfile.clone(),
@@ -195,7 +196,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         cfd_args.push("-parallel".into());
     }
     let cfd = Link {
-        solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs)?,
+        solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs, case.cfd.clone())?,
         host: &host,
         stall: opts.startup_timeout,
         watch: Vec::new(),
@@ -209,7 +210,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
                 case.dem_script.file_name().unwrap().to_string_lossy().to_string(),
             ];
             Some(Link {
-                solver: spawn("slm-dem", p.clone(), args, case.dem_procs)?,
+                solver: spawn("slm-dem", p.clone(), args, case.dem_procs, case.root.clone())?,
                 host: &host,
                 stall: opts.startup_timeout,
                 watch: Vec::new(),

@@ -18,6 +18,8 @@ pub struct SpawnSpec {
     /// Rank 0 writes here, rank r > 0 to `<log>.<r>`.
     pub log: PathBuf,
     pub env: Vec<(String, String)>,
+    /// Working directory of the ranks.
+    pub cwd: PathBuf,
     /// Where each rank writes "host pid", so the driver can watch processes from the start.
     pub pid_dir: PathBuf,
     /// Open MPI's mapping for the spawned ranks (MPI_Info key map_by).
@@ -60,7 +62,7 @@ impl Solver {
         for r in 0..spec.nprocs {
             std::fs::remove_file(spec.pid_dir.join(format!("{}.{r}", spec.name))).ok();
         }
-        let mut script = String::new();
+        let mut script = format!("cd {} || exit 97; ", sh_quote(&spec.cwd.to_string_lossy()));
         for (k, v) in &spec.env {
             script.push_str(&format!("export {k}={}; ", sh_quote(v)));
         }

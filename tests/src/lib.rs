@@ -85,3 +85,22 @@ pub fn summary(case: &Path) -> serde_json::Value {
 pub fn text(o: &Output) -> String {
     format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
 }
+
+/// The value of a dictionary entry, read with OpenFOAM's own foamDictionary.
+pub fn entry(file: &Path, entry: &str) -> String {
+    let mut c = Command::new("foamDictionary");
+    let o = foam_env(&mut c)
+        .current_dir(file.parent().unwrap())
+        .env("PWD", file.parent().unwrap())
+        .args(["-entry", entry, "-value"])
+        .arg(file)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "foamDictionary -entry {entry} {}", file.display());
+    String::from_utf8_lossy(&o.stdout).trim().to_string()
+}
+
+/// couplingInterval of a case, s.
+pub fn coupling_interval(case: &Path) -> f64 {
+    entry(&case.join("CFD/constant/couplingProperties"), "couplingInterval").parse().unwrap()
+}

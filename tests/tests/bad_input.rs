@@ -87,11 +87,7 @@ fn coupling_interval_not_a_whole_number_of_dem_steps() {
 fn coupling_interval_that_does_not_divide_the_run() {
     let (_d, case) = scratch_case("fallingParticles");
     let f = case.join("CFD/system/controlDict");
-    let end: f64 = std::fs::read_to_string(case.join("CFD/constant/couplingProperties"))
-        .unwrap()
-        .lines()
-        .find_map(|l| l.trim().strip_prefix("couplingInterval").map(|v| v.trim().trim_end_matches(';').trim().parse().unwrap()))
-        .unwrap();
+    let end: f64 = coupling_interval(&case);
     set_entry(&f, "endTime", &format!("{:e}", 3.5 * end));
     expect_bad(&case, &["couplingInterval", "whole coupling steps", "controlDict"]);
 }

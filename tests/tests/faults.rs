@@ -41,11 +41,7 @@ fn processes_mentioning(needle: &str) -> Vec<String> {
 fn kill_one_rank_of(victim: &str, cfd_procs: &str) {
     let (_d, case) = scratch_case("fallingParticles");
     // Long enough that the kill lands mid-run.
-    let ci: f64 = std::fs::read_to_string(case.join("CFD/constant/couplingProperties"))
-        .unwrap()
-        .lines()
-        .find_map(|l| l.trim().strip_prefix("couplingInterval").map(|v| v.trim().trim_end_matches(';').trim().parse().unwrap()))
-        .unwrap();
+    let ci: f64 = coupling_interval(&case);
     set_entry(&case.join("CFD/system/controlDict"), "endTime", &format!("{:e}", 2000.0 * ci));
     set_entry(&case.join("CFD/system/controlDict"), "writeInterval", &format!("{:e}", 2000.0 * ci));
     let mut c = Command::new(slm_couple());
