@@ -3,29 +3,35 @@
 
 use crate::error::Failure;
 
+#[derive(Clone, Copy)]
 pub struct Bench {
     pub name: &'static str,
     pub about: &'static str,
     pub run: fn() -> Result<Vec<(String, f64, String)>, Failure>,
 }
 
-pub const BENCHES: &[Bench] = &[];
+/// Every benchmark; each concern's benchmarks live in their own file under benches/.
+pub fn all() -> Vec<Bench> {
+    let mut v = Vec::new();
+    v.extend_from_slice(crate::benches::exchange::BENCHES);
+    v
+}
 
 pub fn list() {
-    for b in BENCHES {
+    for b in all() {
         println!("{:<20} {}", b.name, b.about);
     }
 }
 
 pub fn run(names: &[String]) -> Result<(), Failure> {
     for n in names {
-        if !BENCHES.iter().any(|b| b.name == n) {
+        if !all().iter().any(|b| b.name == n) {
             return Err(Failure::Case(crate::error::CaseError::Results(format!(
                 "unknown benchmark '{n}'; `slm-couple bench --list` names them"
             ))));
         }
     }
-    for b in BENCHES.iter().filter(|b| names.is_empty() || names.iter().any(|n| n == b.name)) {
+    for b in all().iter().filter(|b| names.is_empty() || names.iter().any(|n| n == b.name)) {
         for (fig, v, unit) in (b.run)()? {
             println!("{} {} {} {}", b.name, fig, v, unit);
         }

@@ -3,6 +3,7 @@
 //! MPI_Comm_spawn, and runs the coupling loop between them.
 
 mod bench;
+mod benches;
 mod case;
 mod doctor;
 mod env;
@@ -16,6 +17,7 @@ mod run;
 mod solver;
 mod summary;
 mod validate;
+mod validations;
 
 use clap::{Parser, Subcommand};
 use error::{exit, Failure};

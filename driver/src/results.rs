@@ -74,6 +74,15 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     if case.dem_dir.join("post").exists() {
         out.push("DEM/post".into());
     }
+    // LIGGGHTS writes its log next to the script (log.<script>).
+    if let Ok(rd) = std::fs::read_dir(&case.dem_dir) {
+        for e in rd.flatten() {
+            let name = e.file_name().to_string_lossy().to_string();
+            if name.starts_with("log.") {
+                out.push(format!("DEM/{name}"));
+            }
+        }
+    }
     out.sort();
     out
 }

@@ -161,6 +161,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     if case.dem {
         manifest.record("log.slm-dem")?;
         manifest.record("DEM/post")?;
+        manifest.record(format!("DEM/log.{}", case.dem_script.file_name().unwrap().to_string_lossy()))?;
     }
     for r in 1..case.cfd_procs.max(case.dem_procs) {
         manifest.record(format!("log.slmFoam.{r}"))?;

@@ -1,0 +1,3 @@
+//! Benchmarks, one file per concern. Each file exports `BENCHES`, and `bench::all` lists them.
+
+pub mod exchange;

@@ -1,0 +1,4 @@
+//! Validation cases, one file per concern. Each file exports `VALIDATIONS`, and
+//! `validate::all` lists them.
+
+pub mod coupling;
