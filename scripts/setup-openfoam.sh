@@ -242,7 +242,7 @@ if [ ! -f "$LNSTAMP" ] || [ "$(cat "$LNSTAMP")" != "$KEY" ]; then
             echo "setup-openfoam: no such source folder src/$d" >&2; exit 1
         fi
         if [ ! -d "$FOAM_SRC/$d/lnInclude" ]; then
-            wmakeLnInclude -silent "$FOAM_SRC/$d" >/dev/null
+            wmakeLnInclude -silent "$FOAM_SRC/$d" >/dev/null 2>&1
         fi
         n=$((n + 1))
     done
@@ -258,11 +258,22 @@ if [ "$BUILD" = 1 ]; then
     stage_begin slmFoam
     mkdir -p "$BUILD_BIN"
     LOG="$REPO/build/slmFoam-wmake.log"
-    if ! (cd "$REPO/of-solver/slmFoam" && wmake -j"$JOBS") > "$LOG" 2>&1; then
+    APPDIR="$REPO/of-solver/slmFoam"
+    build_app() { (cd "$APPDIR" && wmake -j"$JOBS") > "$LOG" 2>&1; }
+    build_failed() {
         echo "FAILED"
         tail -n 40 "$LOG" >&2
         echo "setup-openfoam: wmake failed, full log in $LOG" >&2
         exit 1
+    }
+    if ! build_app; then
+        if grep -q 'No rule to make target' "$LOG"; then
+            # a header was removed or renamed: stale dependency files, build afresh
+            rm -rf "$APPDIR/Make/$WM_OPTIONS"
+            build_app || build_failed
+        else
+            build_failed
+        fi
     fi
     [ -x "$BUILD_BIN/slmFoam" ] || { echo "FAILED: no $BUILD_BIN/slmFoam" >&2; exit 1; }
     stage_end "$BUILD_BIN/slmFoam"
