@@ -64,6 +64,9 @@ pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut d
         m.record("CFD/constant/polyMesh")?;
         run_tool(env, case, m, "blockMesh", &[])?;
     }
+    // Initial fields: 0.orig/ -> 0/, or (OpenFOAM tutorial style) 0/<field>.orig -> 0/<field>;
+    // either way setFields then paints the initial regions.
+    let mut made_fields = false;
     if !cfd.join("0").is_dir() {
         let orig = cfd.join("0.orig");
         if !orig.is_dir() {
@@ -76,10 +79,24 @@ pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut d
         log("0.orig -> 0");
         m.record("CFD/0")?;
         copy_dir(&orig, &cfd.join("0"))?;
-        if cfd.join("system/setFieldsDict").is_file() {
-            log("setFields");
-            run_tool(env, case, m, "setFields", &[])?;
+        made_fields = true;
+    } else {
+        for e in std::fs::read_dir(cfd.join("0"))?.flatten() {
+            let name = e.file_name().to_string_lossy().to_string();
+            if let Some(field) = name.strip_suffix(".orig") {
+                let dst = cfd.join("0").join(field);
+                if !dst.exists() {
+                    log(&format!("0/{name} -> 0/{field}"));
+                    m.record(format!("CFD/0/{field}"))?;
+                    std::fs::copy(e.path(), &dst)?;
+                    made_fields = true;
+                }
+            }
         }
+    }
+    if made_fields && cfd.join("system/setFieldsDict").is_file() {
+        log("setFields");
+        run_tool(env, case, m, "setFields", &[])?;
     }
     if case.cfd_procs > 1 {
         log(&format!("decomposePar ({} ranks)", case.cfd_procs));

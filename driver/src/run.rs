@@ -259,7 +259,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             summary.write(&case.root.join("summary.json")).ok();
             eprintln!(
                 "slm-couple: error: {msg}\nslm-couple: last completed coupling step: {} (t = {} s); ending the run",
-                summary.steps_completed.checked_sub(1).map(|s| s.to_string()).unwrap_or_else(|| "none".into()),
+                if summary.steps_completed > 0 { (summary.steps_completed - 1).to_string() } else { "none".into() },
                 summary.t_completed
             );
             // MPI_Abort ends every process of the run, the other solver's included, so none
