@@ -94,7 +94,7 @@ if ! have_src_entry; then
     shopt -u nullglob
     if [ ${#deb822[@]} -gt 0 ]; then
         # deb822 format: copy every stanza, "Types: deb" -> "Types: deb-src"
-        cat "${deb822[@]}" | sed -E 's/^Types:[[:space:]]*deb$/Types: deb-src/' \
+        cat "${deb822[@]}" | sed -E 's/^Types:[[:space:]]*deb[[:space:]]*$/Types: deb-src/' \
             | $SUDO tee /etc/apt/sources.list.d/slm-couple-src.sources >/dev/null
     fi
     if [ -f /etc/apt/sources.list ] && grep -qE '^[[:space:]]*deb[[:space:]]' /etc/apt/sources.list; then
