@@ -33,6 +33,7 @@
 #include "fix.h"
 #include "output.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 
 #include "liggghts_shim.h"
@@ -100,6 +101,27 @@ ssize_t scriptRead(void *c, char *buf, size_t n)
         if (buf[i] == '\n') ++r->newlines;
     }
     return static_cast<ssize_t>(got);
+}
+
+// `jump SELF label` rewinds the input file (LIGGGHTS's loops: label / next / jump SELF).
+// Seek the underlying file and recount the newlines before the new position, so error
+// messages keep naming the right line.
+int scriptSeek(void *c, off64_t *off, int whence)
+{
+    ScriptReader *r = static_cast<ScriptReader *>(c);
+    if (!r->fp || fseeko(r->fp, *off, whence) != 0) return -1;
+    off64_t pos = ftello(r->fp);
+    if (pos < 0) return -1;
+    rewind(r->fp);
+    r->newlines = 0;
+    for (off64_t i = 0; i < pos; ++i)
+    {
+        int ch = fgetc(r->fp);
+        if (ch == EOF) break;
+        if (ch == '\n') ++r->newlines;
+    }
+    *off = pos;
+    return 0;
 }
 
 int scriptClose(void *c)
@@ -339,7 +361,7 @@ int slm_lig_file(slm_lig *h, const char *path)
     h->scriptPath = path;
     if (h->me == 0)
     {
-        cookie_io_functions_t io = {scriptRead, nullptr, nullptr, scriptClose};
+        cookie_io_functions_t io = {scriptRead, nullptr, scriptSeek, scriptClose};
         FILE *in = fopencookie(&h->script, "r", io);
         // Unbuffered, so every byte LIGGGHTS has read is one it asked for: the newline
         // count is the line number of the command being executed.
@@ -387,6 +409,16 @@ double slm_lig_time(slm_lig *h)
 int64_t slm_lig_ntimestep(slm_lig *h)
 {
     return (h && h->lmp) ? static_cast<int64_t>(h->lmp->update->ntimestep) : 0;
+}
+
+void slm_lig_box(slm_lig *h, double lo[3], double hi[3], int periodic[3])
+{
+    for (int k = 0; k < 3; ++k)
+    {
+        lo[k] = (h && h->lmp && h->lmp->domain) ? h->lmp->domain->boxlo[k] : 0.0;
+        hi[k] = (h && h->lmp && h->lmp->domain) ? h->lmp->domain->boxhi[k] : 0.0;
+        periodic[k] = (h && h->lmp && h->lmp->domain) ? h->lmp->domain->periodicity[k] : 0;
+    }
 }
 
 int64_t slm_lig_natoms(slm_lig *h)

@@ -23,21 +23,25 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to case/DEM> [--log <file>]\n\
+const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to case/DEM> [--log <file>] [--var NAME VALUE ...]\n\
   Runs a LIGGGHTS 3.8 input script in <case>/DEM. Stand-alone it behaves like\n\
   `liggghts -in <script>`; spawned by slm-couple it speaks the slm_couple protocol.\n\
-  --log  LIGGGHTS log file, relative to case/DEM (default log.<script>)";
+  --log  LIGGGHTS log file, relative to case/DEM (default log.<script>)\n\
+  --var  defines `variable NAME index VALUE` before the script (like liggghts -var):\n\
+         the script's own `variable NAME index ...` then keeps VALUE";
 
 struct Args {
     case: PathBuf,
     script: String,
     log: Option<String>,
+    vars: Vec<(String, String)>,
 }
 
 fn parse_args() -> Result<Args, String> {
     let mut case = None;
     let mut script = None;
     let mut log = None;
+    let mut vars = Vec::new();
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
         let mut val = |name: &str| it.next().ok_or_else(|| format!("{name} needs a value"));
@@ -45,6 +49,14 @@ fn parse_args() -> Result<Args, String> {
             "--case" => case = Some(PathBuf::from(val("--case")?)),
             "--script" => script = Some(val("--script")?),
             "--log" => log = Some(val("--log")?),
+            "--var" => {
+                let name = val("--var")?;
+                let value = it.next().ok_or("--var needs a name and a value")?;
+                if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+                    return Err(format!("--var: '{name}' is not a LIGGGHTS variable name"));
+                }
+                vars.push((name, value));
+            }
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument '{other}'")),
         }
@@ -53,6 +65,7 @@ fn parse_args() -> Result<Args, String> {
         case: case.ok_or("--case is required")?,
         script: script.ok_or("--script is required")?,
         log,
+        vars,
     })
 }
 
@@ -132,6 +145,14 @@ impl Dem {
     fn write_restart(&self, path: &str) -> Result<(), Failure> {
         let p = CString::new(path).map_err(|_| Failure::bridge("restart name has a NUL"))?;
         check(unsafe { shim::slm_lig_write_restart(self.h, p.as_ptr()) })
+    }
+    fn natoms(&self) -> i64 {
+        unsafe { shim::slm_lig_natoms(self.h) }
+    }
+    fn bbox(&self) -> ([f64; 3], [f64; 3], [bool; 3]) {
+        let (mut lo, mut hi, mut per) = ([0.0; 3], [0.0; 3], [0 as c_int; 3]);
+        unsafe { shim::slm_lig_box(self.h, lo.as_mut_ptr(), hi.as_mut_ptr(), per.as_mut_ptr()) };
+        (lo, hi, [per[0] != 0, per[1] != 0, per[2] != 0])
     }
     fn close(self) {
         unsafe { shim::slm_lig_close(self.h) }
@@ -334,6 +355,54 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
     }
 }
 
+/// After the script's set-up and before HELLO: every particle must lie inside the box (in
+/// its non-periodic directions) and have a positive radius; otherwise the run is refused
+/// with the offending ids. Collective: every rank gets the same verdict.
+fn check_particles(dem: &Dem, me: i32, script: &str) -> Result<(), Failure> {
+    if dem.natoms() == 0 {
+        return Ok(());
+    }
+    let parts = dem.gather(me == 0)?;
+    let (lo, hi, per) = dem.bbox();
+    let mut text = String::new();
+    if me == 0 {
+        let list = |ids: &[i64]| -> String {
+            let shown: Vec<String> = ids.iter().take(20).map(|i| i.to_string()).collect();
+            let more = if ids.len() > 20 { format!(" (and {} more)", ids.len() - 20) } else { String::new() };
+            format!("{}{more}", shown.join(", "))
+        };
+        let outside: Vec<i64> = parts
+            .iter()
+            .filter(|p| (0..3).any(|k| !per[k] && (p.x[k] < lo[k] || p.x[k] > hi[k]) || !p.x[k].is_finite()))
+            .map(|p| p.id)
+            .collect();
+        let bad_r: Vec<i64> = parts.iter().filter(|p| !(p.radius > 0.0)).map(|p| p.id).collect();
+        let mut msgs = Vec::new();
+        if !outside.is_empty() {
+            msgs.push(format!(
+                "{} particle(s) outside the domain [{:e}, {:e}] x [{:e}, {:e}] x [{:e}, {:e}] m: ids {}",
+                outside.len(), lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], list(&outside)
+            ));
+        }
+        if !bad_r.is_empty() {
+            msgs.push(format!("{} particle(s) with non-positive radius: ids {}", bad_r.len(), list(&bad_r)));
+        }
+        if !msgs.is_empty() {
+            text = format!("{script}: after the set-up, {}", msgs.join("; "));
+        }
+    }
+    let mut bad = [(!text.is_empty()) as u8];
+    bcast_nospin(dem_world(dem), 0, &mut bad);
+    if bad[0] == 0 {
+        return Ok(());
+    }
+    Err(Failure::bridge(text))
+}
+
+fn dem_world(_dem: &Dem) -> ffi::MPI_Comm {
+    unsafe { ffi::RSMPI_COMM_WORLD }
+}
+
 fn send_error(parent: ffi::MPI_Comm, text: &str) {
     let mut h = header(SLM_MSG_ERROR, -1);
     h.flags = SLM_ROLE_DEM as i32;
@@ -393,6 +462,11 @@ fn main() -> ExitCode {
 
     let result = (|| -> Result<Option<Dem>, (Failure, Option<Dem>)> {
         let dem = Dem::open(world, &log, !spawned).map_err(|f| (f, None))?;
+        for (name, value) in &args.vars {
+            if let Err(f) = dem.command(&format!("variable {name} index {value}")) {
+                return Err((f, Some(dem)));
+            }
+        }
         if spawned {
             // Lets a script tell the coupled run from a stand-alone one
             // (`variable slm_coupled index 0` in the script keeps this value).
@@ -402,6 +476,11 @@ fn main() -> ExitCode {
         }
         if let Err(f) = dem.file(&args.script) {
             return Err((f, Some(dem)));
+        }
+        if spawned {
+            if let Err(f) = check_particles(&dem, me, &args.script) {
+                return Err((f, Some(dem)));
+            }
         }
         if spawned {
             if let Err(f) = serve(&dem, world, parent, me, nranks) {
