@@ -11,6 +11,7 @@ mod error;
 mod foamdict;
 mod harness;
 mod liggghts_script;
+mod powder;
 mod preprocess;
 mod results;
 mod run;
@@ -88,6 +89,32 @@ enum Cmd {
         #[arg(long)]
         list: bool,
     },
+    /// Make a case's powder bed: run DEM/in.liggghts_init with slm-dem (rain, settle, cut
+    /// to the layer, settle), write DEM/bed/, report packing fraction and size distribution
+    Powder {
+        /// Case directory with DEM/in.liggghts_init
+        case: PathBuf,
+        /// Layer thickness, m (default: the script's `variable layer index ...`)
+        #[arg(long)]
+        layer: Option<f64>,
+        /// slm-dem ranks (mpirun -np N)
+        #[arg(long, default_value_t = 1)]
+        procs: i64,
+        /// Insertion seed (a prime)
+        #[arg(long)]
+        seed: Option<i64>,
+        /// More script variables, NAME=VALUE (passed as `slm-dem --var NAME VALUE`)
+        #[arg(long = "var", value_name = "NAME=VALUE")]
+        vars: Vec<String>,
+        /// The script in DEM/
+        #[arg(long, default_value = "in.liggghts_init")]
+        script: String,
+        /// Replace a bed an earlier `slm-couple powder` wrote
+        #[arg(long)]
+        overwrite: bool,
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -137,6 +164,19 @@ fn main() {
                 exit::OK
             } else {
                 report(validate::run(&names, quick))
+            }
+        }
+        Cmd::Powder { case, layer, procs, seed, vars, script, overwrite, quiet } => {
+            let vars = vars
+                .iter()
+                .map(|v| v.split_once('=').map(|(a, b)| (a.to_string(), b.to_string())))
+                .collect::<Option<Vec<_>>>();
+            match vars {
+                None => report(Err(Failure::Case(error::CaseError::Results("--var wants NAME=VALUE".into())))),
+                Some(vars) => {
+                    let o = powder::PowderOptions { case, layer, procs, seed, vars, script, overwrite, quiet };
+                    report(powder::powder(&o).map(|_| ()))
+                }
             }
         }
         Cmd::Bench { names, list } => {

@@ -66,7 +66,9 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     if let Ok(rd) = std::fs::read_dir(&case.root) {
         for e in rd.flatten() {
             let name = e.file_name().to_string_lossy().to_string();
-            if name.starts_with("log.") || name == "summary.json" || name == "pictures" {
+            // pictures/ that holds only what `slm-couple powder` wrote is not a run's output.
+            let powder_only = name == "pictures" && crate::powder::only_powder_files(&case.root, &e.path());
+            if name.starts_with("log.") || name == "summary.json" || (name == "pictures" && !powder_only) {
                 out.push(name);
             }
         }
