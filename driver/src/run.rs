@@ -334,6 +334,7 @@ fn couple<'a>(
         let mut rec = StepRecord { step: k, t1, ..Default::default() };
 
         // 1. DEM advances couplingInterval with the last forces and torques.
+        let phase = Instant::now();
         if let Some(d) = &dem {
             let mut h = transport::header(SLM_MSG_ADVANCE, k);
             h.nsteps = case.dem_steps_per_coupling;
@@ -350,6 +351,8 @@ fn couple<'a>(
             }
         }
         rec.n_particles = particles.len() as i64;
+        rec.dem_phase = phase.elapsed().as_secs_f64();
+        let phase = Instant::now();
 
         // 2-6. CFD paints the particles, checks melting, solves heat, interface and flow
         // up to t1 and integrates the hydrodynamic load on each particle.
@@ -375,11 +378,14 @@ fn couple<'a>(
             rec.cells_painted = r.n_cells_painted;
         }
 
+        rec.cfd_phase = phase.elapsed().as_secs_f64();
         // Melted particles leave DEM; the new loads apply from the next DEM step on.
+        let phase = Instant::now();
         if let Some(d) = &dem {
             d.send(transport::header(SLM_MSG_FORCES, k), &forces);
             d.send(transport::header(SLM_MSG_MELT, k), &melts);
         }
+        rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
         rec.wall = step_start.elapsed().as_secs_f64();
         if k == 0 || k + 1 == case.n_coupling_steps {

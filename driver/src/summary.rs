@@ -23,6 +23,12 @@ pub struct StepRecord {
     pub cells_painted: i64,
     pub dem_wall: f64,
     pub dem_cpu: f64,
+    /// Driver's wall time from sending ADVANCE to DEM until its DONE arrived, s.
+    pub dem_phase: f64,
+    /// Driver's wall time from sending ADVANCE to the CFD until its DONE arrived, s.
+    pub cfd_phase: f64,
+    /// Driver's wall time to hand FORCES and MELT to DEM, s.
+    pub dem_send: f64,
 }
 
 #[derive(Debug, Default, Serialize)]

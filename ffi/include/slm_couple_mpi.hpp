@@ -4,7 +4,7 @@
 // Open MPI's blocking receive busy-polls. On a 2-core machine the program that waits
 // (the DEM while the CFD works, and vice versa) would take the core the other needs, so
 // every wait here polls with MPI_Iprobe / MPI_Test and sleeps between polls, backing off
-// from 20 us to 2 ms. The latency this adds is far below one CFD or DEM step.
+// from 20 us to 0.5 ms (a wake-up every 0.5 ms costs well under 1 % of a core). The latency this adds is far below one CFD or DEM step.
 #ifndef SLM_COUPLE_MPI_HPP
 #define SLM_COUPLE_MPI_HPP
 
@@ -36,7 +36,7 @@ inline void waitNoSpin(MPI_Request* req, MPI_Status* status = MPI_STATUS_IGNORE)
     while (!done)
     {
         napFor(ns);
-        if (ns < 2000000L) ns = ns * 3 / 2;
+        if (ns < 500000L) ns = ns * 3 / 2;
         MPI_Test(req, &done, status);
     }
 }
@@ -50,7 +50,7 @@ inline void probeNoSpin(int src, int tag, MPI_Comm comm, MPI_Status* status)
     while (!flag)
     {
         napFor(ns);
-        if (ns < 2000000L) ns = ns * 3 / 2;
+        if (ns < 500000L) ns = ns * 3 / 2;
         MPI_Iprobe(src, tag, comm, &flag, status);
     }
 }

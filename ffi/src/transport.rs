@@ -2,7 +2,7 @@
 //!
 //! Open MPI's blocking receive busy-polls, so a program waiting for the other solver would
 //! take a core the working one needs. Every wait here is `MPI_Iprobe` + sleep with a back-off
-//! from 20 us to 2 ms, and it calls a `check` closure between polls so the caller can give up
+//! from 20 us to 0.5 ms, and it calls a `check` closure between polls so the caller can give up
 //! (a solver died, a deadline passed) instead of hanging.
 
 use crate::wire::slm_msg_header;
@@ -100,7 +100,7 @@ pub fn probe_nospin<E>(
     check: &mut dyn FnMut() -> Result<(), E>,
 ) -> Result<(), TransportError<E>> {
     let mut nap = Duration::from_micros(20);
-    let max = Duration::from_millis(2);
+    let max = Duration::from_micros(500);
     loop {
         let mut flag: c_int = 0;
         let mut status: ffi::MPI_Status = unsafe { std::mem::zeroed() };
@@ -197,7 +197,7 @@ pub fn bcast_nospin<T: Record>(comm: ffi::MPI_Comm, root: i32, buf: &mut [T]) {
 /// MPI_Wait without spinning.
 pub fn wait_nospin(req: &mut ffi::MPI_Request) {
     let mut nap = Duration::from_micros(20);
-    let max = Duration::from_millis(2);
+    let max = Duration::from_micros(500);
     loop {
         let mut flag: c_int = 0;
         unsafe { ffi::MPI_Test(req, &mut flag, ffi::RSMPI_STATUS_IGNORE) };

@@ -49,6 +49,9 @@ fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
         let cfd_coupling = mean(&|s| g(s, "cfd_coupling"));
         let wall = mean(&|s| g(s, "wall"));
         out.push((format!("particles={n} transfer_through_driver_per_round"), transfer, "s".into()));
+        out.push((format!("particles={n} dem_phase_minus_dem_work"), mean(&|s| g(s, "dem_phase") - g(s, "dem_wall")), "s".into()));
+        out.push((format!("particles={n} forces_to_dem"), mean(&|s| g(s, "dem_send")), "s".into()));
+        out.push((format!("particles={n} cfd_phase_minus_cfd_work"), mean(&|s| g(s, "cfd_phase") - g(s, "cfd_wall")), "s".into()));
         out.push((format!("particles={n} cfd_painting_and_exchange_per_round"), cfd_coupling, "s".into()));
         out.push((format!("particles={n} exchange_round_total"), transfer + cfd_coupling, "s".into()));
         out.push((format!("particles={n} coupling_step_wall"), wall, "s".into()));
