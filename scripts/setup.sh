@@ -10,7 +10,8 @@ stamp() { printf 'setup: %-34s %6.1f s\n' "$1" "$(echo "$(date +%s.%N) - $2" | b
 
 # --- Debian packages -----------------------------------------------------------------
 packages=(openfoam libopenfoam liggghts libliggghts-dev openmpi-bin libopenmpi-dev
-          libclang-dev clang dpkg-dev flex bison g++ make bc pkg-config)
+          libclang-dev clang dpkg-dev flex bison g++ make bc pkg-config bzip2
+          libfontconfig1-dev fonts-dejavu-core)
 t=$(date +%s.%N)
 missing=()
 for p in "${packages[@]}"; do
