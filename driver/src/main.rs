@@ -12,11 +12,13 @@ mod foamdict;
 mod harness;
 mod liggghts_script;
 mod powder;
+mod pictures;
 mod preprocess;
 mod results;
 mod run;
 mod solver;
 mod summary;
+mod tracks;
 mod validate;
 mod validations;
 
@@ -115,6 +117,9 @@ enum Cmd {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// (internal) one stand-in-driver session with slm-dem for the DEM validations
+    #[command(hide = true)]
+    DemProbe { kind: String, case: PathBuf, np: i32 },
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -179,6 +184,7 @@ fn main() {
                 }
             }
         }
+        Cmd::DemProbe { kind, case, np } => validations::dem::probe_main(&kind, &case, np),
         Cmd::Bench { names, list } => {
             if list {
                 bench::list();

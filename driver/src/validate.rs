@@ -15,6 +15,7 @@ pub struct Validation {
 pub fn all() -> Vec<Validation> {
     let mut v = Vec::new();
     v.extend_from_slice(crate::validations::coupling::VALIDATIONS);
+    v.extend_from_slice(crate::validations::dem::VALIDATIONS);
     v
 }
 

@@ -2,3 +2,4 @@
 //! `validate::all` lists them.
 
 pub mod coupling;
+pub mod dem;
