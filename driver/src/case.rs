@@ -19,6 +19,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("demProcs", "number of slm-dem ranks (>= 1)"),
     ("demScript", "LIGGGHTS input script in DEM/ that slm-dem runs (default in.liggghts_run)"),
     ("meltCriterion", "liquidus or solidus: the temperature at which a particle is deleted"),
+    ("particleTrackInterval", "coupling steps between records of every particle in case/particles.csv (0: none; default 1)"),
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
 ];
 
@@ -38,6 +39,8 @@ pub struct Case {
     pub start_time: f64,
     pub end_time: f64,
     pub n_coupling_steps: i64,
+    /// Coupling steps between particle records (0: none).
+    pub track_interval: i64,
 }
 
 /// How many whole `step`s fit in `span`, or None if it is not (close to) a whole number.
@@ -139,6 +142,10 @@ impl Case {
                 return Err(CaseError::entry(&coupling.path, "meltCriterion", format!("'{m}': expected liquidus or solidus")));
             }
         }
+        let track_interval = coupling.integer("particleTrackInterval", "a whole number of coupling steps")?.unwrap_or(1);
+        if track_interval < 0 {
+            return Err(CaseError::entry(&coupling.path, "particleTrackInterval", format!("{track_interval}: expected >= 0")));
+        }
         let script_name = coupling.value("demScript")?.unwrap_or_else(|| "in.liggghts_run".into());
         let dem_dir = root.join("DEM");
         let dem_script = dem_dir.join(&script_name);
@@ -207,6 +214,7 @@ impl Case {
             start_time,
             end_time,
             n_coupling_steps,
+            track_interval,
         })
     }
 }

@@ -161,6 +161,8 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     if case.dem {
         manifest.record("log.slm-dem")?;
         manifest.record("DEM/post")?;
+        manifest.record("particles.csv")?;
+        manifest.record("pictures")?;
         manifest.record(format!("DEM/log.{}", case.dem_script.file_name().unwrap().to_string_lossy()))?;
     }
     for r in 1..case.cfd_procs.max(case.dem_procs) {
@@ -243,6 +245,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             }
             record_time_dirs(&case, &mut manifest)?;
             summary.write(&case.root.join("summary.json"))?;
+            draw_pictures(&case, &mut say);
             drop(universe);
             say(&format!(
                 "done: {} coupling steps in {:.2} s; summary in {}",
@@ -267,6 +270,25 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             unsafe { ffi::MPI_Abort(ffi::RSMPI_COMM_WORLD, crate::error::exit::RUN_FAILED) };
             unreachable!()
         }
+    }
+}
+
+/// Pictures from what the run wrote; a picture that cannot be drawn is a warning, since
+/// the results themselves are complete.
+fn draw_pictures(case: &Case, say: &mut dyn FnMut(&str)) {
+    let csv = case.root.join("particles.csv");
+    if !csv.is_file() {
+        return;
+    }
+    let dir = case.root.join("pictures");
+    let out = dir.join("particle_paths.png");
+    let res = std::fs::create_dir_all(&dir)
+        .map_err(|e| e.to_string())
+        .and_then(|_| crate::tracks::read(&csv).map_err(|e| e.to_string()))
+        .and_then(|rows| crate::pictures::particle_paths(&rows, &out).map_err(|e| e.to_string()));
+    match res {
+        Ok(()) => say(&format!("picture: {}", out.display())),
+        Err(e) => eprintln!("slm-couple: warning: could not draw {}: {e}", out.display()),
     }
 }
 
@@ -326,6 +348,13 @@ fn couple<'a>(
     }
 
     let mut particles: Vec<slm_particle> = Vec::new();
+    let mut tracks = match (&dem, case.track_interval) {
+        (Some(_), n) if n > 0 => Some(
+            crate::tracks::Tracks::create(&case.root.join("particles.csv"), n)
+                .map_err(|e| format!("cannot write {}: {e}", case.root.join("particles.csv").display()))?,
+        ),
+        _ => None,
+    };
     let mut last_progress = Instant::now() - Duration::from_secs(10);
     for k in 0..case.n_coupling_steps {
         let t0 = case.start_time + k as f64 * case.coupling_interval;
@@ -387,6 +416,9 @@ fn couple<'a>(
         }
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
+        if let Some(t) = tracks.as_mut() {
+            t.record(k, t1, &particles, &forces).map_err(|e| format!("cannot write particles.csv: {e}"))?;
+        }
         rec.wall = step_start.elapsed().as_secs_f64();
         if k == 0 || k + 1 == case.n_coupling_steps {
             let ex = Exchange::new(k, &particles, &forces);
