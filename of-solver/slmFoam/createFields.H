@@ -1,3 +1,21 @@
+// Scene settings: laser, materials and which physics the scene uses
+// (constant/slmProperties, slmFoam's own file; optional: without it the scene
+// is the isothermal flow)
+IOdictionary slmProperties
+(
+    IOobject
+    (
+        "slmProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    )
+);
+
+const physicsSwitches physics(slmProperties);
+physics.report(Info);
+
 Info<< "Reading field p_rgh\n" << endl;
 volScalarField p_rgh
 (

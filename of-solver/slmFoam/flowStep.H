@@ -1,22 +1,6 @@
-// One time step of the flow: adjustable deltaT, then PIMPLE with isoAdvector
+// The flow of one time step: PIMPLE with isoAdvector (steps 5-6 of the
+// paper's procedure: VoF, then momentum and pressure)
 
-#include "readTimeControls.H"
-#include "CourantNo.H"
-#include "alphaCourantNo.H"
-#include "setDeltaT.H"
-
-if (coupling.active())
-{
-    // Land the last sub-step of the coupling step exactly on its end
-    coupling.adjustDeltaT();
-}
-
-++runTime;
-coupling.countSubStep();
-
-Info<< "Time = " << runTime.timeName() << nl << endl;
-
-// --- Pressure-velocity PIMPLE corrector loop
 while (pimple.loop())
 {
     #include "alphaControls.H"
@@ -42,7 +26,3 @@ while (pimple.loop())
         turbulence->correct();
     }
 }
-
-runTime.write();
-
-runTime.printExecutionTime(Info);

@@ -29,6 +29,7 @@ Description
 
 #include "couplingInterface.H"
 #include "particlePainter.H"
+#include "physicsSwitches.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,7 +78,7 @@ int main(int argc, char *argv[])
 
                 while (coupling.stepRunning())
                 {
-                    #include "flowStep.H"
+                    #include "solveStep.H"
                 }
 
                 #include "sendParticleLoads.H"
@@ -89,7 +90,7 @@ int main(int argc, char *argv[])
         {
             while (runTime.run())
             {
-                #include "flowStep.H"
+                #include "solveStep.H"
             }
         }
     }

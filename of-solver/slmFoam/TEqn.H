@@ -1,0 +1,1 @@
+// energy equation: placeholder until the heat fields land

@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Class
+    Foam::physicsSwitches
+
+Description
+    Which physical terms a scene uses: the sub-dictionary `physics` of
+    constant/slmProperties, one switch per term.
+
+        physics
+        {
+            // energy equation (TEqn.H)
+            energy          on;     // solve the energy equation at all
+            laser           on;     // laser source S_l (Eqs. 5-8)
+            attenuation     on;     // on: Beer-Lambert column absorption
+                                    // off: absorbed in the first metal cell
+            latentHeat      on;     // latent heat of fusion (alpha_m)
+            convection      on;     // h_c (T - T_ref) at the metal surface
+            radiation       on;     // emissivity sigma (T^4 - T_ref^4)
+            evaporation     on;     // evaporation cooling
+            viscousDissipation off;
+
+            // flow (UEqn.H, pEqn.H, alphaEqn*)
+            flow            on;     // momentum, pressure and VoF at all
+            buoyancy        on;     // default on
+            surfaceTension  on;     // default on
+            marangoni       on;
+            recoil          on;
+            darcy           on;
+        }
+
+    Every entry is optional; the defaults are in the table of the .C file
+    (flow, buoyancy and surfaceTension on -- the isothermal interIsoFoam
+    scene --, energy and every thermal term off). A keyword that is not a known
+    switch is a FatalIOError naming the file and the entry. A term whose
+    switch is off is not built and not assembled (the solver constructs its
+    objects conditionally on these switches).
+
+    Without constant/slmProperties the scene is the isothermal flow.
+
+    Use:  if (physics.on("marangoni")) ...   (unknown name: FatalError, so a
+    typo in the solver is caught the first time the code runs)
+
+SourceFiles
+    physicsSwitches.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef physicsSwitches_H
+#define physicsSwitches_H
+
+#include "dictionary.H"
+#include "Switch.H"
+#include "HashTable.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class physicsSwitches
+{
+    // Private data
+
+        //- Name of the file the switches came from (for messages)
+        fileName source_;
+
+        //- Switch of every known term
+        HashTable<bool> on_;
+
+        //- Known terms, in the order of the log
+        wordList order_;
+
+
+public:
+
+    // Constructors
+
+        //- Read (and validate) the sub-dictionary `physics` of slmDict;
+        //  no `physics` entry: all defaults
+        explicit physicsSwitches(const dictionary& slmDict);
+
+        //- All defaults (no slmProperties)
+        physicsSwitches();
+
+
+    // Member functions
+
+        //- Is the term on? (unknown term: FatalError)
+        bool on(const word& term) const;
+
+        //- The known terms with their defaults (name, default, description)
+        static const wordList& known();
+
+        //- Print the active (and inactive) terms to the log
+        void report(Ostream& os) const;
+};
+
+
+} // End namespace Foam
+
+#endif
