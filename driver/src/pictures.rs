@@ -39,7 +39,13 @@ pub fn particle_paths(rows: &[Row], out: &Path) -> DrawResult {
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, z0..z1)?;
-    chart.configure_mesh().x_desc("x (um)").y_desc("z (um)").draw()?;
+    chart
+        .configure_mesh()
+        .x_desc("x (um)")
+        .y_desc("z (um)")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 14))
+        .draw()?;
     let n = by_id.len().max(1);
     for (i, (_, path)) in by_id.iter().enumerate() {
         let c = ViridisRGB::get_color(i as f64 / n as f64);
@@ -49,6 +55,72 @@ pub fn particle_paths(rows: &[Row], out: &Path) -> DrawResult {
         chart.draw_series(std::iter::once(Circle::new((first.x[0] * um, first.x[2] * um), px.max(1.0) as i32, c.mix(0.35).filled())))?;
         chart.draw_series(LineSeries::new(path.iter().map(|r| (r.x[0] * um, r.x[2] * um)), c.stroke_width(2)))?;
     }
+    root.present()?;
+    Ok(())
+}
+
+/// The metal height over the plate, seen from above (x-y), in um: per column, the bottom
+/// plus the metal fraction (melt and particles) times the cell heights.
+pub fn height_map(xs: &[f64], ys: &[f64], h: &[f64], title: &str, out: &Path) -> DrawResult {
+    let um = 1e6;
+    if xs.is_empty() || ys.is_empty() {
+        return Ok(());
+    }
+    let dx = if xs.len() > 1 { xs[1] - xs[0] } else { 1e-6 };
+    let dy = if ys.len() > 1 { ys[1] - ys[0] } else { 1e-6 };
+    let (x0, x1) = ((xs[0] - 0.5 * dx) * um, (xs[xs.len() - 1] + 0.5 * dx) * um);
+    let (y0, y1) = ((ys[0] - 0.5 * dy) * um, (ys[ys.len() - 1] + 0.5 * dy) * um);
+    let finite: Vec<f64> = h.iter().copied().filter(|v| v.is_finite()).collect();
+    let lo = finite.iter().copied().fold(f64::MAX, f64::min) * um;
+    let hi = finite.iter().copied().fold(f64::MIN, f64::max) * um;
+    let span = (hi - lo).max(1e-9);
+    let w = 1000u32;
+    let plot_h = ((w as f64 - 200.0) * (y1 - y0) / (x1 - x0)).clamp(200.0, 900.0) as u32;
+    let root = BitMapBackend::new(out, (w, plot_h + 110)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (main, legend) = root.split_horizontally(w - 130);
+    let mut chart = ChartBuilder::on(&main)
+        .caption(title, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (um)")
+        .y_desc("y (um)")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    chart.draw_series(xs.iter().enumerate().flat_map(|(ix, x)| {
+        ys.iter().enumerate().filter_map(move |(iy, y)| {
+            let v = h[iy * xs.len() + ix];
+            v.is_finite().then(|| {
+                let c = ViridisRGB::get_color((v * um - lo) / span);
+                Rectangle::new([((x - 0.5 * dx) * um, (y - 0.5 * dy) * um), ((x + 0.5 * dx) * um, (y + 0.5 * dy) * um)], c.filled())
+            })
+        })
+    }))?;
+    // Colour scale.
+    let mut bar = ChartBuilder::on(&legend)
+        .margin_top(40)
+        .margin_bottom(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, lo..(lo + span))?;
+    bar.configure_mesh()
+        .disable_x_axis()
+        .disable_mesh()
+        .y_desc("height (um)")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    let n = 100;
+    bar.draw_series((0..n).map(|k| {
+        let a = lo + span * k as f64 / n as f64;
+        let b = lo + span * (k + 1) as f64 / n as f64;
+        Rectangle::new([(0.0, a), (1.0, b)], ViridisRGB::get_color(k as f64 / n as f64).filled())
+    }))?;
     root.present()?;
     Ok(())
 }

@@ -243,9 +243,9 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             if let Some(mut d) = dem {
                 d.solver.disconnect();
             }
+            describe_scene(&env, &case, &mut summary, &mut say);
             record_time_dirs(&case, &mut manifest)?;
             summary.write(&case.root.join("summary.json"))?;
-            draw_pictures(&case, &mut say);
             drop(universe);
             say(&format!(
                 "done: {} coupling steps in {:.2} s; summary in {}",
@@ -273,23 +273,32 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     }
 }
 
-/// Pictures from what the run wrote; a picture that cannot be drawn is a warning, since
-/// the results themselves are complete.
-fn draw_pictures(case: &Case, say: &mut dyn FnMut(&str)) {
-    let csv = case.root.join("particles.csv");
-    if !csv.is_file() {
+/// The scene's figures and pictures from what the run wrote; one that cannot be made is a
+/// warning, since the results themselves are complete.
+fn describe_scene(env: &Environment, case: &Case, summary: &mut Summary, say: &mut dyn FnMut(&str)) {
+    let mut scene = crate::post::Scene { particles_melted: summary.steps.iter().map(|s| s.n_melted).sum(), ..Default::default() };
+    crate::post::particles(case, &mut scene);
+    let dir = case.root.join("pictures");
+    if let Err(e) = std::fs::create_dir_all(&dir) {
+        eprintln!("slm-couple: warning: cannot create {}: {e}", dir.display());
         return;
     }
-    let dir = case.root.join("pictures");
-    let out = dir.join("particle_paths.png");
-    let res = std::fs::create_dir_all(&dir)
-        .map_err(|e| e.to_string())
-        .and_then(|_| crate::tracks::read(&csv).map_err(|e| e.to_string()))
-        .and_then(|rows| crate::pictures::particle_paths(&rows, &out).map_err(|e| e.to_string()));
-    match res {
-        Ok(()) => say(&format!("picture: {}", out.display())),
-        Err(e) => eprintln!("slm-couple: warning: could not draw {}: {e}", out.display()),
+    let csv = case.root.join("particles.csv");
+    if csv.is_file() {
+        let out = dir.join("particle_paths.png");
+        match crate::tracks::read(&csv).map_err(|e| e.to_string()).and_then(|rows| crate::pictures::particle_paths(&rows, &out).map_err(|e| e.to_string())) {
+            Ok(()) => say(&format!("picture: {}", out.display())),
+            Err(e) => eprintln!("slm-couple: warning: could not draw {}: {e}", out.display()),
+        }
     }
+    if case.cfd_procs == 1 {
+        match crate::post::surface(env, case, &mut scene, &dir) {
+            Ok(Some(p)) => say(&format!("picture: {}", p.display())),
+            Ok(None) => {}
+            Err(e) => eprintln!("slm-couple: warning: no surface height map: {e}"),
+        }
+    }
+    summary.scene = Some(scene);
 }
 
 fn record_time_dirs(case: &Case, m: &mut results::Manifest) -> std::io::Result<()> {

@@ -93,6 +93,7 @@ pub struct Summary {
     pub programs: BTreeMap<String, ProgramCost>,
     pub first_exchange: Option<Exchange>,
     pub last_exchange: Option<Exchange>,
+    pub scene: Option<crate::post::Scene>,
     pub steps: Vec<StepRecord>,
     pub error: Option<String>,
 }
