@@ -91,18 +91,22 @@ impl<'a> Link<'a> {
         )
     }
 
-    /// Receive a header of `kind`; an ERROR message becomes the solver's own error text.
+    /// Receive a header of `kind` from rank 0; an ERROR message from any rank becomes the
+    /// solver's own error text.
     fn expect(&self, kind: u32, what: &str) -> Result<slm_msg_header, String> {
         let mut check = self.check();
-        let h = transport::recv_header(self.solver.comm, 0, &mut check).map_err(|e| self.fail(what, e))?;
+        let (h, src) = transport::recv_header_any(self.solver.comm, &mut check).map_err(|e| self.fail(what, e))?;
         if h.kind == SLM_MSG_ERROR as i32 {
-            let text: Vec<u8> = transport::recv_payload(self.solver.comm, 0, &h, &mut check).map_err(|e| self.fail(what, e))?;
+            let text: Vec<u8> = transport::recv_payload(self.solver.comm, src, &h, &mut check).map_err(|e| self.fail(what, e))?;
             return Err(format!(
-                "{} reported an error: {}\n  log: {}",
+                "{} (rank {src}) reported an error: {}\n  log: {}",
                 self.solver.name,
                 String::from_utf8_lossy(&text).trim(),
                 self.solver.log.display()
             ));
+        }
+        if src != 0 {
+            return Err(format!("{}: protocol error: message kind {} from rank {src}; only rank 0 talks to the driver", self.solver.name, h.kind));
         }
         if h.kind != kind as i32 {
             return Err(format!("{}: protocol error: expected message kind {kind} ({what}), got {}", self.solver.name, h.kind));

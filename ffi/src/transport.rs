@@ -99,6 +99,16 @@ pub fn probe_nospin<E>(
     tag: i32,
     check: &mut dyn FnMut() -> Result<(), E>,
 ) -> Result<(), TransportError<E>> {
+    probe_source(comm, src, tag, check).map(|_| ())
+}
+
+/// As probe_nospin, returning the rank the message comes from (for `src` = any source).
+fn probe_source<E>(
+    comm: ffi::MPI_Comm,
+    src: i32,
+    tag: i32,
+    check: &mut dyn FnMut() -> Result<(), E>,
+) -> Result<i32, TransportError<E>> {
     let mut nap = Duration::from_micros(20);
     let max = Duration::from_micros(500);
     loop {
@@ -106,7 +116,7 @@ pub fn probe_nospin<E>(
         let mut status: ffi::MPI_Status = unsafe { std::mem::zeroed() };
         unsafe { ffi::MPI_Iprobe(src, tag, comm, &mut flag, &mut status) };
         if flag != 0 {
-            return Ok(());
+            return Ok(status.MPI_SOURCE);
         }
         check().map_err(TransportError::Aborted)?;
         std::thread::sleep(nap);
@@ -137,6 +147,16 @@ pub fn recv_header<E>(
         );
     }
     Ok(hdr)
+}
+
+/// Receive one header from whichever rank of the remote group sends first, with that rank.
+/// Normal messages come from rank 0; any rank may send an ERROR before it goes down.
+pub fn recv_header_any<E>(
+    comm: ffi::MPI_Comm,
+    check: &mut dyn FnMut() -> Result<(), E>,
+) -> Result<(slm_msg_header, i32), TransportError<E>> {
+    let src = probe_source(comm, unsafe { ffi::RSMPI_ANY_SOURCE }, crate::wire::SLM_TAG_HEADER as i32, check)?;
+    recv_header(comm, src, check).map(|h| (h, src))
 }
 
 /// Receive the payload that `hdr` announces.
