@@ -16,19 +16,7 @@ pub fn tutorials() -> Result<PathBuf, Failure> {
         .ok_or_else(|| Failure::Environment("cannot find the tutorials/ folder (set SLM_COUPLE_HOME to the repository)".into()))
 }
 
-pub fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
-    std::fs::create_dir_all(to)?;
-    for e in std::fs::read_dir(from)? {
-        let e = e?;
-        let dst = to.join(e.file_name());
-        if e.file_type()?.is_dir() {
-            copy_tree(&e.path(), &dst)?;
-        } else {
-            std::fs::copy(e.path(), dst)?;
-        }
-    }
-    Ok(())
-}
+use crate::preprocess::copy_dir as copy_tree;
 
 /// A scratch copy of tutorials/<rel>, removed when dropped unless SLM_KEEP_SCRATCH is set.
 pub struct Scratch {

@@ -36,7 +36,8 @@ fn run_tool(env: &Environment, case: &Case, m: &mut Manifest, tool: &str, args: 
     Ok(())
 }
 
-fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
+/// Copy a folder recursively (`cp -r`).
+pub fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
     std::fs::create_dir_all(to)?;
     for e in std::fs::read_dir(from)? {
         let e = e?;
