@@ -14,6 +14,7 @@ pub struct Bench {
 pub fn all() -> Vec<Bench> {
     let mut v = Vec::new();
     v.extend_from_slice(crate::benches::exchange::BENCHES);
+    v.extend_from_slice(crate::benches::dem::BENCHES);
     v
 }
 

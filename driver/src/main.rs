@@ -121,7 +121,7 @@ enum Cmd {
     },
     /// (internal) one stand-in-driver session with slm-dem for the DEM validations
     #[command(hide = true)]
-    DemProbe { kind: String, case: PathBuf, np: i32 },
+    DemProbe { kind: String, case: PathBuf, np: i32, n: Option<i64> },
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -186,7 +186,7 @@ fn main() {
                 }
             }
         }
-        Cmd::DemProbe { kind, case, np } => validations::dem::probe_main(&kind, &case, np),
+        Cmd::DemProbe { kind, case, np, n } => validations::dem::probe_main(&kind, &case, np, n),
         Cmd::Bench { names, list } => {
             if list {
                 bench::list();

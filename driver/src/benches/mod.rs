@@ -1,3 +1,4 @@
 //! Benchmarks, one file per concern. Each file exports `BENCHES`, and `bench::all` lists them.
 
 pub mod exchange;
+pub mod dem;

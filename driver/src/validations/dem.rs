@@ -47,11 +47,18 @@ fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f
     Figure { name: name.into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall }
 }
 
-/// Run `slm-couple dem-probe kind case np` and return its PROBE json.
-fn probe(kind: &str, case: &Path, np: i32) -> Result<Value, Failure> {
+/// Run `slm-couple dem-probe kind case np [n]` and return its PROBE json.
+pub fn probe(kind: &str, case: &Path, np: i32) -> Result<Value, Failure> {
+    probe_n(kind, case, np, None)
+}
+
+pub fn probe_n(kind: &str, case: &Path, np: i32, n: Option<i64>) -> Result<Value, Failure> {
     let exe = std::env::current_exe()?;
     let mut c = std::process::Command::new(exe);
     c.arg("dem-probe").arg(kind).arg(case).arg(np.to_string());
+    if let Some(n) = n {
+        c.arg(n.to_string());
+    }
     if unsafe { libc::geteuid() } == 0 {
         c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
     }
@@ -182,14 +189,18 @@ fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
 }
 
 impl Child {
-    fn spawn(case: &Path, np: i32) -> Result<Child, String> {
+    fn spawn(case: &Path, np: i32, vars: &[(&str, String)]) -> Result<Child, String> {
         let env = crate::env::Environment::discover();
         let exe = env.slm_dem.ok_or("slm-dem is not built")?;
         let exe = CString::new(exe.to_string_lossy().as_bytes()).unwrap();
-        let args: Vec<CString> = ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")]
+        let mut a: Vec<String> = ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")]
             .iter()
-            .map(|s| CString::new(*s).unwrap())
+            .map(|s| s.to_string())
             .collect();
+        for (k, v) in vars {
+            a.extend(["--var".to_string(), k.to_string(), v.clone()]);
+        }
+        let args: Vec<CString> = a.iter().map(|s| CString::new(s.as_str()).unwrap()).collect();
         let mut argv: Vec<*mut c_char> = args.iter().map(|a| a.as_ptr() as *mut c_char).collect();
         argv.push(std::ptr::null_mut());
         let mut comm: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
@@ -333,19 +344,45 @@ fn probe_gather(c: &Child) -> Result<Value, String> {
     Ok(json!({ "initial": row(&p0), "after_2000_steps": row(&p1) }))
 }
 
-/// `slm-couple dem-probe KIND CASE NP` (hidden): one stand-in driver session with slm-dem.
-pub fn probe_main(kind: &str, case: &Path, np: i32) -> i32 {
+/// Time `rounds` gather + scatter rounds: ADVANCE(0) -> PARTICLES + DONE, then FORCES for
+/// every particle (applied by slm-dem before it serves the next ADVANCE).
+fn probe_bench(c: &Child, rounds: usize) -> Result<Value, String> {
+    let (p, _) = c.advance(0, 0)?;
+    let forces: Vec<slm_particle_force> =
+        p.iter().map(|q| slm_particle_force { id: q.id, force: [1e-12, 0.0, 0.0], ..Default::default() }).collect();
+    c.send(header(SLM_MSG_FORCES, 0), &forces);
+    c.advance(0, 0)?; // warm-up round
+    let t0 = Instant::now();
+    for k in 0..rounds {
+        let (p, _) = c.advance(k as i64 + 1, 0)?;
+        if p.len() != forces.len() {
+            return Err(format!("{} particles, expected {}", p.len(), forces.len()));
+        }
+        c.send(header(SLM_MSG_FORCES, k as i64 + 1), &forces);
+    }
+    c.advance(rounds as i64 + 1, 0)?; // the last scatter is done when this answers
+    let per = t0.elapsed().as_secs_f64() / rounds as f64;
+    Ok(json!({ "n": p.len(), "rounds": rounds, "seconds_per_round": per }))
+}
+
+/// `slm-couple dem-probe KIND CASE NP [N]` (hidden): one stand-in driver session with slm-dem.
+pub fn probe_main(kind: &str, case: &Path, np: i32, n: Option<i64>) -> i32 {
     let Some(_universe) = mpi::initialize() else {
         eprintln!("dem-probe: MPI was already initialised");
         return 4;
     };
     let r = (|| -> Result<Value, String> {
-        let c = Child::spawn(case, np)?;
+        let vars: Vec<(&str, String)> = match (kind, n) {
+            ("bench", Some(n)) => vec![("nside", ((n as f64).cbrt().round() as i64).to_string())],
+            _ => vec![],
+        };
+        let c = Child::spawn(case, np, &vars)?;
         let (_h, _) = c.expect(SLM_MSG_HELLO)?;
         let v = match kind {
             "motion" => probe_motion(&c)?,
             "delete" => probe_delete(&c)?,
             "gather" => probe_gather(&c)?,
+            "bench" => probe_bench(&c, match n.unwrap_or(1000) { n if n <= 2000 => 50, n if n <= 20000 => 20, _ => 5 })?,
             other => return Err(format!("unknown probe '{other}'")),
         };
         c.stop()?;
