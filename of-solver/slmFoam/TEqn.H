@@ -1,1 +1,234 @@
-// energy equation: placeholder until the heat fields land
+// Energy equation (Eq. 4) in enthalpy form, over the whole domain
+//
+//   dH/dt + div(phi H) = div(k grad T) + S_l + mu_T (grad u + grad u^T) : grad u
+//                        - [q_conv + q_rad + q_evap] |grad alpha'| 2 rho_T C/(rho1 C1 + rho2 C2)
+//
+// H(T, alpha') = sensible + latent enthalpy per volume (slmThermo), so the
+// paper's C rho_T T and L_f rho_T alpha_m terms are one conserved quantity.
+// Enthalpy-consistent linearisation (Voller & Prakash 1987, Swaminathan &
+// Voller 1993): at iterate k, H(T) ~ H(T^k) + cEff^k (T - T^k), cEff = dH/dT;
+// repeat until H(T^{k+1}) matches its linearisation (residual in K below
+// energySolution.tolerance); the converged step conserves H exactly
+// (backward Euler), which the ledger below shows every step.
+
+{
+    // alpha' and the properties at T^n (alpha has not moved since the last
+    // step's TEqn: step order T, alpha, U, p)
+    alphaMetal = metalFraction(alpha1, voidfraction);
+    thermo->correct(T, alphaMetal, alpha1);
+
+    const scalarField& V = mesh.V();
+    const volScalarField H0(thermo->H(T, alphaMetal));
+    const scalar H0sum = gSum(V*H0.primitiveField());
+    ledgerVoF += H0sum - ledgerHPrev;    // enthalpy moved by VoF/particles
+
+    const scalar dt = runTime.deltaTValue();
+    const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1/dt);
+
+    // Laser source at T^n (explicit: its integral is the reported power)
+    if (laser.valid())
+    {
+        laser->update(T, alphaMetal);
+    }
+
+    // Metal-surface density of the losses (Eq. 4), at T^n
+    autoPtr<volScalarField> surf;
+    if (hConv > 0 || physics.on("radiation") || physics.on("evaporation"))
+    {
+        surf.reset
+        (
+            new volScalarField
+            (
+                "surfaceDensity",
+                mag(fvc::grad(alphaMetal))*2*thermo->rhoCp()/thermo->rhoCsum()
+            )
+        );
+    }
+    const scalar sigmaSB = constant::physicoChemical::sigma.value();
+    const scalar Rgas = constant::physicoChemical::R.value();
+    const slmMaterial& metal = thermo->metal();
+    // Evaporation: q = 0.82 Lv M p0/sqrt(2 pi M R T) exp(Lv M (T - T_LV)/(R T T_LV))
+    auto qEvap = [&](scalar t)
+    {
+        const scalar LM = metal.Lv()*metal.M();
+        return 0.82*LM*pAmbient/std::sqrt(2*constant::mathematical::pi*metal.M()*Rgas*t)
+            *std::exp(LM*(t - metal.Tlv())/(Rgas*t*metal.Tlv()));
+    };
+    auto dqEvap = [&](scalar t)
+    {
+        const scalar LM = metal.Lv()*metal.M();
+        return qEvap(t)*(-0.5/t + LM/(Rgas*t*t));
+    };
+
+    // Viscous dissipation (flow scenes only), at u^n
+    autoPtr<volScalarField> dissipation;
+    if (physics.on("viscousDissipation"))
+    {
+        const volTensorField gradU(fvc::grad(U));
+        dissipation.reset
+        (
+            new volScalarField("dissipation", mixture.mu()*(twoSymm(gradU) && gradU))
+        );
+    }
+
+    const surfaceScalarField kappaf("kappaf", fvc::interpolate(thermo->kappa()));
+
+    label iter = 0;
+    scalar residual = 0;
+    for (iter = 1; iter <= energyMaxIter; ++iter)
+    {
+        const volScalarField Tk("Tk", T);
+        const volScalarField Hk(thermo->H(T, alphaMetal));
+        const volScalarField cEff(thermo->cEff(T, alphaMetal));
+
+        fvScalarMatrix TEqn
+        (
+            fvm::Sp(rDeltaT*cEff, T) - rDeltaT*cEff*Tk + rDeltaT*(Hk - H0)
+          - fvm::laplacian(kappaf, T)
+        );
+
+        if (physics.on("flow"))
+        {
+            // Advection of H, implicit in T by deferred correction
+            const surfaceScalarField phiC("phiC", fvc::interpolate(cEff)*phi);
+            TEqn += fvc::div(phi, Hk, "div(phi,H)")
+              + fvm::div(phiC, T, "div(phiC,T)") - fvc::div(phiC, Tk, "div(phiC,T)");
+        }
+        if (laser.valid())
+        {
+            TEqn -= laser->S();
+        }
+        if (dissipation.valid())
+        {
+            TEqn -= dissipation();
+        }
+        if (physics.on("convection"))
+        {
+            TEqn += fvm::Sp(hConv*surf(), T) - hConv*TRef*surf();
+        }
+        if (physics.on("radiation"))
+        {
+            const volScalarField Tk3(pow3(Tk));
+            TEqn += fvm::Sp(4*emissivity*sigmaSB*surf()*Tk3, T)
+              - emissivity*sigmaSB*surf()*(3*Tk3*Tk + pow4(TRef));
+        }
+        if (physics.on("evaporation"))
+        {
+            volScalarField q("qEvap", surf()*0);
+            volScalarField dq("dqEvap", surf()*0);
+            forAll(q, i)
+            {
+                q[i] = qEvap(Tk[i]);
+                dq[i] = max(dqEvap(Tk[i]), 0);
+            }
+            TEqn += fvm::Sp(surf()*dq, T) + surf()*(q - dq*Tk);
+        }
+
+        TEqn.solve();
+
+        // Linearisation residual (K)
+        const volScalarField Hn(thermo->H(T, alphaMetal));
+        residual = gMax
+        (
+            mag(Hn - Hk - cEff*(T - Tk))().primitiveField()
+           /cEff.primitiveField()
+        );
+        if (residual < energyTolerance)
+        {
+            break;
+        }
+    }
+    iter = min(iter, energyMaxIter);
+
+    thermo->correct(T, alphaMetal, alpha1);
+
+    // Energy ledger (J): absorbed + boundary inflow + dissipation
+    //   = change of H + losses (+ enthalpy moved by VoF, reported apart)
+    const volScalarField Hn(thermo->H(T, alphaMetal));
+    const scalar Hsum = gSum(V*Hn.primitiveField());
+    scalar latentSum = 0;
+    forAll(T, i)
+    {
+        latentSum += V[i]*thermo->latent(T[i], alphaMetal[i]);
+    }
+    reduce(latentSum, sumOp<scalar>());
+
+    scalar pConv = 0, pRad = 0, pEvap = 0;
+    if (surf.valid())
+    {
+        const scalarField& sd = surf().primitiveField();
+        forAll(T, i)
+        {
+            const scalar w = V[i]*sd[i];
+            pConv += w*hConv*(T[i] - TRef);
+            if (physics.on("radiation"))
+            {
+                pRad += w*emissivity*sigmaSB*(pow4(T[i]) - pow4(TRef));
+            }
+            if (physics.on("evaporation"))
+            {
+                pEvap += w*qEvap(T[i]);
+            }
+        }
+    }
+    reduce(pConv, sumOp<scalar>());
+    reduce(pRad, sumOp<scalar>());
+    reduce(pEvap, sumOp<scalar>());
+
+    scalar pBoundary = 0;
+    forAll(T.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& Tp = T.boundaryField()[patchi];
+        if (!Tp.coupled())
+        {
+            pBoundary += gSum
+            (
+                kappaf.boundaryField()[patchi]*Tp.snGrad()
+               *mesh.magSf().boundaryField()[patchi]
+            );
+        }
+    }
+    const scalar pDiss =
+        dissipation.valid() ? gSum(V*dissipation().primitiveField()) : 0;
+    const scalar pAbs = laser.valid() ? laser->absorbed() : 0;
+    const scalar pTrans = laser.valid() ? laser->transmitted() : 0;
+    const scalar pLoss = pConv + pRad + pEvap;
+
+    ledgerAbsorbed += pAbs*dt;
+    ledgerTransmitted += pTrans*dt;
+    ledgerLosses += pLoss*dt;
+    ledgerBoundary += pBoundary*dt;
+    ledgerDissipation += pDiss*dt;
+    ledgerHPrev = Hsum;
+
+    const scalar dH = Hsum - ledgerH0 - ledgerVoF;
+    const scalar ledgerIn = ledgerAbsorbed + ledgerBoundary + ledgerDissipation;
+    const scalar ledgerScale =
+        max(max(ledgerAbsorbed, mag(dH)) + ledgerLosses + mag(ledgerBoundary), VSMALL);
+    ledgerError = (ledgerIn - ledgerLosses - dH)/ledgerScale;
+
+    Info<< "TEqn: iterations " << iter << ", residual " << residual
+        << " K, T min/max " << gMin(T.primitiveField()) << " "
+        << gMax(T.primitiveField()) << " K" << nl;
+    if (laser.valid())
+    {
+        Info<< "Laser: " << (laser->on() ? "on" : "off") << " at ("
+            << laser->position().x() << " " << laser->position().y()
+            << ") nominal " << laser->nominal() << " W incident "
+            << laser->incident() << " W absorbed " << pAbs
+            << " W transmitted " << pTrans << " W" << nl;
+    }
+    Info<< "Energy ledger: step power absorbed " << pAbs
+        << " W boundaries " << pBoundary << " W dissipation " << pDiss
+        << " W losses " << pLoss << " W (convection " << pConv
+        << " radiation " << pRad << " evaporation " << pEvap << ")" << nl
+        << "Energy ledger: cumulative absorbed " << ledgerAbsorbed
+        << " J transmitted " << ledgerTransmitted << " J boundaries "
+        << ledgerBoundary << " J dissipation " << ledgerDissipation
+        << " J losses " << ledgerLosses << " J dH " << dH
+        << " J (sensible " << dH - (latentSum - ledgerLatent0) << " latent "
+        << latentSum - ledgerLatent0
+        << ") VoF " << ledgerVoF << " J error " << ledgerError << nl << endl;
+
+    coupling.setReportValues(pAbs, pTrans, ledgerError, pLoss);
+}

@@ -179,3 +179,7 @@ particlePainter painter
     voidfraction,
     couplingProperties.lookupOrDefault<label>("voidFractionSamples", 4)
 );
+
+
+// Temperature, thermal properties, laser (issue 3)
+#include "createHeatFields.H"

@@ -30,6 +30,10 @@ Description
 #include "couplingInterface.H"
 #include "particlePainter.H"
 #include "physicsSwitches.H"
+#include "slmThermo.H"
+#include "laserSource.H"
+#include "physicoChemicalConstants.H"
+#include "metalFraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -42,9 +46,19 @@ int main(int argc, char *argv[])
         " slm-couple driver (stand-alone when not spawned by it)"
     );
 
+    argList::addOption
+    (
+        "dumpProperties",
+        "(T1 T2 ...)",
+        "print rho, C, k and E of the metal and gas of constant/slmProperties"
+        " at the temperatures (K) and exit"
+    );
+
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    #include "dumpProperties.H"
 
     couplingInterface coupling(runTime);
 

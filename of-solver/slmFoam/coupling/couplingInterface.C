@@ -111,6 +111,7 @@ Foam::couplingInterface::couplingInterface(Time& runTime)
     stepWallStart_(0),
     stepCpuStart_(0),
     couplingSeconds_(0),
+    reportValues_{0, 0, 0, 0},
     subSteps_(0)
 {
     int initialised = 0;
@@ -341,6 +342,10 @@ void Foam::couplingInterface::sendResults
     rep.sub_steps = subSteps_;
     rep.n_particles = long(particles_.size());
     rep.n_cells_painted = nCellsPainted;
+    for (int i = 0; i < 4; ++i)
+    {
+        rep.value[i] = reportValues_[i];
+    }
 
     slm_msg_header dh = slm::makeHeader(SLM_MSG_DONE, step, 1);
     dh.t0 = advance_.t0;

@@ -81,6 +81,10 @@ class couplingInterface
         double stepWallStart_;
         double stepCpuStart_;
         double couplingSeconds_;
+
+        //- Solver figures of the DONE report (value[]): absorbed W,
+        //  transmitted W, cumulative energy-ledger error, losses W
+        double reportValues_[4];
         label subSteps_;
 
 
@@ -165,6 +169,15 @@ public:
         void addCouplingTime(double seconds)
         {
             couplingSeconds_ += seconds;
+        }
+
+        //- Set the figures of the next DONE report (slm_step_report value[])
+        void setReportValues(double v0, double v1, double v2, double v3)
+        {
+            reportValues_[0] = v0;
+            reportValues_[1] = v1;
+            reportValues_[2] = v2;
+            reportValues_[3] = v3;
         }
 
         //- Send FORCES (forces in particle order), MELT (none) and DONE

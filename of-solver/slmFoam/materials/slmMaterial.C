@@ -1,0 +1,93 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- slmMaterial
+\*---------------------------------------------------------------------------*/
+
+#include "slmMaterial.H"
+#include "mathematicalConstants.H"
+#include "error.H"
+
+Foam::scalar Foam::slmMaterial::positive(const dictionary& d, const word& key)
+{
+    if (!d.found(key, keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(d)
+            << "missing entry '" << key << "' in dictionary " << d.name()
+            << exit(FatalIOError);
+    }
+    const scalar v = d.get<scalar>(key);
+    if (!(v > 0))
+    {
+        FatalIOErrorInFunction(d)
+            << "entry '" << key << "' of " << d.name() << " must be > 0, not "
+            << v << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+Foam::slmMaterial::slmMaterial
+(
+    const dictionary& materialDict,
+    const word& name,
+    bool metal
+)
+:
+    name_(name),
+    metal_(metal),
+    Ts_(0), Tl_(0), Tlv_(0), Lf_(0), Lv_(0), M_(0)
+{
+    const dictionary* dPtr = materialDict.findDict(name);
+    if (!dPtr)
+    {
+        FatalIOErrorInFunction(materialDict)
+            << "missing material '" << name << "' in dictionary "
+            << materialDict.name() << " (materials there: "
+            << materialDict.toc() << ")" << exit(FatalIOError);
+    }
+    const dictionary& d = *dPtr;
+    rho_ = piecewisePolynomial(d, "rho");
+    C_ = piecewisePolynomial(d, "C");
+    k_ = piecewisePolynomial(d, "k");
+    E_ = piecewisePolynomial::integralProduct(rho_, C_, 298.15);
+
+    if (metal)
+    {
+        Ts_ = positive(d, "solidus");
+        Tl_ = positive(d, "liquidus");
+        Tlv_ = positive(d, "boiling");
+        Lf_ = positive(d, "latentHeatFusion");
+        Lv_ = positive(d, "latentHeatEvaporation");
+        M_ = positive(d, "molarMass");
+        if (!(Tl_ > Ts_))
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'liquidus' (" << Tl_ << ") of " << d.name()
+                << " must be above 'solidus' (" << Ts_ << ")"
+                << exit(FatalIOError);
+        }
+        if (!(Tlv_ > Tl_))
+        {
+            FatalIOErrorInFunction(d)
+                << "entry 'boiling' (" << Tlv_ << ") of " << d.name()
+                << " must be above 'liquidus' (" << Tl_ << ")"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::scalar Foam::slmMaterial::liquidFraction(scalar T) const
+{
+    return 0.5*(1 + std::erf(4*(T - 0.5*(Ts_ + Tl_))/(Tl_ - Ts_)));
+}
+
+
+Foam::scalar Foam::slmMaterial::dLiquidFraction(scalar T) const
+{
+    const scalar s = 4/(Tl_ - Ts_);
+    const scalar x = s*(T - 0.5*(Ts_ + Tl_));
+    return s*std::exp(-x*x)/std::sqrt(constant::mathematical::pi);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,83 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Class
+    Foam::slmMaterial
+
+Description
+    One material of constant/materialProperties: density rho, heat capacity
+    C and conductivity k as piecewise polynomials in T (piecewisePolynomial),
+    and for a metal its phase-change and evaporation data:
+
+        Ti6Al4V
+        {
+            rho     ( (0 1268 (4420)) ... );   // kg/m^3
+            C       ...;                       // J/(kg K)
+            k       ...;                       // W/(m K)
+            // metal only
+            solidus                 1878;      // K
+            liquidus                1923;      // K
+            boiling                 3133;      // K
+            latentHeatFusion        2.88e5;    // J/kg
+            latentHeatEvaporation   4.7e6;     // J/kg
+            molarMass               0.0446;    // kg/mol
+        }
+
+    The volumetric sensible enthalpy E(T) = int_{298.15 K}^T rho C dT is the
+    exact antiderivative of the product of the two tables.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef slmMaterial_H
+#define slmMaterial_H
+
+#include "piecewisePolynomial.H"
+
+namespace Foam
+{
+
+class slmMaterial
+{
+    word name_;
+    piecewisePolynomial rho_, C_, k_, E_;
+    bool metal_;
+    scalar Ts_, Tl_, Tlv_, Lf_, Lv_, M_;
+
+    static scalar positive(const dictionary& d, const word& key);
+
+public:
+
+    //- Read material `name` from materialDict (FatalIOError naming the
+    //  dictionary and the entry if it is missing or wrong); a metal needs
+    //  the phase-change entries
+    slmMaterial(const dictionary& materialDict, const word& name, bool metal);
+
+    const word& name() const { return name_; }
+
+    scalar rho(scalar T) const { return rho_.value(T); }
+    scalar C(scalar T) const { return C_.value(T); }
+    scalar k(scalar T) const { return k_.value(T); }
+    scalar rhoC(scalar T) const { return rho_.value(T)*C_.value(T); }
+
+    //- Volumetric sensible enthalpy int_{298.15}^T rho C dT (J/m^3)
+    scalar E(scalar T) const { return E_.value(T); }
+
+    // Metal data
+    scalar Ts() const { return Ts_; }
+    scalar Tl() const { return Tl_; }
+    scalar Tlv() const { return Tlv_; }
+    scalar Lf() const { return Lf_; }
+    scalar Lv() const { return Lv_; }
+    scalar M() const { return M_; }
+
+    //- Liquid fraction: error function between T_s and T_l
+    //  (0.5 [1 + erf(4 (T - (T_s + T_l)/2)/(T_l - T_s))], the form of Eq. 8)
+    scalar liquidFraction(scalar T) const;
+
+    //- Its derivative d/dT
+    scalar dLiquidFraction(scalar T) const;
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,182 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- slmThermo
+\*---------------------------------------------------------------------------*/
+
+#include "slmThermo.H"
+#include "fvMesh.H"
+#include "calculatedFvPatchFields.H"
+
+namespace
+{
+    Foam::volScalarField makeField
+    (
+        const Foam::fvMesh& mesh,
+        const Foam::word& name,
+        const Foam::dimensionSet& dims
+    )
+    {
+        using namespace Foam;
+        return volScalarField
+        (
+            IOobject
+            (
+                name,
+                mesh.time().timeName(),
+                mesh,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh,
+            dimensionedScalar(name, dims, 0),
+            calculatedFvPatchScalarField::typeName
+        );
+    }
+}
+
+
+Foam::word Foam::slmThermo::materialName
+(
+    const dictionary& slmDict,
+    const word& key
+)
+{
+    if (!slmDict.found(key, keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(slmDict)
+            << "missing entry '" << key << "' (name of the " << key
+            << " in constant/materialProperties) in " << slmDict.name()
+            << exit(FatalIOError);
+    }
+    return slmDict.get<word>(key);
+}
+
+
+template<class Op>
+void Foam::slmThermo::apply
+(
+    volScalarField& res,
+    const volScalarField& T,
+    const volScalarField& a,
+    const Op& op
+)
+{
+    scalarField& r = res.primitiveFieldRef();
+    const scalarField& t = T.primitiveField();
+    const scalarField& aa = a.primitiveField();
+    forAll(r, i)
+    {
+        r[i] = op(t[i], aa[i]);
+    }
+    auto& bf = res.boundaryFieldRef();
+    forAll(bf, p)
+    {
+        scalarField& rb = bf[p];
+        const scalarField& tb = T.boundaryField()[p];
+        const scalarField& ab = a.boundaryField()[p];
+        forAll(rb, i)
+        {
+            rb[i] = op(tb[i], ab[i]);
+        }
+    }
+}
+
+
+Foam::slmThermo::slmThermo
+(
+    const fvMesh& mesh,
+    const dictionary& slmDict,
+    bool latentHeat
+)
+:
+    materialDict_
+    (
+        IOobject
+        (
+            "materialProperties",
+            mesh.time().constant(),
+            mesh.time(),
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    metal_(materialDict_, materialName(slmDict, "metal"), true),
+    gas_(materialDict_, materialName(slmDict, "gas"), false),
+    latent_(latentHeat),
+    rhoL_(metal_.rho(metal_.Ts())),
+    rhoMetal_(makeField(mesh, "rhoMetal", dimDensity)),
+    CMetal_(makeField(mesh, "CMetal", dimSpecificHeatCapacity)),
+    kMetal_(makeField(mesh, "kMetal", dimPower/dimLength/dimTemperature)),
+    rhoT_(makeField(mesh, "rhoT", dimDensity)),
+    rhoCp_(makeField(mesh, "rhoCp", dimDensity*dimSpecificHeatCapacity)),
+    kappa_(makeField(mesh, "kappa", dimPower/dimLength/dimTemperature)),
+    liquidFraction_(makeField(mesh, "liquidFraction", dimless)),
+    alpha_m_(makeField(mesh, "alpha_m", dimless)),
+    rhoCsum_(makeField(mesh, "rhoCsum", dimDensity*dimSpecificHeatCapacity))
+{
+    liquidFraction_.writeOpt() = IOobject::AUTO_WRITE;
+    alpha_m_.writeOpt() = IOobject::AUTO_WRITE;
+}
+
+
+void Foam::slmThermo::correct
+(
+    const volScalarField& T,
+    const volScalarField& a,
+    const volScalarField& alpha1
+)
+{
+    const slmMaterial& m = metal_;
+    const slmMaterial& g = gas_;
+    apply(rhoMetal_, T, a, [&](scalar t, scalar) { return m.rho(t); });
+    apply(CMetal_, T, a, [&](scalar t, scalar) { return m.C(t); });
+    apply(kMetal_, T, a, [&](scalar t, scalar) { return m.k(t); });
+    apply(rhoT_, T, a, [&](scalar t, scalar x)
+        { return x*m.rho(t) + (1 - x)*g.rho(t); });
+    apply(rhoCp_, T, a, [&](scalar t, scalar x)
+        { return x*m.rhoC(t) + (1 - x)*g.rhoC(t); });
+    apply(kappa_, T, a, [&](scalar t, scalar x)
+        { return x*m.k(t) + (1 - x)*g.k(t); });
+    apply(liquidFraction_, T, a, [&](scalar t, scalar)
+        { return m.liquidFraction(t); });
+    apply(rhoCsum_, T, a, [&](scalar t, scalar)
+        { return m.rhoC(t) + g.rhoC(t); });
+    apply(alpha_m_, T, alpha1, [&](scalar t, scalar x)
+        { return x*m.liquidFraction(t); });
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::slmThermo::H
+(
+    const volScalarField& T,
+    const volScalarField& a
+) const
+{
+    tmp<volScalarField> tH
+    (
+        new volScalarField(makeField(T.mesh(), "H", dimEnergy/dimVolume))
+    );
+    apply(tH.ref(), T, a, [&](scalar t, scalar x) { return H(t, x); });
+    return tH;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::slmThermo::cEff
+(
+    const volScalarField& T,
+    const volScalarField& a
+) const
+{
+    tmp<volScalarField> tc
+    (
+        new volScalarField
+        (
+            makeField(T.mesh(), "cEff", dimEnergy/dimVolume/dimTemperature)
+        )
+    );
+    apply(tc.ref(), T, a, [&](scalar t, scalar x) { return cEff(t, x); });
+    return tc;
+}
+
+
+// ************************************************************************* //
