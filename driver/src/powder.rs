@@ -78,16 +78,6 @@ fn save_manifest(root: &Path, m: &PowderManifest) -> std::io::Result<()> {
     std::fs::write(&f, serde_json::to_string_pretty(m).unwrap())
 }
 
-/// True if every file below `dir` (relative to `root`) was written by `slm-couple powder`.
-/// `slm-couple run` uses this to leave a powder run's pictures/ alone.
-pub fn only_powder_files(root: &Path, dir: &Path) -> bool {
-    let m = load_manifest(root);
-    let mut files = Vec::new();
-    walk(dir, &mut files);
-    !files.is_empty()
-        && files.iter().all(|f| f.strip_prefix(root).map_or(false, |r| m.written.contains(&r.to_string_lossy().to_string())))
-}
-
 fn walk(d: &Path, out: &mut Vec<PathBuf>) {
     if let Ok(rd) = std::fs::read_dir(d) {
         for e in rd.flatten() {

@@ -48,6 +48,9 @@ fn is_time_name(name: &str) -> Option<f64> {
     name.parse::<f64>().ok().filter(|v| v.is_finite())
 }
 
+/// The pictures a run draws into case/pictures/.
+pub const RUN_PICTURES: &[&str] = &["particle_paths.png", "surface_height.png"];
+
 /// Outputs a run would write that are already in the case, relative to its root.
 pub fn existing_outputs(case: &Case) -> Vec<String> {
     let mut out = Vec::new();
@@ -66,11 +69,15 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     if let Ok(rd) = std::fs::read_dir(&case.root) {
         for e in rd.flatten() {
             let name = e.file_name().to_string_lossy().to_string();
-            // pictures/ that holds only what `slm-couple powder` wrote is not a run's output.
-            let powder_only = name == "pictures" && crate::powder::only_powder_files(&case.root, &e.path());
-            if name.starts_with("log.") || name == "summary.json" || (name == "pictures" && !powder_only) {
+            if name.starts_with("log.") || name == "summary.json" || name == "particles.csv" {
                 out.push(name);
             }
+        }
+    }
+    // pictures/ is shared with `slm-couple powder`: only the run's own pictures count.
+    for p in RUN_PICTURES {
+        if case.root.join("pictures").join(p).exists() {
+            out.push(format!("pictures/{p}"));
         }
     }
     if case.dem_dir.join("post").exists() {

@@ -166,7 +166,9 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         manifest.record("log.slm-dem")?;
         manifest.record("DEM/post")?;
         manifest.record("particles.csv")?;
-        manifest.record("pictures")?;
+        for p in results::RUN_PICTURES {
+            manifest.record(format!("pictures/{p}"))?;
+        }
         manifest.record(format!("DEM/log.{}", case.dem_script.file_name().unwrap().to_string_lossy()))?;
     }
     for r in 1..case.cfd_procs.max(case.dem_procs) {
