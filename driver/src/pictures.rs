@@ -124,3 +124,45 @@ pub fn height_map(xs: &[f64], ys: &[f64], h: &[f64], title: &str, out: &Path) ->
     root.present()?;
     Ok(())
 }
+
+/// Particle size distribution of a bed: per table radius, the bed's number fraction (filled)
+/// next to the table's (outlined). `h` holds (radius m, bed fraction, table fraction).
+pub fn size_histogram(h: &[(f64, f64, f64)], out: &Path) -> DrawResult {
+    if h.is_empty() {
+        return Ok(());
+    }
+    let um = 1e6;
+    let step = if h.len() > 1 { (h[1].0 - h[0].0) * um } else { 2.0 };
+    let x0 = h[0].0 * um - step;
+    let x1 = h[h.len() - 1].0 * um + step;
+    let fmax = h.iter().map(|x| x.1.max(x.2)).fold(0.0, f64::max).max(1e-12) * 1.15;
+    let root = BitMapBackend::new(out, (800, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("particle size distribution: bed (filled) and table (outline)", ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, 0.0..fmax)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_desc("particle radius (um)")
+        .y_desc("number fraction")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    let w = 0.35 * step;
+    let blue = RGBColor(40, 90, 180);
+    chart
+        .draw_series(h.iter().map(|(r, bed, _)| Rectangle::new([(r * um - w, 0.0), (r * um, *bed)], blue.filled())))?
+        .label("bed")
+        .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], blue.filled()));
+    chart
+        .draw_series(h.iter().map(|(r, _, t)| Rectangle::new([(r * um, 0.0), (r * um + w, *t)], BLACK.stroke_width(2))))?
+        .label("table")
+        .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], BLACK.stroke_width(2)));
+    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).label_font(("sans-serif", 14)).draw()?;
+    root.present()?;
+    Ok(())
+}

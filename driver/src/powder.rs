@@ -355,7 +355,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
 
     let pic = root.join(pic_rel);
     std::fs::create_dir_all(pic.parent().unwrap())?;
-    let picture = match draw_histogram(&pic, &histogram) {
+    let picture = match crate::pictures::size_histogram(&histogram, &pic).map_err(|e| e.to_string()) {
         Ok(()) => Some(pic),
         Err(e) => {
             eprintln!("slm-couple powder: warning: no picture ({e})");
@@ -409,31 +409,6 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
         }
     }
     Ok(report)
-}
-
-/// Bars: the bed's number fraction per table radius (filled) next to the table's (outlined),
-/// radius increasing to the right, a baseline; no text (no font needed).
-fn draw_histogram(file: &Path, h: &[(f64, f64, f64)]) -> Result<(), String> {
-    use plotters::prelude::*;
-    let (w, ht) = (640i32, 400i32);
-    let root = BitMapBackend::new(file, (w as u32, ht as u32)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let fmax = h.iter().map(|x| x.1.max(x.2)).fold(0.0, f64::max).max(1e-12);
-    let (x0, y0, plot_w, plot_h) = (30i32, ht - 30, w - 60, ht - 60);
-    let slot = plot_w / h.len().max(1) as i32;
-    let bar = (slot * 2 / 5).max(1);
-    for (i, (_, bed, table)) in h.iter().enumerate() {
-        let xs = x0 + i as i32 * slot + slot / 10;
-        let hb = (bed / fmax * plot_h as f64) as i32;
-        let tb = (table / fmax * plot_h as f64) as i32;
-        root.draw(&Rectangle::new([(xs, y0 - hb), (xs + bar, y0)], RGBColor(40, 90, 180).filled()))
-            .map_err(|e| e.to_string())?;
-        root.draw(&Rectangle::new([(xs + bar, y0 - tb), (xs + 2 * bar, y0)], BLACK.stroke_width(2)))
-            .map_err(|e| e.to_string())?;
-    }
-    root.draw(&PathElement::new(vec![(x0 - 5, y0), (x0 + plot_w, y0)], BLACK.stroke_width(2)))
-        .map_err(|e| e.to_string())?;
-    root.present().map_err(|e| e.to_string())
 }
 
 #[cfg(test)]
