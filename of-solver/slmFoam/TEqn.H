@@ -7,8 +7,10 @@
 // paper's C rho_T T and L_f rho_T alpha_m terms are one conserved quantity.
 // Enthalpy-consistent linearisation (Voller & Prakash 1987, Swaminathan &
 // Voller 1993): at iterate k, H(T) ~ H(T^k) + cEff^k (T - T^k), cEff = dH/dT;
-// repeat until H(T^{k+1}) matches its linearisation (residual in K below
-// energySolution.tolerance); the converged step conserves H exactly
+// the solve predicts H* = H^k + cEff (T - T^k), and T^{k+1} = T(H*) inverts
+// H (Swaminathan & Voller 1993: robust in the mushy zone, where plain Newton
+// oscillates); repeat until the inversion moves T by less than
+// energySolution.tolerance (K). The converged step conserves H exactly
 // (backward Euler), which the ledger below shows every step.
 
 {
@@ -46,6 +48,9 @@
     }
     const scalar sigmaSB = constant::physicoChemical::sigma.value();
     const scalar Rgas = constant::physicoChemical::R.value();
+    const dimensionedScalar sigmaSBD(constant::physicoChemical::sigma);
+    const dimensionedScalar hConvD("hc", dimPower/dimArea/dimTemperature, hConv);
+    const dimensionedScalar TRefD("TRef", dimTemperature, TRef);
     const slmMaterial& metal = thermo->metal();
     // Evaporation: q = 0.82 Lv M p0/sqrt(2 pi M R T) exp(Lv M (T - T_LV)/(R T T_LV))
     auto qEvap = [&](scalar t)
@@ -104,18 +109,28 @@
         }
         if (physics.on("convection"))
         {
-            TEqn += fvm::Sp(hConv*surf(), T) - hConv*TRef*surf();
+            TEqn += fvm::Sp(hConvD*surf(), T) - hConvD*TRefD*surf();
         }
         if (physics.on("radiation"))
         {
             const volScalarField Tk3(pow3(Tk));
-            TEqn += fvm::Sp(4*emissivity*sigmaSB*surf()*Tk3, T)
-              - emissivity*sigmaSB*surf()*(3*Tk3*Tk + pow4(TRef));
+            TEqn += fvm::Sp(4*emissivity*sigmaSBD*surf()*Tk3, T)
+              - emissivity*sigmaSBD*surf()*(3*Tk3*Tk + pow4(TRefD));
         }
         if (physics.on("evaporation"))
         {
-            volScalarField q("qEvap", surf()*0);
-            volScalarField dq("dqEvap", surf()*0);
+            volScalarField q
+            (
+                IOobject("qEvap", runTime.timeName(), mesh),
+                mesh,
+                dimensionedScalar("q", dimPower/dimArea, 0)
+            );
+            volScalarField dq
+            (
+                IOobject("dqEvap", runTime.timeName(), mesh),
+                mesh,
+                dimensionedScalar("dq", dimPower/dimArea/dimTemperature, 0)
+            );
             forAll(q, i)
             {
                 q[i] = qEvap(Tk[i]);
@@ -126,13 +141,23 @@
 
         TEqn.solve();
 
-        // Linearisation residual (K)
-        const volScalarField Hn(thermo->H(T, alphaMetal));
-        residual = gMax
-        (
-            mag(Hn - Hk - cEff*(T - Tk))().primitiveField()
-           /cEff.primitiveField()
-        );
+        // Enthalpy update (Swaminathan & Voller 1993): the solve predicts
+        // H* = H^k + cEff (T - T^k); T^{k+1} = T(H*) by inverting H(T).
+        // The residual is the temperature change of that inversion (K).
+        residual = 0;
+        {
+            scalarField& Ti = T.primitiveFieldRef();
+            const scalarField& am = alphaMetal.primitiveField();
+            forAll(Ti, i)
+            {
+                const scalar Hs = Hk[i] + cEff[i]*(Ti[i] - Tk[i]);
+                const scalar Tn = thermo->TofH(Hs, am[i], Ti[i]);
+                residual = max(residual, mag(Tn - Ti[i]));
+                Ti[i] = Tn;
+            }
+            T.correctBoundaryConditions();
+        }
+        reduce(residual, maxOp<scalar>());
         if (residual < energyTolerance)
         {
             break;

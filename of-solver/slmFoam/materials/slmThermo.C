@@ -146,6 +146,51 @@ void Foam::slmThermo::correct
 }
 
 
+Foam::scalar Foam::slmThermo::TofH
+(
+    scalar Ht,
+    scalar a,
+    scalar Tguess
+) const
+{
+    scalar T = Tguess;
+    scalar f = H(T, a) - Ht;
+    const scalar tolH = 1e-13*(mag(Ht) + cEff(T, a)*max(T, 1));
+    if (mag(f) <= tolH)
+    {
+        return T;
+    }
+    // Bracket [lo, hi] with f(lo) < 0 < f(hi)
+    scalar lo = T, hi = T, step = max(mag(f)/max(cEff(T, a), SMALL), 1e-3);
+    if (f > 0)
+    {
+        do { hi = lo; lo -= step; step *= 2; } while (H(lo, a) - Ht > 0);
+    }
+    else
+    {
+        do { lo = hi; hi += step; step *= 2; } while (H(hi, a) - Ht < 0);
+    }
+    T = min(max(T, lo), hi);
+    for (label it = 0; it < 200; ++it)
+    {
+        f = H(T, a) - Ht;
+        if (mag(f) <= tolH || hi - lo < 1e-12*T)
+        {
+            break;
+        }
+        (f > 0 ? hi : lo) = T;
+        const scalar c = cEff(T, a);
+        scalar Tn = T - f/max(c, SMALL);
+        if (!(Tn > lo && Tn < hi))
+        {
+            Tn = 0.5*(lo + hi);
+        }
+        T = Tn;
+    }
+    return T;
+}
+
+
 Foam::tmp<Foam::volScalarField> Foam::slmThermo::H
 (
     const volScalarField& T,

@@ -101,6 +101,10 @@ public:
               + (1 - a)*gas_.rhoC(T);
         }
 
+        //- The temperature of enthalpy Ht (H is monotonic in T):
+        //  safeguarded Newton from Tguess
+        scalar TofH(scalar Ht, scalar a, scalar Tguess) const;
+
         //- Latent part of H
         scalar latent(scalar T, scalar a) const
         {
