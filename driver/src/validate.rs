@@ -16,6 +16,7 @@ pub fn all() -> Vec<Validation> {
     let mut v = Vec::new();
     v.extend_from_slice(crate::validations::coupling::VALIDATIONS);
     v.extend_from_slice(crate::validations::dem::VALIDATIONS);
+    v.extend_from_slice(crate::validations::heat::VALIDATIONS);
     v
 }
 
