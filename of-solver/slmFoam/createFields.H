@@ -1,17 +1,25 @@
 // Scene settings: laser, materials and which physics the scene uses
 // (constant/slmProperties, slmFoam's own file; optional: without it the scene
 // is the isothermal flow)
-IOdictionary slmProperties
+IOobject slmPropertiesIO
 (
-    IOobject
-    (
-        "slmProperties",
-        runTime.constant(),
-        mesh,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE
-    )
+    "slmProperties",
+    runTime.constant(),
+    mesh,
+    IOobject::READ_IF_PRESENT,
+    IOobject::NO_WRITE
 );
+if
+(
+    isFile(slmPropertiesIO.objectPath())
+ && !slmPropertiesIO.typeHeaderOk<IOdictionary>(true)
+)
+{
+    FatalErrorInFunction
+        << slmPropertiesIO.objectPath() << " exists but is not an OpenFOAM"
+        << " dictionary (no FoamFile header?)" << exit(FatalError);
+}
+IOdictionary slmProperties(slmPropertiesIO);
 
 const physicsSwitches physics(slmProperties);
 physics.report(Info);
@@ -183,3 +191,4 @@ particlePainter painter
 
 // Temperature, thermal properties, laser (issue 3)
 #include "createHeatFields.H"
+
