@@ -192,3 +192,5 @@ particlePainter painter
 // Temperature, thermal properties, laser (issue 3)
 #include "createHeatFields.H"
 
+// Momentum terms of Eq. 3 (keep last: needs T and the mixture)
+#include "createFlowForces.H"

@@ -13,19 +13,15 @@
     );
     adjustPhi(phiHbyA, U, p_rgh);
 
-    // Surface tension and gravity as face fluxes
-    const surfaceScalarField phig
-    (
-        (
-            mixture.surfaceTensionForce()
-          - ghf*fvc::snGrad(rho)
-        )*rAUf*mesh.magSf()
-    );
+    // Surface forces and buoyancy as face fluxes
+    const surfaceScalarField phig(phiForces*rAUf*mesh.magSf());
 
     phiHbyA += phig;
 
     // Pressure boundary conditions consistent with the flux
     constrainPressure(p_rgh, U, phiHbyA, rAUf);
+
+    bool lastCorrector = false;
 
     while (pimple.correctNonOrthogonal())
     {
@@ -36,10 +32,16 @@
 
         p_rghEqn.setReference(pRefCell, getRefCellValue(p_rgh, pRefCell));
 
-        p_rghEqn.solve(mesh.solver(p_rgh.select(pimple.finalInnerIter())));
+        flowPIters +=
+            p_rghEqn.solve
+            (
+                mesh.solver(p_rgh.select(pimple.finalInnerIter()))
+            ).nIterations();
 
         if (pimple.finalNonOrthogonalIter())
         {
+            lastCorrector = pimple.finalInnerIter();
+
             phi = phiHbyA - p_rghEqn.flux();
 
             p_rgh.relax();
@@ -52,7 +54,14 @@
 
     #include "continuityErrs.H"
 
-    p == p_rgh + rho*gh;
+    if (flowTerms.buoyancy())
+    {
+        p == p_rgh + rho*gh;
+    }
+    else
+    {
+        p == p_rgh;
+    }
 
     if (p_rgh.needReference())
     {
@@ -62,6 +71,18 @@
             p.dimensions(),
             pRefValue - getRefCellValue(p, pRefCell)
         );
-        p_rgh = p - rho*gh;
+        if (flowTerms.buoyancy())
+        {
+            p_rgh = p - rho*gh;
+        }
+        else
+        {
+            p_rgh = p;
+        }
+    }
+
+    if (lastCorrector && pimple.finalIter())
+    {
+        #include "flowDiagnostics.H"
     }
 }

@@ -34,6 +34,7 @@ Description
 #include "laserSource.H"
 #include "physicoChemicalConstants.H"
 #include "metalFraction.H"
+#include "flowForces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
