@@ -70,6 +70,31 @@ pub fn set(case: &Path, file: &str, entry: &str, value: &str) -> Result<(), Fail
     Ok(())
 }
 
+/// Set a top-level `name value;` line of a case file by text (blockMeshDict macros:
+/// foamDictionary would write the file back with its $macros expanded).
+pub fn set_macro(case: &Path, file: &str, name: &str, value: &str) -> Result<(), Failure> {
+    let path = case.join(file);
+    let text = std::fs::read_to_string(&path)?;
+    let mut found = false;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let mut w = l.split_whitespace();
+            if w.next() == Some(name) && l.trim_end().ends_with(';') && !found {
+                found = true;
+                format!("{name} {value};")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    if !found {
+        return Err(Failure::Run(format!("{}: no line '{name} ...;'", path.display())));
+    }
+    std::fs::write(&path, out.join("\n") + "\n")?;
+    Ok(())
+}
+
 fn tool(case: &Path, name: &str, args: &[&str]) -> Result<(), Failure> {
     let env = Environment::discover();
     let out = env.foam_command(&env.foam_tool(name), case).args(args).output()?;
@@ -399,10 +424,10 @@ fn eagar_tsai_run(dx: f64, xlen: f64, ylen: f64, zlen: f64, track: (f64, f64), s
     let c = &s.case;
     let (nx, ny, nz) = ((xlen / dx).round() as usize, (ylen / dx).round() as usize, (zlen / dx).round() as usize);
     for (e, v) in [("nx", nx), ("ny", ny), ("nz", nz)] {
-        set(c, "system/blockMeshDict", e, &v.to_string())?;
+        set_macro(c, "system/blockMeshDict", e, &v.to_string())?;
     }
     for (e, v) in [("xmax", xlen), ("ymax", ylen), ("zmin", -zlen)] {
-        set(c, "system/blockMeshDict", e, &format!("{}", v * 1e3))?;
+        set_macro(c, "system/blockMeshDict", e, &format!("{}", v * 1e3))?;
     }
     // dt: the laser moves half a cell per step
     let dt = 0.5 * dx / speed;
@@ -571,7 +596,7 @@ fn stefan(quick: bool) -> Result<Vec<Figure>, Failure> {
     let (n, dt) = if quick { (160, 20.0) } else { (400, 5.0) };
     let len = 0.04;
     let s = Scratch::of("validation/stefan")?;
-    set(&s.case, "system/blockMeshDict", "nx", &n.to_string())?;
+    set_macro(&s.case, "system/blockMeshDict", "nx", &n.to_string())?;
     set(&s.case, "system/controlDict", "deltaT", &format!("{dt}"))?;
     set(&s.case, "system/controlDict", "endTime", &format!("{t_end}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{t_end}"))?;
