@@ -104,3 +104,17 @@ pub fn entry(file: &Path, entry: &str) -> String {
 pub fn coupling_interval(case: &Path) -> f64 {
     entry(&case.join("CFD/constant/couplingProperties"), "couplingInterval").parse().unwrap()
 }
+
+/// slmFoam built by scripts/setup-openfoam.sh.
+pub fn slm_foam() -> PathBuf {
+    let p = repo().join("build/bin/slmFoam");
+    assert!(p.is_file(), "{} is not built: run scripts/setup-openfoam.sh", p.display());
+    p
+}
+
+/// Run an OpenFOAM program (by path or name) in `case` with args; returns its output.
+pub fn foam_in(case: &Path, program: &Path, args: &[&str]) -> Output {
+    let mut c = Command::new(program);
+    foam_env(&mut c).current_dir(case).env("PWD", case).args(args);
+    c.output().unwrap()
+}
