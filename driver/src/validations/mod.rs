@@ -4,3 +4,4 @@
 pub mod coupling;
 pub mod dem;
 pub mod heat;
+pub mod flow;
