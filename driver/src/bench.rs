@@ -15,6 +15,7 @@ pub fn all() -> Vec<Bench> {
     let mut v = Vec::new();
     v.extend_from_slice(crate::benches::exchange::BENCHES);
     v.extend_from_slice(crate::benches::dem::BENCHES);
+    v.extend_from_slice(crate::benches::heat::BENCHES);
     v
 }
 
