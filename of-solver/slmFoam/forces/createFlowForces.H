@@ -4,44 +4,10 @@
 
 const dictionary flowDict(slmProperties.subOrEmptyDict("flow"));
 
-// The temperature the T-dependent terms see: the solved field of the energy
-// equation if there is one, else one read from the start time folder and
-// held fixed (imposed T, for scenes with the energy equation off)
-autoPtr<volScalarField> imposedTPtr;
-const volScalarField* flowTPtr = nullptr;
-{
-    const bool needT =
-        physics.on("marangoni") || physics.on("recoil") || physics.on("darcy")
-     || flowDict.found("muSolidus")
-     || (physics.on("surfaceTension")
-      && flowDict.lookupOrDefault<scalar>("dSigmadT", 0) != 0);
-
-    if (mesh.foundObject<volScalarField>("T"))
-    {
-        flowTPtr = &mesh.lookupObject<volScalarField>("T");
-    }
-    else if (needT)
-    {
-        Info<< "Reading field T (imposed: the energy equation does not"
-            << " change it)" << nl << endl;
-        imposedTPtr.reset
-        (
-            new volScalarField
-            (
-                IOobject
-                (
-                    "T",
-                    runTime.timeName(),
-                    mesh,
-                    IOobject::MUST_READ,
-                    IOobject::AUTO_WRITE
-                ),
-                mesh
-            )
-        );
-        flowTPtr = imposedTPtr.get();
-    }
-}
+// The temperature the T-dependent terms see: the field T of
+// createHeatFields.H (solved with energy on; else read from the start time
+// folder, or uniform initialTemperature, and held fixed: imposed T)
+const volScalarField* flowTPtr = &T;
 
 slmForces::flowForces flowTerms
 (

@@ -34,7 +34,7 @@ Foam::slmForces::flowForces::flowForces
     minDeltaT_(dict.lookupOrDefault<scalar>("minDeltaT", 1e-12)),
     nDeltaTFloored_(0)
 {
-    auto needT = [&](const char* term)
+    auto needT = [&](const char* term) -> const volScalarField&
     {
         if (!T)
         {
