@@ -22,6 +22,11 @@ pub struct Scene {
     /// Metal surface height over the plate: min, mean, max, m (from alpha.metal plus the
     /// painted particles, column by column).
     pub surface_height: Option<[f64; 3]>,
+    /// Cumulative energy ledger error at the end (slmFoam's own ledger, relative).
+    pub energy_ledger_error: f64,
+    /// Laser energy absorbed, J, from the power slmFoam reports at the end of each
+    /// coupling step times the coupling interval (its own ledger in log.slmFoam is exact).
+    pub laser_energy_absorbed_j: f64,
 }
 
 pub fn particles(case: &Case, scene: &mut Scene) {

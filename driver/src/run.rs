@@ -282,7 +282,12 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
 /// The scene's figures and pictures from what the run wrote; one that cannot be made is a
 /// warning, since the results themselves are complete.
 fn describe_scene(env: &Environment, case: &Case, summary: &mut Summary, say: &mut dyn FnMut(&str)) {
-    let mut scene = crate::post::Scene { particles_melted: summary.steps.iter().map(|s| s.n_melted).sum(), ..Default::default() };
+    let mut scene = crate::post::Scene {
+        particles_melted: summary.steps.iter().map(|s| s.n_melted).sum(),
+        energy_ledger_error: summary.steps.last().map_or(0.0, |s| s.ledger_error),
+        laser_energy_absorbed_j: summary.steps.iter().map(|s| s.laser_absorbed_w * case.coupling_interval).sum(),
+        ..Default::default()
+    };
     crate::post::particles(case, &mut scene);
     let dir = case.root.join("pictures");
     if let Err(e) = std::fs::create_dir_all(&dir) {
@@ -420,6 +425,10 @@ fn couple<'a>(
             rec.cfd_coupling = r.coupling_seconds;
             rec.cfd_sub_steps = r.sub_steps;
             rec.cells_painted = r.n_cells_painted;
+            rec.laser_absorbed_w = r.value[0];
+            rec.laser_transmitted_w = r.value[1];
+            rec.ledger_error = r.value[2];
+            rec.losses_w = r.value[3];
         }
 
         rec.cfd_phase = phase.elapsed().as_secs_f64();

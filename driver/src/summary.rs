@@ -29,6 +29,13 @@ pub struct StepRecord {
     pub cfd_phase: f64,
     /// Driver's wall time to hand FORCES and MELT to DEM, s.
     pub dem_send: f64,
+    /// slmFoam's report at the end of the step (0 without the energy equation): laser
+    /// power absorbed and transmitted to the substrate bottom, surface losses, W, and the
+    /// cumulative energy ledger error (absorbed - losses - change of enthalpy, relative).
+    pub laser_absorbed_w: f64,
+    pub laser_transmitted_w: f64,
+    pub losses_w: f64,
+    pub ledger_error: f64,
 }
 
 #[derive(Debug, Default, Serialize)]

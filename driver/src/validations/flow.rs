@@ -471,11 +471,14 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
         let (log, _) = run_slm_foam(&s.case, 1, &[])?;
         let wall = t0.elapsed().as_secs_f64();
         let l = flow_lines(&log);
-        let at_cap = l.iter().filter(|m| (m["dt"] - m["capDt"]).abs() <= 1e-6 * m["capDt"]).count();
+        // at the limit: within 10 % below it (adjustableRunTime shortens a step to land on
+        // the write times), never above
+        let at_cap = l.iter().filter(|m| m["dt"] <= m["capDt"] * (1.0 + 1e-9) && m["dt"] >= 0.9 * m["capDt"]).count();
+        let above = l.iter().filter(|m| m["dt"] > m["capDt"] * (1.0 + 1e-9)).count();
         v.extend(stability("flow-hard", "rho4420_capillary_dt", &log, &Bounds { t_max: 1e9, dt_floor: floor }, wall));
         v.push(Figure {
             name: "flow-hard".into(),
-            metric: format!("rho4420_steps_at_capillary_limit(of {}; share)", l.len()),
+            metric: format!("rho4420_steps_at_capillary_limit(of {}, {above} above it; share)", l.len()),
             value: at_cap as f64 / l.len().max(1) as f64,
             reference: 1.0,
             tolerance_pct: 10.0,
