@@ -22,6 +22,9 @@ pub struct Scene {
     /// Metal surface height over the plate: min, mean, max, m (from alpha.metal plus the
     /// painted particles, column by column).
     pub surface_height: Option<[f64; 3]>,
+    /// Melt pool at the end (cells at or above the metal's liquidus): length (x), width (y)
+    /// and depth below the mean metal surface, m; None without a T field or no melt.
+    pub melt_pool: Option<[f64; 3]>,
     /// Cumulative energy ledger error at the end (slmFoam's own ledger, relative).
     pub energy_ledger_error: f64,
     /// Laser energy absorbed, J, from the power slmFoam reports at the end of each
@@ -90,8 +93,26 @@ pub fn surface(env: &Environment, case: &Case, scene: &mut Scene, pictures: &Pat
         mean,
         finite.iter().copied().fold(f64::MIN, f64::max),
     ]);
+    scene.melt_pool = melt_pool(env, case, &dir, &centres, &cols, mean);
     let out = pictures.join("surface_height.png");
     let title = format!("metal height per column (melt + particles), t = {} s", dir.file_name().unwrap().to_string_lossy());
     crate::pictures::height_map(&cols.xs, &cols.ys, &h, &title, &out).map_err(|e| e.to_string())?;
     Ok(Some(out))
+}
+
+/// The liquidus of the case's metal (slmProperties `metal`, materialProperties `<metal>/liquidus`).
+fn liquidus(env: &Environment, case: &Case) -> Option<f64> {
+    let slm = crate::foamdict::FoamDict::open(env, &case.cfd.join("constant/slmProperties")).ok()?;
+    let metal = slm.value("metal").ok()??;
+    let mat = crate::foamdict::FoamDict::open(env, &case.cfd.join("constant/materialProperties")).ok()?;
+    mat.scalar(&format!("{metal}/liquidus"), "K").ok()?
+}
+
+fn melt_pool(env: &Environment, case: &Case, dir: &Path, centres: &[[f64; 3]], cols: &Columns, surface: f64) -> Option<[f64; 3]> {
+    let t = read_scalar(&dir.join("T"), centres.len())?;
+    let tl = liquidus(env, case)?;
+    let spacing = |v: &[f64]| if v.len() > 1 { v[1] - v[0] } else { 0.0 };
+    let mut zs: Vec<f64> = cols.columns.first()?.iter().map(|&i| cols.z[i]).collect();
+    zs.dedup();
+    crate::fields::pool_extent(centres, &t, tl, surface, [spacing(&cols.xs), spacing(&cols.ys), spacing(&zs)])
 }

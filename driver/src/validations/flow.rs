@@ -313,7 +313,7 @@ fn lamb_2d(n: f64, sigma: f64, r: f64, rho_d: f64, rho_o: f64) -> f64 {
 
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let grid = Grid { nx: 40, ny: 40, d: 25e-6 };
+    let grid = Grid { nx: 64, ny: 64, d: 15.625e-6 };
     let (r, rho) = (0.25e-3, 4000.0);
     let s = drop_case("oscillating-drop", grid, r, 0.05)?;
     let period = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
