@@ -314,10 +314,10 @@ fn lamb_2d(n: f64, sigma: f64, r: f64, rho_d: f64, rho_o: f64) -> f64 {
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let grid = Grid { nx: 64, ny: 64, d: 15.625e-6 };
-    let (r, rho) = (0.25e-3, 4000.0);
+    let (r, rho) = (0.3e-3, 4000.0);
     let s = drop_case("oscillating-drop", grid, r, 0.05)?;
     let period = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
-    let end = if quick { 1.3 * period } else { 2.3 * period };
+    let end = if quick { 1.8 * period } else { 2.3 * period };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
