@@ -44,10 +44,10 @@ pub const VALIDATIONS: &[Validation] = &[
 
 /// A 2D block mesh: nx x ny cells of size d (cell i + nx j has its centre at ((i+.5)d, (j+.5)d)).
 #[derive(Clone, Copy)]
-struct Grid {
-    nx: usize,
-    ny: usize,
-    d: f64,
+pub(crate) struct Grid {
+    pub nx: usize,
+    pub ny: usize,
+    pub d: f64,
 }
 
 impl Grid {
@@ -102,6 +102,11 @@ fn case(name: &str, grid: Grid) -> Result<Scratch, Failure> {
     std::fs::write(&bm, out)?;
     prepare(&s.case, 1)?;
     Ok(s)
+}
+
+/// write_field for the benchmarks.
+pub(crate) fn write_field_pub(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
+    write_field(case, field, v)
 }
 
 /// Replace `internalField uniform ...;` of 0/<field> by the list.
@@ -204,7 +209,7 @@ const SIGMA: f64 = 1.5; // N/m, Table 1
 const RHO_GAS: f64 = 1.0; // Table 1
 const DSIGMA_DT: f64 = -2.6e-4; // N/(m K), Table 1
 
-fn drop_case(name: &str, grid: Grid, r: f64, eps: f64) -> Result<Scratch, Failure> {
+pub(crate) fn drop_case(name: &str, grid: Grid, r: f64, eps: f64) -> Result<Scratch, Failure> {
     let s = case(name, grid)?;
     let (xc, yc) = (0.5 * grid.nx as f64 * grid.d, 0.5 * grid.ny as f64 * grid.d);
     let alpha = grid.fraction(|x, y| {
@@ -339,7 +344,7 @@ fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
 // c. Marangoni layer, d. Darcy
 
 /// A melt layer of depth h (cells below h are metal) with T = t0 + g x imposed.
-fn layer_case(name: &str, grid: Grid, h: f64, t0: f64, g: f64) -> Result<Scratch, Failure> {
+pub(crate) fn layer_case(name: &str, grid: Grid, h: f64, t0: f64, g: f64) -> Result<Scratch, Failure> {
     let s = case(name, grid)?;
     let alpha = grid.fraction(|_, y| y < h);
     write_field(&s.case, "alpha.metal", &alpha)?;
