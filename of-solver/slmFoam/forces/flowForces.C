@@ -111,6 +111,12 @@ Foam::slmForces::flowForces::faceForces(const surfaceScalarField& ghf) const
     );
     surfaceScalarField& f = tf.ref();
 
+    // A face force is a flux-like (oriented) field, as snGrad makes it; set it
+    // here, or with no surface force and no buoyancy the zero field stays
+    // unoriented and phiHbyA += phig aborts ("Operator += is undefined for
+    // oriented and unoriented types")
+    f.setOriented();
+
     if (anySurfaceForce())
     {
         tmp<surfaceScalarField> surf;
