@@ -7,4 +7,4 @@ bash "$repo/scripts/setup.sh"
 source "$repo/scripts/env.sh"
 cd "$repo"
 # One test at a time: each coupled run already uses both cores.
-cargo test --release --workspace -- --test-threads=1 "$@"
+cargo test --release --workspace --no-fail-fast -- --test-threads=1 "$@"
