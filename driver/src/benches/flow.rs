@@ -53,16 +53,19 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = Vec::new();
 
     // Side by side: the same drop case, CSF surface tension of interfaceProperties in
-    // interIsoFoam; in slmFoam the same CSF (curvatureSmoothing 0) and every other term off.
+    // interIsoFoam; in slmFoam the same CSF (curvatureSmoothing 0,
+    // curvatureWeighting off) and every other term off.
     let (mut t_iso, mut t_off, mut t_on) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for _round in 0..2 {
         let a = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&a.case, 1e-6)?;
         set(&a.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
+        set(&a.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
         t_iso = t_iso.min(per_step(iso, &a.case)?.0);
         let b = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&b.case, 1e-6)?;
         set(&b.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
+        set(&b.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
         t_off = t_off.min(per_step(&slm, &b.case)?.0);
         // every term on: T imposed 1850 .. 2150 K across the drop region
         let c = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;

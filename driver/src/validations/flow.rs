@@ -316,12 +316,34 @@ fn lamb_2d(n: f64, sigma: f64, r: f64, rho_d: f64, rho_o: f64) -> f64 {
     2.0 * std::f64::consts::PI / w2.sqrt()
 }
 
+/// Viscous decay rate of mode n of a 2D drop (irrotational dissipation, Lamb's method in
+/// 2D): gamma = 2 n (n - 1) nu / R^2.
+fn decay_2d(n: f64, nu: f64, r: f64) -> f64 {
+    2.0 * n * (n - 1.0) * nu / (r * r)
+}
+
+/// Period of the damped oscillation 2 pi / sqrt(omega0^2 - gamma^2).
+fn damped_period(period0: f64, gamma: f64) -> f64 {
+    let w0 = 2.0 * std::f64::consts::PI / period0;
+    2.0 * std::f64::consts::PI / (w0 * w0 - gamma * gamma).sqrt()
+}
+
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let grid = Grid { nx: 64, ny: 64, d: 15.625e-6 };
-    let (r, rho) = (0.3e-3, 4000.0);
-    let s = drop_case("oscillating-drop", grid, r, 0.05)?;
-    let period = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
+    // R/dx 19 (quick) or 38; the box 1 mm (the gas, 4000 times lighter, does not feel it)
+    let grid = if quick { Grid { nx: 64, ny: 64, d: 15.625e-6 } } else { Grid { nx: 128, ny: 128, d: 7.8125e-6 } };
+    // nu 1e-5 m^2/s (Oh = mu/sqrt(rho sigma R) 0.03): at the melt's 1e-6 (Oh 0.003) the
+    // spurious currents of the CSF (max |u| ~0.5 m/s in the drop) exceed the oscillation's
+    // own speed (eps R omega 0.14 m/s), feed energy into the mode (its amplitude grew 15 %
+    // in 1.5 periods) and the period came out 6.6 % (R/dx 19) and 5.3 % (R/dx 38) long;
+    // see docs/flow.md. The viscous shift of the period at nu 1e-5 is 0.1 % and is taken
+    // into the reference (damped frequency).
+    let (r, rho, nu, eps) = (0.3e-3, 4000.0, 1e-5, 0.05);
+    let s = drop_case("oscillating-drop", grid, r, eps)?;
+    set(&s.case, "constant/transportProperties", "metal.nu", &format!("{nu:e}"))?;
+    let period0 = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
+    let gamma = decay_2d(2.0, nu, r);
+    let period = damped_period(period0, gamma);
     let end = if quick { 1.8 * period } else { 2.3 * period };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
@@ -330,7 +352,10 @@ fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let wall = t0.elapsed().as_secs_f64();
     let mut v = vec![Figure {
         name: "oscillating-drop".into(),
-        metric: format!("mode2_period_2d_lamb({nz} zero crossings, R/dx {:.0})", r / grid.d),
+        metric: format!(
+            "mode2_period_2d_lamb_damped({nz} zero crossings, R/dx {:.0}, eps {eps}, nu {nu:e}, gamma {gamma:.0}/s, undamped {period0:.4e} s)",
+            r / grid.d
+        ),
         value: got,
         reference: period,
         tolerance_pct: 5.0,
@@ -603,6 +628,17 @@ mod tests {
         let p = lamb_2d(2.0, 1.5, 0.25e-3, 4000.0, 1.0);
         let w = (6.0 * 1.5 / (0.25e-3f64.powi(3) * 4001.0)).sqrt();
         assert!((p - 2.0 * std::f64::consts::PI / w).abs() < 1e-15);
+    }
+
+    #[test]
+    fn damped_period_of_the_2d_drop() {
+        // gamma = 4 nu/R^2 for n = 2; no damping gives Lamb's period back
+        assert!((decay_2d(2.0, 1e-5, 0.3e-3) - 4e-5 / 9e-8).abs() < 1e-9);
+        let p0 = lamb_2d(2.0, 1.5, 0.3e-3, 4000.0, 1.0);
+        assert_eq!(damped_period(p0, 0.0), p0);
+        let w0 = 2.0 * std::f64::consts::PI / p0;
+        let p = damped_period(p0, 0.6 * w0);
+        assert!((p - p0 / 0.8).abs() < 1e-12 * p0);
     }
 
     #[test]

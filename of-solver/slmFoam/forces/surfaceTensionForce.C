@@ -41,6 +41,13 @@ Foam::slmForces::surfaceTensionForce::surfaceTensionForce
         alpha1.mesh(),
         dimensionedScalar(dimless/dimLength, Zero)
     ),
+    weighted_(dict.lookupOrDefault<Switch>("curvatureWeighting", true)),
+    Kf_
+    (
+        IOobject("interfaceCurvatureFaces", alpha1.time().timeName(), alpha1.mesh()),
+        alpha1.mesh(),
+        dimensionedScalar(dimless/dimLength, Zero)
+    ),
     nHat_
     (
         IOobject
@@ -97,6 +104,17 @@ void Foam::slmForces::surfaceTensionForce::correct()
 
     K_ = -fvc::div(nHatfv & mesh.Sf());
     nHat_ = gradAlpha/(mag(gradAlpha) + deltaN_);
+
+    if (weighted_)
+    {
+        // |grad a| in 1/m: the stabilisation deltaN_ has the same unit
+        const volScalarField w(mag(gradAlpha));
+        Kf_ = fvc::interpolate(w*K_)/(fvc::interpolate(w) + deltaN_);
+    }
+    else
+    {
+        Kf_ = fvc::interpolate(K_);
+    }
 }
 
 
@@ -164,14 +182,21 @@ Foam::scalar Foam::slmForces::surfaceTensionForce::sigmaMax() const
 Foam::tmp<Foam::surfaceScalarField>
 Foam::slmForces::surfaceTensionForce::faceForce() const
 {
-    return fvc::interpolate(sigma()*K_)*fvc::snGrad(alpha1_);
+    if (T_)
+    {
+        return fvc::interpolate(sigma())*Kf_*fvc::snGrad(alpha1_);
+    }
+    return dimensionedScalar("sigma", dimMass/sqr(dimTime), sigma0_)
+       *Kf_*fvc::snGrad(alpha1_);
 }
 
 
 void Foam::slmForces::surfaceTensionForce::report(Ostream& os) const
 {
     os  << "    surface tension: CSF, curvature from alpha1 smoothed "
-        << nSmooth_ << " times; sigma " << sigma0_ << " N/m";
+        << nSmooth_ << " times"
+        << (weighted_ ? ", face curvature weighted by |grad alpha|" : "")
+        << "; sigma " << sigma0_ << " N/m";
     if (T_)
     {
         os  << " + " << dSigmadT_ << " (T - " << Tl_ << " K), floored at "

@@ -26,6 +26,10 @@ Description
         Tliquidus           K (needed with dSigmadT)
         sigmaMin            N/m (default 0.01 sigma)
         curvatureSmoothing  passes (default 2)
+        curvatureWeighting  on: face curvature = interpolate(|grad a| K)/
+                            interpolate(|grad a|), a the smoothed alpha1,
+                            so cells off the interface (normals of a weak
+                            gradient) do not dilute it (default on)
 
 \*---------------------------------------------------------------------------*/
 
@@ -34,6 +38,7 @@ Description
 
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "Switch.H"
 
 namespace Foam
 {
@@ -60,6 +65,12 @@ class surfaceTensionForce
 
         //- Curvature (1/m), from the smoothed alpha1
         volScalarField K_;
+
+        //- Face curvature weighted by |grad a| (curvatureWeighting)
+        Switch weighted_;
+
+        //- Curvature on the faces, where the force acts
+        surfaceScalarField Kf_;
 
         //- Unit normal from the smoothed alpha1 (towards the metal)
         volVectorField nHat_;
