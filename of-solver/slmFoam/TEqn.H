@@ -1,6 +1,6 @@
 // Energy equation (Eq. 4) in enthalpy form, over the whole domain
 //
-//   dH/dt + div(phi H) = div(k grad T) + S_l + mu_T (grad u + grad u^T) : grad u
+//   dH/dt + cEff u.grad T = div(k grad T) + S_l + mu_T (grad u + grad u^T) : grad u
 //                        - [q_conv + q_rad + q_evap] |grad alpha'| 2 rho_T C/(rho1 C1 + rho2 C2)
 //
 // H(T, alpha') = sensible + latent enthalpy per volume (slmThermo), so the
@@ -94,10 +94,21 @@
 
         if (physics.on("flow"))
         {
-            // Advection of H, implicit in T by deferred correction
-            const surfaceScalarField phiC("phiC", fvc::interpolate(cEff)*phi);
-            TEqn += fvc::div(phi, Hk, "div(phi,H)")
-              + fvm::div(phiC, T, "div(phiC,T)") - fvc::div(phiC, Tk, "div(phiC,T)");
+            // Advection of T in non-conservative form, cEff u.grad T =
+            // div(phiC T) - T div(phiC), phiC = phi times the upwind cEff:
+            // implicit upwind, so bounded (a cell takes the temperature of
+            // what flows in, weighted by the heat capacity that comes with
+            // it). The conservative div(phi H) at fixed alpha' carried the
+            // metal's enthalpy into gas cells of 3000 times less heat
+            // capacity next to the surface (T of 1e5 K and more). The metal
+            // that the VoF moves carries its enthalpy through H(T, alpha')
+            // (ledger: VoF); what this form does not conserve goes there too.
+            const surfaceScalarField phiC
+            (
+                "phiC",
+                upwind<scalar>(mesh, phi).interpolate(cEff)*phi
+            );
+            TEqn += fvm::div(phiC, T, "div(phiC,T)") - fvm::Sp(fvc::div(phiC), T);
         }
         if (laser.valid())
         {
@@ -164,6 +175,22 @@
         }
     }
     iter = min(iter, energyMaxIter);
+
+    if (physics.on("flow"))
+    {
+        // The integral of the advection term (zero for a conservative form):
+        // enthalpy moved by the flow, reported with the VoF's
+        const volScalarField cEffn(thermo->cEff(T, alphaMetal));
+        const surfaceScalarField phiC
+        (
+            "phiC",
+            upwind<scalar>(mesh, phi).interpolate(cEffn)*phi
+        );
+        ledgerVoF -= dt*gSum
+        (
+            V*(fvc::div(phiC, T, "div(phiC,T)") - fvc::div(phiC)*T)().primitiveField()
+        );
+    }
 
     thermo->correct(T, alphaMetal, alpha1);
 

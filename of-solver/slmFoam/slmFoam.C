@@ -26,6 +26,7 @@ Description
 #include "turbulentTransportModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "upwind.H"
 
 #include "couplingInterface.H"
 #include "particlePainter.H"

@@ -34,7 +34,7 @@ pub const VALIDATIONS: &[Validation] = &[
     },
     Validation {
         name: "flow-hard",
-        about: "hard cases stay stable: density 4420:1 at the capillary time step, mu_s/mu_l 282..1e4, far above boiling with recoil",
+        about: "hard cases stay stable: density 4420:1 at the capillary time step, mu_s/mu_l 282..1e4, far above boiling with recoil, the 300 W keyhole (laser, recoil past boiling)",
         run: flow_hard,
     },
 ];
@@ -172,13 +172,13 @@ fn series(lines: &[HashMap<String, f64>], key: &str) -> Vec<f64> {
 }
 
 /// Bounds a hard case must keep.
-struct Bounds {
-    t_max: f64,
-    dt_floor: f64,
+pub(crate) struct Bounds {
+    pub t_max: f64,
+    pub dt_floor: f64,
 }
 
 /// The stability figures of one run: finite, alpha bounds, metal volume, max T, dt floor.
-fn stability(name: &str, label: &str, log: &str, b: &Bounds, wall: f64) -> Vec<Figure> {
+pub(crate) fn stability(name: &str, label: &str, log: &str, b: &Bounds, wall: f64) -> Vec<Figure> {
     let l = flow_lines(log);
     let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: name.into(), metric, value, reference, tolerance_pct: tol, wall };
     let all_finite = !l.is_empty() && l.iter().all(|m| m.values().all(|v| v.is_finite()));
@@ -599,6 +599,9 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
         // T is imposed here: the bound is the hot spot's 6000 K
         v.extend(stability("flow-hard", "far_above_boiling_6000K_recoil", &log, &Bounds { t_max: 6000.0, dt_floor: floor }, wall));
     }
+
+    // The 300 W keyhole: the bare plate under the laser with recoil past boiling (issue 4 f)
+    v.extend(crate::validations::bare_plate::keyhole(quick, floor)?);
     Ok(v)
 }
 

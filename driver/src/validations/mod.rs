@@ -5,3 +5,4 @@ pub mod coupling;
 pub mod dem;
 pub mod heat;
 pub mod flow;
+pub mod bare_plate;
