@@ -187,6 +187,7 @@ particlePainter painter
     voidfraction,
     couplingProperties.lookupOrDefault<label>("voidFractionSamples", 4)
 );
+#include "createCouplingFields.H"
 
 
 // Temperature, thermal properties, laser (issue 3)

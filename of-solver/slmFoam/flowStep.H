@@ -26,3 +26,6 @@ while (pimple.loop())
         turbulence->correct();
     }
 }
+
+// Immersed boundary correction and the particles' load (issue 6)
+#include "ibCorrect.H"

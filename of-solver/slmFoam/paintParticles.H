@@ -1,11 +1,36 @@
-// Paint the particles of this coupling step as the fluid void fraction
+// Paint the particles of this coupling step as the fluid void fraction, then
+// the melt check (paper 2.4, step 2): particles above the criterion become
+// metal fluid here and are reported to the driver with this step's loads
 {
     const double t0 = couplingInterface::clock();
 
     painter.paint(coupling.particles());
+    ib.resetLoad(label(coupling.particles().size()));
 
     coupling.addCouplingTime(couplingInterface::clock() - t0);
 
     Info<< "Painted " << coupling.particles().size() << " particles on "
         << painter.nPaintedCells() << " cells" << nl << endl;
+
+    meltEvents.clear();
+    if (physics.on("energy") && mesh.foundObject<volScalarField>("T"))
+    {
+        const word metalVolumeStage("beforeMelt");
+        #include "metalVolumeLog.H"
+
+        meltEvents = melting.apply
+        (
+            coupling.particles(),
+            painter,
+            mesh.lookupObject<volScalarField>("T"),
+            alpha1
+        );
+
+        if (!meltEvents.empty())
+        {
+            rho == alpha1*rho1 + alpha2*rho2;
+            const word metalVolumeStage("afterMelt");
+            #include "metalVolumeLog.H"
+        }
+    }
 }

@@ -1,14 +1,27 @@
-// Integrate the load on every particle and report the step to the driver
+// Report the load on every particle and the melt events to the driver: cells,
+// solid volume and mean temperature from the painter, force and torque from
+// the immersed boundary (mean over the coupling step)
 {
     const double t0 = couplingInterface::clock();
 
-    const std::vector<slm_particle_force> loads
+    const volScalarField* TPtr =
+        (physics.on("energy") && mesh.foundObject<volScalarField>("T"))
+      ? &mesh.lookupObject<volScalarField>("T")
+      : nullptr;
+
+    std::vector<slm_particle_force> loads
     (
-        painter.forces(coupling.particles(), p)
+        painter.loads(coupling.particles(), TPtr)
     );
+    ib.averageLoad(loads);
     const label nPainted = painter.nPaintedCells();
 
     coupling.addCouplingTime(couplingInterface::clock() - t0);
 
-    coupling.sendResults(loads, nPainted);
+    {
+        const word metalVolumeStage("endOfStep");
+        #include "metalVolumeLog.H"
+    }
+
+    coupling.sendResults(loads, nPainted, meltEvents);
 }

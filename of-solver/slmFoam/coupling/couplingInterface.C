@@ -312,7 +312,8 @@ void Foam::couplingInterface::adjustDeltaT() const
 void Foam::couplingInterface::sendResults
 (
     const std::vector<slm_particle_force>& forces,
-    label nCellsPainted
+    label nCellsPainted,
+    const std::vector<slm_melt_event>& melts
 )
 {
     if (!active_ || rank_ != 0)
@@ -328,10 +329,14 @@ void Foam::couplingInterface::sendResults
     fh.t1 = runTime_.value();
     slm::sendMsg(parent_, 0, fh, forces.data(), sizeof(slm_particle_force));
 
-    slm_msg_header mh = slm::makeHeader(SLM_MSG_MELT, step, 0);
+    slm_msg_header mh = slm::makeHeader(SLM_MSG_MELT, step, long(melts.size()));
     mh.t0 = advance_.t0;
     mh.t1 = runTime_.value();
-    slm::sendMsg(parent_, 0, mh, nullptr, sizeof(slm_melt_event));
+    slm::sendMsg
+    (
+        parent_, 0, mh, melts.empty() ? nullptr : melts.data(),
+        sizeof(slm_melt_event)
+    );
 
     slm_step_report rep;
     std::memset(&rep, 0, sizeof(rep));
@@ -340,7 +345,7 @@ void Foam::couplingInterface::sendResults
     rep.cpu_seconds = cpuNow() - stepCpuStart_;
     rep.coupling_seconds = couplingSeconds_ + (now - t0);
     rep.sub_steps = subSteps_;
-    rep.n_particles = long(particles_.size());
+    rep.n_particles = long(particles_.size() - melts.size());
     rep.n_cells_painted = nCellsPainted;
     for (int i = 0; i < 4; ++i)
     {

@@ -180,11 +180,13 @@ public:
             reportValues_[3] = v3;
         }
 
-        //- Send FORCES (forces in particle order), MELT (none) and DONE
+        //- Send FORCES (forces in particle order), MELT (the events) and
+        //  DONE
         void sendResults
         (
             const std::vector<slm_particle_force>& forces,
-            label nCellsPainted
+            label nCellsPainted,
+            const std::vector<slm_melt_event>& melts
         );
 
         //- Best effort: send ERROR with text to the driver

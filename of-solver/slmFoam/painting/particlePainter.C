@@ -185,55 +185,62 @@ void Foam::particlePainter::paint(const std::vector<slm_particle>& particles)
 }
 
 
+void Foam::particlePainter::unpaint(const label pi)
+{
+    scalarField& eps = eps_.primitiveFieldRef();
+    forAll(cells_[pi], i)
+    {
+        const label celli = cells_[pi][i];
+        eps[celli] = min(eps[celli] + solid_[pi][i], scalar(1));
+    }
+    cells_[pi].clear();
+    solid_[pi].clear();
+    nCentre_[pi] = 0;
+    eps_.correctBoundaryConditions();
+}
+
+
 Foam::label Foam::particlePainter::nPaintedCells() const
 {
     return returnReduce(painted_.size(), sumOp<label>());
 }
 
 
-std::vector<slm_particle_force> Foam::particlePainter::forces
+std::vector<slm_particle_force> Foam::particlePainter::loads
 (
     const std::vector<slm_particle>& particles,
-    const volScalarField& p
+    const volScalarField* T
 ) const
 {
     const label n = label(particles.size());
 
-    // Per particle: nCells, force (3), torque (3), solid volume
-    const label nVal = 8;
+    // Per particle: nCells, solid volume, integral of T over the solid
+    const label nVal = 3;
     scalarList values(nVal*n, Zero);
 
     if (n > 0)
     {
-        const volVectorField gradp(fvc::grad(p));
         const scalarField& V = mesh_.V();
-        const volVectorField& C = mesh_.C();
 
         for (label pi = 0; pi < n; ++pi)
         {
-            const slm_particle& prt = particles[pi];
-            const point centre(prt.x[0], prt.x[1], prt.x[2]);
-
-            vector F(Zero);
-            vector T(Zero);
             scalar Vs = 0;
-
+            scalar TVs = 0;
             forAll(cells_[pi], i)
             {
                 const label celli = cells_[pi][i];
                 const scalar dVs = solid_[pi][i]*V[celli];
-                const vector dF = -dVs*gradp[celli];
-
-                F += dF;
-                T += (C[celli] - centre) ^ dF;
                 Vs += dVs;
+                if (T)
+                {
+                    TVs += dVs*(*T)[celli];
+                }
             }
 
             scalar* v = &values[nVal*pi];
             v[0] = nCentre_[pi];
-            v[1] = F.x(); v[2] = F.y(); v[3] = F.z();
-            v[4] = T.x(); v[5] = T.y(); v[6] = T.z();
-            v[7] = Vs;
+            v[1] = Vs;
+            v[2] = TVs;
         }
     }
 
@@ -248,13 +255,8 @@ std::vector<slm_particle_force> Foam::particlePainter::forces
         std::memset(&pf, 0, sizeof(pf));
         pf.id = particles[pi].id;
         pf.n_cells = int64_t(std::llround(v[0]));
-        for (int d = 0; d < 3; ++d)
-        {
-            pf.force[d] = v[1 + d];
-            pf.torque[d] = v[4 + d];
-        }
-        pf.solid_volume = v[7];
-        pf.mean_temperature = 0;
+        pf.solid_volume = v[1];
+        pf.mean_temperature = (T && v[1] > 0) ? v[2]/v[1] : 0;
     }
 
     return result;

@@ -18,9 +18,10 @@ Description
     nSample^3 points of the cell's bounding box (exact in the limit for
     axis-aligned hexahedra such as blockMesh boxes).
 
-    Load (placeholder until the IB correction): the pressure force
-        F = - sum_cells (1 - eps_p) V grad(p)
-    and its torque about the particle centre.
+    Per particle it reports the cells whose centre is inside, the painted
+    solid volume sum (1 - eps_p) V and the solid-volume-weighted mean
+    temperature; the hydrodynamic force and torque are integrated by
+    immersedBoundary over the same cells and solid fractions.
 
 SourceFiles
     particlePainter.C
@@ -107,14 +108,31 @@ public:
         //- Paint the particles (resets the previous painting)
         void paint(const std::vector<slm_particle>& particles);
 
+        //- Remove particle pi from the painting (eps += its solid
+        //  fraction, clipped to 1); it keeps no cells
+        void unpaint(const label pi);
+
         //- Number of cells with eps < 1, summed over ranks
         label nPaintedCells() const;
 
-        //- Load on each particle (same order), summed over ranks
-        std::vector<slm_particle_force> forces
+        //- Local cells of particle pi (painting order) and their solid
+        //  fraction of that particle
+        const DynamicList<label>& cells(const label pi) const
+        {
+            return cells_[pi];
+        }
+        const DynamicList<scalar>& solid(const label pi) const
+        {
+            return solid_[pi];
+        }
+
+        //- Per particle (same order), summed over ranks: cells whose centre
+        //  is inside, solid volume, mean temperature (0 without T); force
+        //  and torque are zero (immersedBoundary::averageLoad sets them)
+        std::vector<slm_particle_force> loads
         (
             const std::vector<slm_particle>& particles,
-            const volScalarField& p
+            const volScalarField* T
         ) const;
 };
 

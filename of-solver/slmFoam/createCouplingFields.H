@@ -1,0 +1,9 @@
+// Immersed-boundary coupling and the melt check (issue 6): after the painter
+// (createFields.H); both read constant/couplingProperties
+
+immersedBoundary ib(mesh, couplingProperties, p_rgh);
+
+const meltCheck melting(mesh, couplingProperties);
+
+// Melt events of the current coupling step (sent with the loads)
+std::vector<slm_melt_event> meltEvents;

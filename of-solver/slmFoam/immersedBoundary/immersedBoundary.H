@@ -1,0 +1,152 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Class
+    Foam::immersedBoundary
+
+Description
+    Immersed-boundary coupling of resolved DEM particles (spheres) to the
+    two-phase flow, in the spirit of Shirgaonkar et al. (2009) and CFDEM's
+    cfdemSolverIB (Hager et al. 2014), with the void fraction painted by
+    particlePainter (eps: 1 in fluid, 0 inside a particle).
+
+    Switch: `immersedBoundary on;` in constant/couplingProperties (default
+    off: the particles are painted and their load is integrated, but the
+    flow does not see them).
+
+    correct(), after the PIMPLE loop of every CFD time step:
+
+      1. rigid-body velocity inside each particle, weighted by the solid
+         fraction f = 1 - eps of the particle in the cell:
+             U = (1 - f) U + f (u_p + omega_p x (x - x_p))
+      2. projection that keeps the flux field divergence free (the variable
+         density form of CFDEM's laplacian(phiIB) = div(U)):
+             phi*  = phi + flux(U_new - U_old)
+             laplacian(dt/rho_f, p_IB) = div(phi*)
+             phi   = phi* - (dt/rho_f) snGrad(p_IB) |S_f|
+             U    -= reconstruct of the same flux correction
+             p_rgh += p_IB                (for constant rho: p_IB = rho phiIB/dt)
+         p_IB is zero on patches where p_rgh has a fixed value and has zero
+         gradient elsewhere; in a closed domain it is referenced at pRefCell.
+
+    accumulateLoad(), after correct() in every CFD time step: the load on
+    each particle integrated over its painted volume
+        F = sum f V (-grad p + div tau),   p = p_rgh + rho g.h (buoyancy in)
+        T = sum f V (x - x_p) x (-grad p + div tau)
+    with tau = mu (grad U + grad U^T); weighted by the sub-step length, so
+    that the load sent for a coupling step is its time average over the
+    step (the pressure impulse of the IB projection, i.e. the added mass,
+    is in the sub-step where the particle velocity changed).
+
+SourceFiles
+    immersedBoundary.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef immersedBoundary_H
+#define immersedBoundary_H
+
+#include <vector>
+
+#include "slm_couple.h"
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "Switch.H"
+
+#include "particlePainter.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class immersedBoundary
+{
+    // Private data
+
+        const fvMesh& mesh_;
+
+        //- IB correction on
+        Switch active_;
+
+        //- Projection potential p_IB, Pa
+        volScalarField pIB_;
+
+        //- Per particle: time integral of force (3), torque (3) over the
+        //  current coupling step, and the time integrated
+        scalarList load_;
+        scalar loadTime_;
+
+        //- Largest divergence of phi after the last correction (|div phi| V^-1 dt)
+        scalar lastContinuity_;
+
+
+    // Private Member Functions
+
+        //- Boundary types of p_IB from those of p_rgh
+        static wordList pIBTypes(const volScalarField& p_rgh);
+
+
+public:
+
+    // Constructors
+
+        immersedBoundary
+        (
+            const fvMesh& mesh,
+            const dictionary& couplingDict,
+            const volScalarField& p_rgh
+        );
+
+
+    // Member Functions
+
+        bool active() const
+        {
+            return active_;
+        }
+
+        //- Impose the rigid-body velocity inside the particles and project
+        void correct
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            volVectorField& U,
+            surfaceScalarField& phi,
+            volScalarField& p_rgh,
+            const volScalarField& rho,
+            const label pRefCell
+        );
+
+        //- Add this time step's load (dt-weighted) to the coupling step's
+        void accumulateLoad
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& mu
+        );
+
+        //- Forget the accumulated load (start of a coupling step)
+        void resetLoad(const label nParticles);
+
+        //- The coupling step's time-averaged load in loads (same order),
+        //  summed over ranks; leaves n_cells, solid_volume, temperature
+        void averageLoad(std::vector<slm_particle_force>& loads) const;
+
+        //- Continuity error after the last correction
+        scalar lastContinuity() const
+        {
+            return lastContinuity_;
+        }
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

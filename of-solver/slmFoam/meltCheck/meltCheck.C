@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- meltCheck
+\*---------------------------------------------------------------------------*/
+
+#include "meltCheck.H"
+#include "IOdictionary.H"
+#include "Pstream.H"
+
+#include <cstring>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::meltCheck::meltCheck(const fvMesh& mesh, const dictionary& couplingDict)
+:
+    mesh_(mesh),
+    criterion_(couplingDict.lookupOrDefault<word>("meltCriterion", "liquidus")),
+    Tcrit_(-1)
+{
+    if (criterion_ != "liquidus" && criterion_ != "solidus")
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "meltCriterion " << criterion_ << ": expected liquidus or solidus"
+            << exit(FatalIOError);
+    }
+
+    // The metal of constant/materialProperties: the sub-dictionary with
+    // both solidus and liquidus
+    IOobject io
+    (
+        "materialProperties",
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary mat(io);
+        for (const entry& e : mat)
+        {
+            if (e.isDict() && e.dict().found("solidus") && e.dict().found("liquidus"))
+            {
+                Tcrit_ = e.dict().get<scalar>(criterion_);
+                break;
+            }
+        }
+    }
+    if (Tcrit_ < 0)
+    {
+        Tcrit_ = couplingDict.lookupOrDefault<scalar>
+        (
+            criterion_ + "Temperature", -1
+        );
+    }
+
+    Info<< "Melt check: " << criterion_;
+    if (Tcrit_ > 0)
+    {
+        Info<< " = " << Tcrit_ << " K";
+    }
+    else
+    {
+        Info<< " (no temperature known: off)";
+    }
+    Info<< nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::vector<slm_melt_event> Foam::meltCheck::apply
+(
+    const std::vector<slm_particle>& particles,
+    particlePainter& painter,
+    const volScalarField& T,
+    volScalarField& alpha1
+) const
+{
+    std::vector<slm_melt_event> events;
+    const label n = label(particles.size());
+    if (Tcrit_ <= 0 || returnReduce(n, sumOp<label>()) == 0)
+    {
+        return events;
+    }
+
+    // Hottest cell of each particle (cells at least half inside)
+    scalarList Tmax(n, -GREAT);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            if (solid[i] >= 0.5)
+            {
+                Tmax[pi] = max(Tmax[pi], T[cells[i]]);
+            }
+        }
+    }
+    Pstream::listCombineGather(Tmax, maxEqOp<scalar>());
+    Pstream::listCombineScatter(Tmax);
+
+    // Volume and mean temperature of the melting ones
+    const scalarField& V = mesh_.V();
+    scalarField& a = alpha1.primitiveFieldRef();
+    labelList melting;
+    for (label pi = 0; pi < n; ++pi)
+    {
+        if (Tmax[pi] > Tcrit_)
+        {
+            melting.append(pi);
+        }
+    }
+    scalarList sums(2*melting.size(), Zero);
+    forAll(melting, k)
+    {
+        const label pi = melting[k];
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            const label celli = cells[i];
+            const scalar dV = solid[i]*V[celli];
+            sums[2*k] += dV;
+            sums[2*k + 1] += dV*T[celli];
+            a[celli] = min(a[celli] + solid[i], scalar(1));
+        }
+        painter.unpaint(pi);
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    alpha1.correctBoundaryConditions();
+
+    forAll(melting, k)
+    {
+        const slm_particle& prt = particles[melting[k]];
+        slm_melt_event ev;
+        std::memset(&ev, 0, sizeof(ev));
+        ev.id = prt.id;
+        ev.volume = sums[2*k];
+        ev.temperature = sums[2*k] > 0 ? sums[2*k + 1]/sums[2*k] : 0;
+        for (int d = 0; d < 3; ++d)
+        {
+            ev.x[d] = prt.x[d];
+        }
+        events.push_back(ev);
+
+        Info<< "Melt: particle " << label(prt.id) << " (hottest cell "
+            << Tmax[melting[k]] << " K > " << criterion_ << " " << Tcrit_
+            << " K), volume " << ev.volume << " m^3, mean temperature "
+            << ev.temperature << " K" << endl;
+    }
+
+    return events;
+}
+
+
+Foam::Pair<Foam::scalar> Foam::meltCheck::metalVolume
+(
+    const volScalarField& alpha1,
+    const volScalarField& eps
+)
+{
+    const scalarField& V = alpha1.mesh().V();
+    return Pair<scalar>
+    (
+        gSum(alpha1.primitiveField()*V),
+        gSum((1 - eps.primitiveField())*V)
+    );
+}
+
+
+// ************************************************************************* //
