@@ -21,6 +21,9 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("meltCriterion", "liquidus or solidus: the temperature at which a particle is deleted"),
     ("particleTrackInterval", "coupling steps between records of every particle in case/particles.csv (0: none; default 1)"),
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
+    ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
+    ("liquidusTemperature", "slmFoam: T_l in K for meltCriterion liquidus when constant/materialProperties gives none"),
+    ("solidusTemperature", "slmFoam: T_s in K for meltCriterion solidus when constant/materialProperties gives none"),
 ];
 
 #[derive(Debug, Clone)]
@@ -111,6 +114,8 @@ impl Case {
             return Err(CaseError::entry(&coupling.path, "couplingInterval", format!("{coupling_interval} is not positive")));
         }
         let dem = coupling.switch("dem")?.unwrap_or(true);
+        // slmFoam reads it; a value that is not a switch is an error here, before any run
+        coupling.switch("immersedBoundary")?;
         let cfd_procs = match ov.cfd_procs {
             Some(n) => n,
             None => coupling.integer("cfdProcs", expect("cfdProcs"))?.unwrap_or(1),

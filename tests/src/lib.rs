@@ -118,3 +118,26 @@ pub fn foam_in(case: &Path, program: &Path, args: &[&str]) -> Output {
     foam_env(&mut c).current_dir(case).env("PWD", case).args(args);
     c.output().unwrap()
 }
+
+/// Run `slm-couple validate NAME --quick`; assert it succeeded and that it printed at
+/// least `min_lines` figure lines, every one PASS. Returns the figure lines.
+pub fn validate_quick(name: &str, min_lines: usize) -> Vec<String> {
+    let o = run(&["validate", name, "--quick"]);
+    let t = text(&o);
+    let lines: Vec<String> = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .filter(|l| l.starts_with(&format!("{name} ")))
+        .map(String::from)
+        .collect();
+    assert!(o.status.success(), "slm-couple validate {name} --quick failed:\n{t}");
+    assert!(lines.len() >= min_lines, "expected {min_lines} figure lines from {name}, got:\n{t}");
+    for l in &lines {
+        assert!(l.ends_with(" PASS"), "{l}");
+    }
+    lines
+}
+
+/// The `value=` of a validation line.
+pub fn figure_value(line: &str) -> f64 {
+    line.split("value=").nth(1).and_then(|s| s.split_whitespace().next()).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
+}

@@ -6,3 +6,4 @@ pub mod dem;
 pub mod heat;
 pub mod flow;
 pub mod bare_plate;
+pub mod ib;

@@ -1,0 +1,257 @@
+//! Validations of the immersed-boundary coupling (issue 6): a particle at rest in a
+//! quiescent fluid carries exactly its buoyancy, and a sphere released from rest starts
+//! with the acceleration of a body with added mass. Both on the settling-sphere case of
+//! ten Cate et al. (2002) (tutorials/validation/settlingSphere), one fluid (alpha = 1).
+
+use crate::error::Failure;
+use crate::harness::{self, Figure, Scratch};
+use crate::validate::Validation;
+use std::path::Path;
+use std::time::Instant;
+
+pub const VALIDATIONS: &[Validation] = &[
+    Validation {
+        name: "ib-rest",
+        about: "IB: a sphere held at rest in quiescent fluid (ten Cate E1 oil): hydrodynamic force = buoyancy rho_f g V within 2 %",
+        run: rest,
+    },
+    Validation {
+        name: "ib-sphere-accel",
+        about: "IB: sphere released from rest (ten Cate densities): initial acceleration against (rho_p - rho_f) g / (rho_p + rho_f/2)",
+        run: accel,
+    },
+];
+
+pub const G: f64 = 9.81;
+/// ten Cate et al. (2002): sphere diameter and density.
+pub const D: f64 = 0.015;
+pub const RHO_P: f64 = 1120.0;
+
+/// One run of the settling-sphere case.
+pub struct Sphere {
+    pub box_m: [f64; 3],
+    pub cells: [i64; 3],
+    pub centre: [f64; 3],
+    pub rho_p: f64,
+    pub rho_f: f64,
+    pub mu_f: f64,
+    pub coupling_interval: f64,
+    pub end_time: f64,
+    /// false: the sphere is held fixed (no time integration in LIGGGHTS)
+    pub integrate: bool,
+    pub samples: i64,
+}
+
+impl Sphere {
+    /// A cube box of side `l` with `n` cells per side, sphere at its centre.
+    pub fn cube(l: f64, n: i64) -> Sphere {
+        Sphere {
+            box_m: [l; 3],
+            cells: [n; 3],
+            centre: [l / 2.0; 3],
+            rho_p: RHO_P,
+            rho_f: 970.0,
+            mu_f: 0.373,
+            coupling_interval: 1e-3,
+            end_time: 3e-3,
+            integrate: true,
+            samples: 4,
+        }
+    }
+
+    /// Scratch copy of the tutorial with this run's settings.
+    pub fn prepare(&self) -> Result<Scratch, Failure> {
+        let env = crate::env::Environment::discover();
+        let s = Scratch::of("validation/settlingSphere")?;
+        let cfd = s.case.join("CFD");
+        let bm = cfd.join("system/blockMeshDict");
+        for (k, v) in [("Lx", self.box_m[0]), ("Ly", self.box_m[1]), ("Lz", self.box_m[2])] {
+            set(&env, &bm, k, &format!("{v:e}"))?;
+        }
+        for (k, v) in [("nx", self.cells[0]), ("ny", self.cells[1]), ("nz", self.cells[2])] {
+            set(&env, &bm, k, &v.to_string())?;
+        }
+        let tp = cfd.join("constant/transportProperties");
+        set(&env, &tp, "metal.rho", &format!("{:e}", self.rho_f))?;
+        set(&env, &tp, "metal.nu", &format!("{:e}", self.mu_f / self.rho_f))?;
+        let cp = cfd.join("constant/couplingProperties");
+        set(&env, &cp, "couplingInterval", &format!("{:e}", self.coupling_interval))?;
+        set(&env, &cp, "voidFractionSamples", &self.samples.to_string())?;
+        let cd = cfd.join("system/controlDict");
+        set(&env, &cd, "endTime", &format!("{:e}", self.end_time))?;
+        set(&env, &cd, "writeInterval", &format!("{:e}", self.end_time))?;
+        set(&env, &cd, "deltaT", &format!("{:e}", self.coupling_interval))?;
+        set(&env, &cd, "maxDeltaT", &format!("{:e}", self.coupling_interval))?;
+        let script = s.case.join("DEM/in.liggghts_run");
+        let mut text = std::fs::read_to_string(&script)?;
+        let vars = [
+            ("Lx", self.box_m[0]),
+            ("Ly", self.box_m[1]),
+            ("Lz", self.box_m[2]),
+            ("x0", self.centre[0]),
+            ("y0", self.centre[1]),
+            ("z0", self.centre[2]),
+            ("rhop", self.rho_p),
+            ("integrate", if self.integrate { 1.0 } else { 0.0 }),
+        ];
+        for (name, value) in vars {
+            text = set_index_variable(&text, name, value)
+                .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
+        }
+        std::fs::write(&script, text)?;
+        Ok(s)
+    }
+
+    pub fn volume(&self) -> f64 {
+        std::f64::consts::PI * D.powi(3) / 6.0
+    }
+}
+
+/// Replace the value of `variable NAME index VALUE` in a LIGGGHTS script.
+fn set_index_variable(text: &str, name: &str, value: f64) -> Option<String> {
+    let mut found = false;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            if w.len() >= 4 && w[0] == "variable" && w[1] == name && w[2] == "index" {
+                found = true;
+                format!("variable        {name} index {value}")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    found.then(|| out.join("\n") + "\n")
+}
+
+fn set(env: &crate::env::Environment, file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
+    let st = env
+        .foam_command(&env.foam_dictionary, file.parent().unwrap())
+        .args(["-entry", entry, "-set", value])
+        .arg(file)
+        .output()?;
+    if !st.status.success() {
+        return Err(Failure::Run(format!(
+            "foamDictionary -entry {entry} -set {value} failed on {}: {}",
+            file.display(),
+            String::from_utf8_lossy(&st.stderr)
+        )));
+    }
+    Ok(())
+}
+
+/// One row of particles.csv (the one particle of the case).
+#[derive(Debug, Clone, Copy)]
+pub struct TrackRow {
+    pub t: f64,
+    pub z: f64,
+    pub v: [f64; 3],
+    pub solid_volume: f64,
+    pub f: [f64; 3],
+}
+
+pub fn track(case: &Path) -> Result<Vec<TrackRow>, Failure> {
+    let p = case.join("particles.csv");
+    let s = std::fs::read_to_string(&p)?;
+    let mut out = Vec::new();
+    for l in s.lines().skip(1) {
+        let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap_or(f64::NAN)).collect();
+        if v.len() < 15 {
+            return Err(Failure::Run(format!("{}: short line '{l}'", p.display())));
+        }
+        out.push(TrackRow { t: v[1], z: v[5], v: [v[6], v[7], v[8]], solid_volume: v[11], f: [v[12], v[13], v[14]] });
+    }
+    if out.is_empty() {
+        return Err(Failure::Run(format!("{}: no particle rows", p.display())));
+    }
+    Ok(out)
+}
+
+/// Least-squares slope of y(t).
+pub fn slope(pts: &[(f64, f64)]) -> f64 {
+    let n = pts.len() as f64;
+    let (st, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (t, y)| (a + t, b + y));
+    let (mt, my) = (st / n, sy / n);
+    let (num, den) = pts.iter().fold((0.0, 0.0), |(a, b), (t, y)| (a + (t - mt) * (y - my), b + (t - mt).powi(2)));
+    num / den
+}
+
+fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f64, wall: f64) -> Figure {
+    Figure { name: name.into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall }
+}
+
+/// (b) A sphere held at rest in quiescent E1 oil. Nothing moves, so the fluid's stress
+/// over the painted volume must be the hydrostatic one: F = rho_f g V upwards, V the exact
+/// sphere volume (the painting's volume error is part of what is tested), no sideways
+/// force. Box 60 mm (4 D), 20 cells per side in --quick (D/dx = 5), 32 otherwise.
+fn rest(quick: bool) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let mut sp = Sphere::cube(0.06, if quick { 20 } else { 32 });
+    sp.integrate = false;
+    sp.samples = 8;
+    sp.end_time = 3.0 * sp.coupling_interval;
+    let s = sp.prepare()?;
+    harness::run_case(&s.case, &[])?;
+    let rows = track(&s.case)?;
+    let last = rows.last().unwrap();
+    let wall = t0.elapsed().as_secs_f64();
+    let fb = sp.rho_f * G * sp.volume();
+    let moved = rows.iter().map(|r| (r.z - sp.centre[2]).abs()).fold(0.0, f64::max);
+    Ok(vec![
+        fig("ib-rest", "hydrodynamic_force_z_N(buoyancy rho_f g V)", last.f[2], fb, 2.0, wall),
+        fig("ib-rest", "horizontal_force_over_buoyancy", (last.f[0].hypot(last.f[1])) / fb, 0.0, 1e-3, wall),
+        fig("ib-rest", "painted_volume_m3", last.solid_volume, sp.volume(), 1.0, wall),
+        fig("ib-rest", "displacement_m", moved, 0.0, 1e-9, wall),
+    ])
+}
+
+/// (a, short) The sphere of ten Cate's experiments (D 15 mm, rho_p 1120) released from rest
+/// in a fluid of the E1 density (970) but the viscosity of water (1e-3 Pa s) in a 60 mm box
+/// (4 D): for the first milliseconds neither drag nor the Basset history force matters
+/// much, and the acceleration is that of a body with added mass, a0 = (rho_p - rho_f) g /
+/// (rho_p + C_m rho_f), C_m = 1/2. Measured as the least-squares slope of the DEM sphere's
+/// velocity over 2-5 ms (after the explicit coupling's start-up transient, which decays
+/// by a factor C_m rho_f / rho_p = 0.43 per coupling step of 0.25 ms).
+///
+/// Tolerance 10 %: what the analytic a0 leaves out is of that order and of one sign, it
+/// lowers the acceleration: the wall of the 4 D box raises C_m by about 5 % (sphere in a
+/// sphere of radius 4 R: C_m = (1 + 2 (R/b)^3) / (2 (1 - (R/b)^3)) = 0.524, -1.4 % on a0),
+/// the history force 6 R^2 sqrt(pi rho mu) int a / sqrt(t - s) ds is 5-10 % of the
+/// added-mass force at 2-5 ms, and the coarse mesh (D/dx = 5 in --quick, 7.5 otherwise)
+/// smears the boundary.
+fn accel(quick: bool) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let mut sp = Sphere::cube(0.06, if quick { 20 } else { 30 });
+    sp.mu_f = 1e-3;
+    sp.coupling_interval = 2.5e-4;
+    sp.end_time = 5e-3;
+    let s = sp.prepare()?;
+    harness::run_case(&s.case, &[])?;
+    let rows = track(&s.case)?;
+    let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.t >= 2e-3 - 1e-9).map(|r| (r.t, -r.v[2])).collect();
+    if pts.len() < 3 {
+        return Err(Failure::Run(format!("ib-sphere-accel: only {} records after 2 ms", pts.len())));
+    }
+    let a = slope(&pts);
+    let a0 = (sp.rho_p - sp.rho_f) * G / (sp.rho_p + 0.5 * sp.rho_f);
+    let wall = t0.elapsed().as_secs_f64();
+    Ok(vec![fig("ib-sphere-accel", "initial_acceleration_m_s2(2-5ms)", a, a0, 10.0, wall)])
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn slope_of_a_line() {
+        let p: Vec<(f64, f64)> = (0..5).map(|i| (i as f64, 3.0 * i as f64 + 1.0)).collect();
+        assert!((super::slope(&p) - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sets_index_variables() {
+        let s = "variable        x0 index 0.05\nvariable x1 equal 2\n";
+        let t = super::set_index_variable(s, "x0", 0.03).unwrap();
+        assert!(t.starts_with("variable        x0 index 0.03\n"));
+        assert!(super::set_index_variable(s, "x1", 1.0).is_none());
+    }
+}
