@@ -138,7 +138,14 @@ void Foam::immersedBoundary::correct
     {
         pIBEqn.setReference(pRefCell, 0);
     }
-    pIBEqn.solve();
+    // Solver settings: solvers.pIB of fvSolution, else those of p_rghFinal
+    pIBEqn.solve
+    (
+        mesh_.solverDict
+        (
+            static_cast<const solution&>(mesh_).solutionDict().subDict("solvers").found(pIB_.name()) ? pIB_.name() : "p_rghFinal"
+        )
+    );
 
     const surfaceScalarField dPhi(pIBEqn.flux());
     phi = phiStar - dPhi;
@@ -190,7 +197,10 @@ void Foam::immersedBoundary::accumulateLoad
         "fDensity",
         -fvc::grad(p)
       + fvc::laplacian(mu, U)
-      + fvc::div(mu*dev2(T(gradU)))
+      + fvc::surfaceIntegrate
+        (
+            mesh_.Sf() & fvc::interpolate(mu*dev2(T(gradU)))
+        )
     );
 
     const scalarField& V = mesh_.V();
