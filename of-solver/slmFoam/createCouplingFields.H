@@ -3,7 +3,15 @@
 
 immersedBoundary ib(mesh, couplingProperties, p_rgh);
 
-const meltCheck melting(mesh, couplingProperties);
+const meltCheck melting
+(
+    mesh,
+    couplingProperties,
+    slmProperties.lookupOrDefault<word>("metal", word::null)
+);
 
 // Melt events of the current coupling step (sent with the loads)
 std::vector<slm_melt_event> meltEvents;
+
+// The first painting displaces the melt from the particles (meltCheck::displace)
+bool firstPainting = true;

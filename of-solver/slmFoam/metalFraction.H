@@ -1,9 +1,10 @@
 // alpha', the metal fraction seen by the energy equation (paper 2.2):
 // alpha' = alpha1 + (1 - eps), clipped to [0, 1].
 //
-// THE single place where the particles enter the thermal problem. For now
-// alpha' = alpha1; the coupling issue adds the painted solid fraction
-// (1 - voidfraction) here.
+// THE single place where the particles enter the thermal problem: the
+// painted solid fraction (1 - voidfraction) makes the particles part of the
+// metal (the fictitious particle domain: metal properties inside them), so
+// heat conducts into them and their internal gradient is resolved.
 
 namespace Foam
 {
@@ -14,10 +15,13 @@ inline tmp<volScalarField> metalFraction
     const volScalarField& voidfraction
 )
 {
-    (void)voidfraction;   // coupling issue: + (1 - voidfraction)
     tmp<volScalarField> ta
     (
-        new volScalarField("alphaMetal", min(max(alpha1, scalar(0)), scalar(1)))
+        new volScalarField
+        (
+            "alphaMetal",
+            min(max(alpha1 + (1 - voidfraction), scalar(0)), scalar(1))
+        )
     );
     return ta;
 }

@@ -12,11 +12,30 @@
     Info<< "Painted " << coupling.particles().size() << " particles on "
         << painter.nPaintedCells() << " cells" << nl << endl;
 
+    // Initial fields: the particles displace the melt (alpha1 <= eps)
+    if (firstPainting)
+    {
+        firstPainting = false;
+        const scalar displaced = meltCheck::displace(alpha1, voidfraction);
+        alpha2 = 1.0 - alpha1;
+        mixture.correct();
+        rho == alpha1*rho1 + alpha2*rho2;
+        Info<< "Particles displaced " << displaced << " m^3 of melt" << endl;
+    }
+
     meltEvents.clear();
     if (physics.on("energy") && mesh.foundObject<volScalarField>("T"))
     {
         const word metalVolumeStage("beforeMelt");
         #include "metalVolumeLog.H"
+
+        melting.logTemperatures
+        (
+            coupling.particles(),
+            painter,
+            mesh.lookupObject<volScalarField>("T"),
+            10
+        );
 
         meltEvents = melting.apply
         (
@@ -28,6 +47,8 @@
 
         if (!meltEvents.empty())
         {
+            alpha2 = 1.0 - alpha1;
+            mixture.correct();
             rho == alpha1*rho1 + alpha2*rho2;
             const word metalVolumeStage("afterMelt");
             #include "metalVolumeLog.H"

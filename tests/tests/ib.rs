@@ -17,3 +17,11 @@ fn released_sphere_starts_with_the_added_mass_acceleration() {
     let lines = validate_quick("ib-sphere-accel", 1);
     assert!(figure_value(&lines[0]) > 0.0, "{}", lines[0]);
 }
+
+#[test]
+fn cold_particle_heats_melts_and_leaves_liggghts() {
+    // Centre temperature against the ball solution, resolved internal gradient, one MELT
+    // event, the particle gone from LIGGGHTS, metal volume kept within 2 % of the particle.
+    let lines = validate_quick("ib-melt", 7);
+    assert!(lines.iter().any(|l| l.contains("liggghts_particles_lost")), "{lines:?}");
+}

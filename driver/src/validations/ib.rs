@@ -16,6 +16,11 @@ pub const VALIDATIONS: &[Validation] = &[
         run: rest,
     },
     Validation {
+        name: "ib-melt",
+        about: "cold particle in a hot melt: centre temperature against the ball-in-infinite-medium solution, deletion reaches LIGGGHTS, metal volume kept",
+        run: melt,
+    },
+    Validation {
         name: "ib-sphere-accel",
         about: "IB: sphere released from rest (ten Cate densities): initial acceleration against (rho_p - rho_f) g / (rho_p + rho_f/2)",
         run: accel,
@@ -239,8 +244,158 @@ fn accel(quick: bool) -> Result<Vec<Figure>, Failure> {
     Ok(vec![fig("ib-sphere-accel", "initial_acceleration_m_s2(2-5ms)", a, a0, 10.0, wall)])
 }
 
+/// Values of `key=value` words of a log line.
+fn log_value(line: &str, key: &str) -> Option<f64> {
+    line.split_whitespace().find_map(|w| w.strip_prefix(key).and_then(|v| v.strip_prefix('='))).and_then(|v| v.parse().ok())
+}
+
+/// Centre of a ball of radius R, initially T_p in a medium at T_b of the same diffusivity
+/// a (heat equation in free space): the remaining fraction of the initial difference is
+/// erf(xi) - 2 xi / sqrt(pi) exp(-xi^2), xi = R / (2 sqrt(a t)).
+pub fn ball_centre_fraction(r: f64, a: f64, t: f64) -> f64 {
+    let xi = r / (2.0 * (a * t).sqrt());
+    erf(xi) - 2.0 * xi / std::f64::consts::PI.sqrt() * (-xi * xi).exp()
+}
+
+/// erf to 1.2e-7 (Numerical Recipes' erfc by Chebyshev fit).
+pub fn erf(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let r = t * (-z * z - 1.26551223
+        + t * (1.00002368
+            + t * (0.37409196
+                + t * (0.09678418
+                    + t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
+        .exp();
+    if x >= 0.0 {
+        1.0 - r
+    } else {
+        r - 1.0
+    }
+}
+
+/// (c) A cold Ti-6Al-4V particle (300 K, R = 50 um, D/dx = 10) held in a 2100 K melt bath
+/// (tutorials/validation/ibMelt; conduction only, constant properties, no latent heat).
+/// alpha' = alpha1 + (1 - eps) makes the particle metal for the energy equation, so the
+/// heat flows in across its surface and the interior lags: the centre temperature is
+/// checked against the free-space solution for a ball of the same material at
+/// t* = R^2 / (4 a) (xi = 1; the disturbance has not reached the walls 70 um away). When a
+/// cell at least half inside passes the liquidus (1923 K) slmFoam sends the MELT event,
+/// LIGGGHTS deletes the particle (its count drops by one; a second particle outside the
+/// CFD box stays), and the metal volume sum(alpha1 V) + sum((1 - eps) V) is the same
+/// before and after (error in % of the particle's volume).
+fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let s = Scratch::of("validation/ibMelt")?;
+    let (summary, _) = harness::run_case(&s.case, &[])?;
+    let log = std::fs::read_to_string(s.case.join("log.slmFoam"))?;
+    let wall = t0.elapsed().as_secs_f64();
+    let (r, tp, tb) = (5e-5, 300.0, 2100.0);
+    let a = 28.8 / (4420.0 * 800.0);
+    let t_star = r * r / (4.0 * a);
+
+    // Centre temperature at the record nearest t*
+    let temps: Vec<(f64, f64, f64)> = log
+        .lines()
+        .filter(|l| l.starts_with("particleTemperature ") && l.contains(" id=1 "))
+        .filter_map(|l| Some((log_value(l, "time")?, log_value(l, "centre")?, log_value(l, "surface")?)))
+        .collect();
+    let &(t, centre, surface) = temps
+        .iter()
+        .min_by(|x, y| (x.0 - t_star).abs().total_cmp(&(y.0 - t_star).abs()))
+        .ok_or_else(|| Failure::Run("ib-melt: no particleTemperature lines in log.slmFoam".into()))?;
+    // The cold ball is what setFields made: cells of 10 um whose centre is within
+    // 52 um of the particle centre (a cell centre); the reference ball has their volume.
+    let dx = 1e-5;
+    let mut n_cold = 0usize;
+    for i in -6i32..=6 {
+        for j in -6i32..=6 {
+            for k in -6i32..=6 {
+                if ((i * i + j * j + k * k) as f64) * dx * dx <= 5.2e-5 * 5.2e-5 {
+                    n_cold += 1;
+                }
+            }
+        }
+    }
+    let r_cold = (3.0 * n_cold as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    let rise_ref = (tb - tp) * (1.0 - ball_centre_fraction(r_cold, a, t));
+
+    // The melt event and the metal volume around it
+    let before = log.lines().filter(|l| l.starts_with("metalVolume stage=beforeMelt")).last();
+    let after = log.lines().find(|l| l.starts_with("metalVolume stage=afterMelt"));
+    let (before, after) = match (before, after) {
+        (Some(b), Some(a)) => (b, a),
+        _ => return Err(Failure::Run("ib-melt: the particle did not melt (no afterMelt line in log.slmFoam)".into())),
+    };
+    let melt_time = log_value(after, "time").unwrap_or(f64::NAN);
+    let before = log
+        .lines()
+        .filter(|l| l.starts_with("metalVolume stage=beforeMelt") && log_value(l, "time") == Some(melt_time))
+        .last()
+        .unwrap_or(before);
+    let v_p = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let dv = (log_value(after, "total").unwrap_or(f64::NAN) - log_value(before, "total").unwrap_or(f64::NAN)).abs();
+    let event_volume = log
+        .lines()
+        .find(|l| l.starts_with("Melt: particle 1 "))
+        .and_then(|l| l.split("volume ").nth(1))
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap_or(f64::NAN);
+
+    // LIGGGHTS' particle count before and after (steps[].n_particles is what DEM sent)
+    let steps = summary["steps"].as_array().cloned().unwrap_or_default();
+    let n_melted: i64 = steps.iter().filter_map(|s| s["n_melted"].as_i64()).sum();
+    let first = steps.first().and_then(|s| s["n_particles"].as_i64()).unwrap_or(-1);
+    let last = steps.last().and_then(|s| s["n_particles"].as_i64()).unwrap_or(-1);
+    let rows = std::fs::read_to_string(s.case.join("particles.csv"))?;
+    let id1_after = rows
+        .lines()
+        .skip(1)
+        .filter(|l| {
+            let v: Vec<&str> = l.split(',').collect();
+            // a row holds the DEM state of its step, sent before that step's MELT
+            v.len() > 2 && v[2] == "1" && v[1].parse::<f64>().map_or(false, |t| t > melt_time + 1.5e-5)
+        })
+        .count();
+
+    Ok(vec![
+        fig("ib-melt", format!("centre_temperature_rise_K(t={t:.2e}s, cold ball R={:.1}um, surface {surface:.0} K)", r_cold * 1e6), centre - tp, rise_ref, 5.0, wall),
+        fig("ib-melt", "surface_minus_centre_K(resolved gradient, > 0)", surface - centre, surface - centre, 0.0, wall)
+            .guard(surface - centre > 50.0),
+        fig("ib-melt", "melt_events", n_melted as f64, 1.0, 0.0, wall),
+        fig("ib-melt", "liggghts_particles_lost", (first - last) as f64, 1.0, 0.0, wall),
+        fig("ib-melt", "particle_1_rows_after_melt", id1_after as f64, 0.0, 0.0, wall),
+        fig("ib-melt", "metal_volume_change_pct_of_particle", 100.0 * dv / v_p, 0.0, 2.0, wall),
+        fig("ib-melt", "event_volume_m3", event_volume, v_p, 2.0, wall),
+    ])
+}
+
+trait Guard {
+    fn guard(self, ok: bool) -> Self;
+}
+
+impl Guard for Figure {
+    /// A figure that fails when `ok` is false (value made NaN).
+    fn guard(mut self, ok: bool) -> Self {
+        if !ok {
+            self.value = f64::NAN;
+        }
+        self
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn erf_and_ball() {
+        assert!((super::erf(1.0) - 0.8427007929).abs() < 1e-6);
+        assert!((super::erf(-0.5) + 0.5204998778).abs() < 1e-6);
+        // xi = 1: erf(1) - 2/sqrt(pi)/e
+        let f = super::ball_centre_fraction(1.0, 1.0, 0.25);
+        assert!((f - (0.8427007929 - 2.0 / std::f64::consts::PI.sqrt() / std::f64::consts::E)).abs() < 1e-6);
+    }
+
     #[test]
     fn slope_of_a_line() {
         let p: Vec<(f64, f64)> = (0..5).map(|i| (i as f64, 3.0 * i as f64 + 1.0)).collect();

@@ -10,7 +10,12 @@
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::meltCheck::meltCheck(const fvMesh& mesh, const dictionary& couplingDict)
+Foam::meltCheck::meltCheck
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict,
+    const word& metal
+)
 :
     mesh_(mesh),
     criterion_(couplingDict.lookupOrDefault<word>("meltCriterion", "liquidus")),
@@ -37,12 +42,21 @@ Foam::meltCheck::meltCheck(const fvMesh& mesh, const dictionary& couplingDict)
     if (io.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary mat(io);
+        const dictionary* metalDict =
+            metal.empty() ? nullptr : mat.findDict(metal);
+        if (metalDict && metalDict->found(criterion_))
+        {
+            Tcrit_ = metalDict->get<scalar>(criterion_);
+        }
         for (const entry& e : mat)
         {
+            if (Tcrit_ > 0)
+            {
+                break;
+            }
             if (e.isDict() && e.dict().found("solidus") && e.dict().found("liquidus"))
             {
                 Tcrit_ = e.dict().get<scalar>(criterion_);
-                break;
             }
         }
     }
@@ -153,6 +167,94 @@ std::vector<slm_melt_event> Foam::meltCheck::apply
     }
 
     return events;
+}
+
+
+Foam::scalar Foam::meltCheck::displace
+(
+    volScalarField& alpha1,
+    const volScalarField& eps
+)
+{
+    scalarField& a = alpha1.primitiveFieldRef();
+    const scalarField& e = eps.primitiveField();
+    const scalarField& V = alpha1.mesh().V();
+    scalar removed = 0;
+    forAll(a, celli)
+    {
+        if (a[celli] > e[celli])
+        {
+            removed += (a[celli] - e[celli])*V[celli];
+            a[celli] = e[celli];
+        }
+    }
+    alpha1.correctBoundaryConditions();
+    return returnReduce(removed, sumOp<scalar>());
+}
+
+
+void Foam::meltCheck::logTemperatures
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volScalarField& T,
+    const label maxLines
+) const
+{
+    const label n = min(label(particles.size()), maxLines);
+    if (n <= 0)
+    {
+        return;
+    }
+
+    // Per particle: centre T (max over ranks: -GREAT where not found),
+    // surface sum, surface count, solid sum, solid T sum, max
+    scalarList centre(n, -GREAT);
+    scalarList sums(4*n, Zero);
+    scalarList Tmax(n, -GREAT);
+    const scalarField& V = mesh_.V();
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const label c = mesh_.findCell(point(prt.x[0], prt.x[1], prt.x[2]));
+        if (c >= 0)
+        {
+            centre[pi] = T[c];
+        }
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            const label celli = cells[i];
+            if (solid[i] < 1)
+            {
+                sums[4*pi] += T[celli];
+                sums[4*pi + 1] += 1;
+            }
+            sums[4*pi + 2] += solid[i]*V[celli];
+            sums[4*pi + 3] += solid[i]*V[celli]*T[celli];
+            if (solid[i] >= 0.5)
+            {
+                Tmax[pi] = max(Tmax[pi], T[celli]);
+            }
+        }
+    }
+    Pstream::listCombineGather(centre, maxEqOp<scalar>());
+    Pstream::listCombineScatter(centre);
+    Pstream::listCombineGather(Tmax, maxEqOp<scalar>());
+    Pstream::listCombineScatter(Tmax);
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+
+    for (label pi = 0; pi < n; ++pi)
+    {
+        Info<< "particleTemperature time=" << mesh_.time().value()
+            << " id=" << label(particles[pi].id)
+            << " centre=" << centre[pi]
+            << " surface=" << sums[4*pi]/max(sums[4*pi + 1], scalar(1))
+            << " mean=" << sums[4*pi + 3]/max(sums[4*pi + 2], VSMALL)
+            << " max=" << Tmax[pi] << endl;
+    }
 }
 
 

@@ -12,7 +12,8 @@ Description
     Criterion (constant/couplingProperties):
         meltCriterion   liquidus;   // or solidus (paper-reading.md)
     The temperatures T_l / T_s are the `liquidus` / `solidus` entries of the
-    metal in constant/materialProperties (the sub-dictionary that has both),
+    metal in constant/materialProperties (the one named by the `metal` entry
+    of constant/slmProperties, else the first sub-dictionary that has both),
     or, without that file, the optional couplingProperties entries
     `liquidusTemperature` / `solidusTemperature` (K).
 
@@ -63,7 +64,13 @@ public:
 
     // Constructors
 
-        meltCheck(const fvMesh& mesh, const dictionary& couplingDict);
+        //- metal: name of the metal in constant/materialProperties (or empty)
+        meltCheck
+        (
+            const fvMesh& mesh,
+            const dictionary& couplingDict,
+            const word& metal
+        );
 
 
     // Member Functions
@@ -82,6 +89,23 @@ public:
             particlePainter& painter,
             const volScalarField& T,
             volScalarField& alpha1
+        ) const;
+
+        //- Initial fields: the particles displace the melt,
+        //  alpha1 = min(alpha1, eps), so that alpha' = alpha1 + 1 - eps
+        //  never counts metal twice; returns the displaced volume (ranks)
+        static scalar displace(volScalarField& alpha1, const volScalarField& eps);
+
+        //- Log one line per particle (at most maxLines):
+        //  particleTemperature time= id= centre= surface= mean= max=
+        //  centre: the cell holding the centre; surface: the mean over the
+        //  partly covered cells (0 < f < 1)
+        void logTemperatures
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volScalarField& T,
+            const label maxLines
         ) const;
 
         //- Metal volume sum(alpha1 V) and sum((1 - eps) V), over ranks
