@@ -17,6 +17,7 @@ pub fn all() -> Vec<Bench> {
     v.extend_from_slice(crate::benches::dem::BENCHES);
     v.extend_from_slice(crate::benches::heat::BENCHES);
     v.extend_from_slice(crate::benches::flow::BENCHES);
+    v.extend_from_slice(crate::benches::ib::BENCHES);
     v
 }
 

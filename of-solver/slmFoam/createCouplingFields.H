@@ -15,3 +15,7 @@ std::vector<slm_melt_event> meltEvents;
 
 // The first painting displaces the melt from the particles (meltCheck::displace)
 bool firstPainting = true;
+const Switch displaceMelt
+(
+    couplingProperties.lookupOrDefault<Switch>("displaceMelt", true)
+);

@@ -12,16 +12,18 @@
     Info<< "Painted " << coupling.particles().size() << " particles on "
         << painter.nPaintedCells() << " cells" << nl << endl;
 
-    // Initial fields: the particles displace the melt (alpha1 <= eps)
-    if (firstPainting)
+    // Initial fields: the particles displace the melt (alpha1 <= eps), unless
+    // couplingProperties says displaceMelt no (one fluid inside and outside
+    // the particles, as in single-phase IB: the settling-sphere validations)
+    if (firstPainting && displaceMelt)
     {
-        firstPainting = false;
         const scalar displaced = meltCheck::displace(alpha1, voidfraction);
         alpha2 = 1.0 - alpha1;
         mixture.correct();
         rho == alpha1*rho1 + alpha2*rho2;
         Info<< "Particles displaced " << displaced << " m^3 of melt" << endl;
     }
+    firstPainting = false;
 
     meltEvents.clear();
     if (physics.on("energy") && mesh.foundObject<volScalarField>("T"))

@@ -4,3 +4,4 @@ pub mod exchange;
 pub mod dem;
 pub mod heat;
 pub mod flow;
+pub mod ib;

@@ -1,0 +1,133 @@
+//! Immersed-boundary benchmarks (issue 6):
+//!
+//! * `ib-settling`: the settling sphere of ten Cate et al. (2002) in the full 100 x 100 x
+//!   160 mm box, u_max against the experiment for E1 and E2 (E4 on request) at several
+//!   resolutions D/dx, with the wall time of each run. Long: select with environment
+//!   variables SLM_IB_SETTLING_CASES (default "E1,E2"), SLM_IB_SETTLING_DPD (cells per
+//!   diameter, default "4,6,8"), SLM_IB_SETTLING_END (s, default 1.5) and
+//!   SLM_IB_SETTLING_DT (coupling interval = CFD step, s, default 2e-3).
+//! * `ib-coupling-cost`: the share of the coupling step spent in coupling work (exchange
+//!   through the driver, painting, force integration) with the IB on, for about 1e3 and
+//!   1e4 particles (tutorials/bench/exchange lattice in the settling-sphere fluid), and the
+//!   time per coupling step against the particle count.
+
+use crate::bench::Bench;
+use crate::error::Failure;
+use crate::harness;
+use crate::validations::ib::{track, Sphere, D};
+use std::time::Instant;
+
+pub const BENCHES: &[Bench] = &[
+    Bench {
+        name: "ib-settling",
+        about: "ten Cate settling sphere, full box: u_max vs experiment for E1, E2 at D/dx 4, 6, 8 (hours; see SLM_IB_SETTLING_*)",
+        run: settling,
+    },
+    Bench {
+        name: "ib-coupling-cost",
+        about: "IB on: coupling share of the step and time per coupling step for 1,000 and 10,648 particles",
+        run: coupling_cost,
+    },
+];
+
+/// (name, rho_f, mu_f, u_max of the experiment)
+const CASES: &[(&str, f64, f64, f64)] =
+    &[("E1", 970.0, 0.373, 0.0360), ("E2", 965.0, 0.212, 0.0572), ("E4", 960.0, 0.058, 0.1222)];
+
+fn env_list(name: &str, default: &str) -> Vec<String> {
+    std::env::var(name).unwrap_or_else(|_| default.into()).split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect()
+}
+
+fn env_f64(name: &str, default: f64) -> f64 {
+    std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
+}
+
+fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
+    let mut out = Vec::new();
+    let end = env_f64("SLM_IB_SETTLING_END", 1.5);
+    let dt = env_f64("SLM_IB_SETTLING_DT", 2e-3);
+    for name in env_list("SLM_IB_SETTLING_CASES", "E1,E2") {
+        let &(n, rho_f, mu_f, u_ref) = CASES
+            .iter()
+            .find(|c| c.0 == name)
+            .ok_or_else(|| Failure::Run(format!("ib-settling: unknown case {name} (E1, E2, E4)")))?;
+        for dpd in env_list("SLM_IB_SETTLING_DPD", "4,6,8") {
+            let dpd: f64 = dpd.parse().map_err(|_| Failure::Run(format!("ib-settling: bad D/dx '{dpd}'")))?;
+            let dx = D / dpd;
+            let cells = [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64];
+            let sp = Sphere {
+                box_m: [0.1, 0.1, 0.16],
+                cells,
+                centre: [0.05, 0.05, 0.1275],
+                rho_p: crate::validations::ib::RHO_P,
+                rho_f,
+                mu_f,
+                coupling_interval: dt,
+                end_time: end,
+                integrate: true,
+                samples: 4,
+            };
+            let t0 = Instant::now();
+            let s = sp.prepare()?;
+            harness::run_case(&s.case, &[])?;
+            let rows = track(&s.case)?;
+            let wall = t0.elapsed().as_secs_f64();
+            let (t_max, u_max) = rows.iter().map(|r| (r.t, -r.v[2])).fold((0.0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+            let tag = format!("{n} D/dx={dpd} cells={}x{}x{} dt={dt:e}s end={end}s", cells[0], cells[1], cells[2]);
+            out.push((format!("{tag} u_max"), u_max, format!("m/s (experiment {u_ref}, at t = {t_max:.3} s)")));
+            out.push((format!("{tag} u_max_error"), 100.0 * (u_max - u_ref) / u_ref, "%".into()));
+            out.push((format!("{tag} wall"), wall, "s".into()));
+        }
+    }
+    Ok(out)
+}
+
+fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
+    let mut out = Vec::new();
+    let mut per_step = Vec::new();
+    for nside in [10, 22] {
+        // A lattice of small spheres in a 1 mm box of E1 oil (fallingParticles mesh, 20^3
+        // cells): the particles are unresolved there, but the coupling work (exchange,
+        // painting, IB correction, force integration) is what is measured.
+        let s = harness::Scratch::of("fallingParticles")?;
+        let script = harness::tutorials()?.join("bench/exchange/DEM/in.liggghts_run");
+        let text = std::fs::read_to_string(script)?.replace("variable        nside index 10", &format!("variable        nside index {nside}"));
+        std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
+        let env = crate::env::Environment::discover();
+        let set = |file: &std::path::Path, entry: &str, value: &str| -> Result<(), Failure> {
+            let st = env.foam_command(&env.foam_dictionary, file.parent().unwrap()).args(["-entry", entry, "-set", value]).arg(file).output()?;
+            if !st.status.success() {
+                return Err(Failure::Run(format!("foamDictionary -set {entry} failed on {}", file.display())));
+            }
+            Ok(())
+        };
+        let ci = 1e-6;
+        let cp = s.case.join("CFD/constant/couplingProperties");
+        set(&cp, "couplingInterval", &format!("{ci:e}"))?;
+        set(&cp, "immersedBoundary", "on")?;
+        let control = s.case.join("CFD/system/controlDict");
+        set(&control, "deltaT", &format!("{ci:e}"))?;
+        set(&control, "endTime", &format!("{:e}", 8.0 * ci))?;
+        set(&control, "writeInterval", &format!("{:e}", 8.0 * ci))?;
+        let (summary, _) = harness::run_case(&s.case, &[])?;
+        let steps = summary["steps"].as_array().cloned().unwrap_or_default();
+        let n = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());
+        let later: Vec<&serde_json::Value> = steps.iter().skip(1).collect();
+        let g = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or(0.0);
+        let mean = |f: &dyn Fn(&serde_json::Value) -> f64| later.iter().map(|s| f(s)).sum::<f64>() / later.len().max(1) as f64;
+        let wall = mean(&|s| g(s, "wall"));
+        let through_driver = mean(&|s| g(s, "wall") - g(s, "cfd_wall") - g(s, "dem_wall"));
+        let cfd_coupling = mean(&|s| g(s, "cfd_coupling"));
+        let coupling = through_driver + cfd_coupling;
+        out.push((format!("particles={n} coupling_step_wall"), wall, "s".into()));
+        out.push((format!("particles={n} coupling_work(exchange+painting+forces)"), coupling, "s".into()));
+        out.push((format!("particles={n} coupling_share"), 100.0 * coupling / wall, "% of the step".into()));
+        out.push((format!("particles={n} cfd_wall"), mean(&|s| g(s, "cfd_wall")), "s".into()));
+        out.push((format!("particles={n} dem_wall"), mean(&|s| g(s, "dem_wall")), "s".into()));
+        per_step.push((n as f64, coupling));
+    }
+    if let [(n0, c0), (n1, c1)] = per_step[..] {
+        out.push(("coupling_work_ratio".into(), c1 / c0, format!("(particle ratio {:.2}; linear growth gives that ratio)", n1 / n0)));
+    }
+    Ok(out)
+}
