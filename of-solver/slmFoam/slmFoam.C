@@ -30,8 +30,6 @@ Description
 
 #include "couplingInterface.H"
 #include "particlePainter.H"
-#include "immersedBoundary.H"
-#include "meltCheck.H"
 #include "physicsSwitches.H"
 #include "slmThermo.H"
 #include "laserSource.H"

@@ -143,6 +143,11 @@ public:
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+// The classes that work on the painting come with it (slmFoam.C includes
+// this header only)
+#include "immersedBoundary.H"
+#include "meltCheck.H"
+
 #endif
 
 // ************************************************************************* //
