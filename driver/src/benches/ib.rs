@@ -121,6 +121,8 @@ fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
         let coupling = through_driver + cfd_coupling;
         out.push((format!("particles={n} coupling_step_wall"), wall, "s".into()));
         out.push((format!("particles={n} coupling_work(exchange+painting+forces)"), coupling, "s".into()));
+        out.push((format!("particles={n} of_which_through_driver"), through_driver, "s".into()));
+        out.push((format!("particles={n} of_which_in_slmFoam(painting, loads, exchange)"), cfd_coupling, "s".into()));
         out.push((format!("particles={n} coupling_share"), 100.0 * coupling / wall, "% of the step".into()));
         out.push((format!("particles={n} cfd_wall"), mean(&|s| g(s, "cfd_wall")), "s".into()));
         out.push((format!("particles={n} dem_wall"), mean(&|s| g(s, "dem_wall")), "s".into()));
