@@ -93,6 +93,26 @@ impl Field {
         (lo, hi)
     }
 
+    /// Depth of the pool below the *deformed* metal surface of its column (m), largest over
+    /// x in the row next to the symmetry plane (reported beside the depth below z = 0).
+    fn depth_below_surface(&self) -> f64 {
+        let cross = |a: f64, fa: f64, b: f64, fb: f64| a + (TM - fa) / (fb - fa) * (b - a);
+        let mut best: f64 = 0.0;
+        for i in 0..self.nx {
+            let h = match &self.alpha {
+                Some(a) => (0..self.nz).map(|k| a[self.c(i, 0, k)]).sum::<f64>() * self.dx - self.nzm as f64 * self.dx,
+                None => 0.0,
+            };
+            for k in 1..self.nz {
+                let (c0, c1) = (self.c(i, 0, k), self.c(i, 0, k - 1));
+                if self.metal(c0) && self.metal(c1) && self.t[c0] >= TM && self.t[c1] < TM {
+                    best = best.max(h - cross(self.zc(k), self.t[c0], self.zc(k - 1), self.t[c1]));
+                }
+            }
+        }
+        best
+    }
+
     /// (width, depth, x of the deepest point) of the region T >= TM inside the metal:
     /// the width is twice the largest y where T crosses TM between two metal cells along y
     /// (any x, any layer), the depth the largest distance below the original surface z = 0
@@ -347,11 +367,12 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         let (w_et, d_et, _) = et.pool(TM);
         let tag = format!("{power:.0}W dx={:.0}um", sz.dx * 1e6);
         let (dip, hump) = on.field.surface_range();
+        let (below_off, below_on) = (off.field.depth_below_surface(), on.field.depth_below_surface());
         println!(
             "bare-plate {tag}: um width/depth: Eagar-Tsai {:.1}/{:.1}, conduction-only {:.1}/{:.1}, flow off {:.1}/{:.1}, flow on {:.1}/{:.1} \
-             (max T {:.0}/{:.0}/{:.0} K, flow on: max |u| {:.2} m/s, surface {:.1} .. {:.1} um along the track, {} steps; wall {:.1}/{:.1}/{:.1} s)",
+             (max T {:.0}/{:.0}/{:.0} K, flow on: max |u| {:.2} m/s, surface {:.1} .. {:.1} um along the track, depth below the deformed surface {:.1} um (flow off {:.1}), {} steps; wall {:.1}/{:.1}/{:.1} s)",
             w_et * 1e6, d_et * 1e6, cond.width * 1e6, cond.depth * 1e6, off.width * 1e6, off.depth * 1e6, on.width * 1e6, on.depth * 1e6,
-            cond.max_t, off.max_t, on.max_t, on.max_u, dip * 1e6, hump * 1e6, on.steps, cond.wall, off.wall, on.wall
+            cond.max_t, off.max_t, on.max_t, on.max_u, dip * 1e6, hump * 1e6, below_on * 1e6, below_off * 1e6, on.steps, cond.wall, off.wall, on.wall
         );
         let png = dir.join(format!("cross_section_{power:.0}W{}.png", if quick { "_quick" } else { "" }));
         cross_sections(&off, &on, &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6), &png)
