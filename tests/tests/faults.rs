@@ -56,7 +56,23 @@ fn kill_one_rank_of(victim: &str, cfd_procs: &str) {
         assert!(t0.elapsed() < Duration::from_secs(60), "the solvers did not start");
         std::thread::sleep(Duration::from_millis(100));
     }
-    std::thread::sleep(Duration::from_secs(3));
+    // ... and the first coupling step is done: slmFoam has passed 1.2 coupling intervals
+    // (it starts step 2 only after the driver completed step 1). A fixed wait of 3 s was
+    // too short on a loaded machine (2 CFD ranks, DEM and the driver on 2 busy cores).
+    let log = case.join("log.slmFoam");
+    let t2 = Instant::now();
+    loop {
+        let s = std::fs::read_to_string(&log).unwrap_or_default();
+        let t_cfd = s
+            .lines()
+            .filter_map(|l| l.strip_prefix("Time = ")?.trim().parse::<f64>().ok())
+            .fold(0.0, f64::max);
+        if t_cfd > 1.2 * ci {
+            break;
+        }
+        assert!(t2.elapsed() < Duration::from_secs(180), "no coupling step completed in 180 s (CFD time {t_cfd} s)");
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let all: Vec<i32> = pids(&case, "slmFoam").into_iter().chain(pids(&case, "slm-dem")).collect();
     let target = *pids(&case, victim).last().unwrap();
     unsafe { libc::kill(target, libc::SIGKILL) };
