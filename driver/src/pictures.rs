@@ -53,7 +53,17 @@ pub fn particle_paths(rows: &[Row], out: &Path) -> DrawResult {
         // Circle radius in pixels from the chart's scale.
         let px = (first.radius * um) / (x1 - x0) * (w as f64 - 70.0);
         chart.draw_series(std::iter::once(Circle::new((first.x[0] * um, first.x[2] * um), px.max(1.0) as i32, c.mix(0.35).filled())))?;
-        chart.draw_series(LineSeries::new(path.iter().map(|r| (r.x[0] * um, r.x[2] * um)), c.stroke_width(2)))?;
+        // A particle that crosses a periodic boundary jumps across the box: a new segment.
+        let jump = 0.5 * (x1 - x0);
+        let mut seg: Vec<(f64, f64)> = Vec::new();
+        for r in path {
+            let p = (r.x[0] * um, r.x[2] * um);
+            if seg.last().map_or(false, |q: &(f64, f64)| (q.0 - p.0).abs() > jump) {
+                chart.draw_series(LineSeries::new(seg.drain(..), c.stroke_width(2)))?;
+            }
+            seg.push(p);
+        }
+        chart.draw_series(LineSeries::new(seg, c.stroke_width(2)))?;
     }
     root.present()?;
     Ok(())
