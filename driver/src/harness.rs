@@ -103,3 +103,22 @@ impl Figure {
 }
 
 pub use crate::fields::cell_centres;
+
+/// Set a dictionary entry with OpenFOAM's own foamDictionary (`a/b` or `a.b` for
+/// sub-dictionary entries).
+pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
+    let env = crate::env::Environment::discover();
+    let out = env
+        .foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/")))
+        .args(["-entry", entry, "-set", value])
+        .arg(file)
+        .output()?;
+    if !out.status.success() {
+        return Err(Failure::Run(format!(
+            "foamDictionary -entry {entry} -set {value} failed on {}: {}",
+            file.display(),
+            String::from_utf8_lossy(&out.stderr)
+        )));
+    }
+    Ok(())
+}

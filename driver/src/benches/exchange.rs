@@ -11,20 +11,8 @@ pub const BENCHES: &[Bench] = &[Bench {
     run: exchange,
 }];
 
-fn set(env: &crate::env::Environment, file: &std::path::Path, entry: &str, value: &str) -> Result<(), Failure> {
-    let st = env
-        .foam_command(&env.foam_dictionary, file.parent().unwrap())
-        .args(["-entry", entry, "-set", value])
-        .arg(file)
-        .output()?;
-    if !st.status.success() {
-        return Err(Failure::Run(format!("foamDictionary -set {entry} failed on {}", file.display())));
-    }
-    Ok(())
-}
 
 fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
-    let env = crate::env::Environment::discover();
     let mut out = Vec::new();
     for nside in [10, 22] {
         let s = Scratch::of("fallingParticles")?;
@@ -33,11 +21,11 @@ fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
         std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
         // 10 DEM steps and one CFD step per coupling step, 8 coupling steps.
         let ci = 1e-6;
-        set(&env, &s.case.join("CFD/constant/couplingProperties"), "couplingInterval", &format!("{ci:e}"))?;
+        crate::harness::set_entry(&s.case.join("CFD/constant/couplingProperties"), "couplingInterval", &format!("{ci:e}"))?;
         let control = s.case.join("CFD/system/controlDict");
-        set(&env, &control, "deltaT", &format!("{ci:e}"))?;
-        set(&env, &control, "endTime", &format!("{:e}", 8.0 * ci))?;
-        set(&env, &control, "writeInterval", &format!("{:e}", 8.0 * ci))?;
+        crate::harness::set_entry(&control, "deltaT", &format!("{ci:e}"))?;
+        crate::harness::set_entry(&control, "endTime", &format!("{:e}", 8.0 * ci))?;
+        crate::harness::set_entry(&control, "writeInterval", &format!("{:e}", 8.0 * ci))?;
         let (summary, _) = harness::run_case(&s.case, &[])?;
         let steps = summary["steps"].as_array().cloned().unwrap_or_default();
         let n = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());

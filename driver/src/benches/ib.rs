@@ -93,14 +93,7 @@ fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
         let script = harness::tutorials()?.join("bench/exchange/DEM/in.liggghts_run");
         let text = std::fs::read_to_string(script)?.replace("variable        nside index 10", &format!("variable        nside index {nside}"));
         std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
-        let env = crate::env::Environment::discover();
-        let set = |file: &std::path::Path, entry: &str, value: &str| -> Result<(), Failure> {
-            let st = env.foam_command(&env.foam_dictionary, file.parent().unwrap()).args(["-entry", entry, "-set", value]).arg(file).output()?;
-            if !st.status.success() {
-                return Err(Failure::Run(format!("foamDictionary -set {entry} failed on {}", file.display())));
-            }
-            Ok(())
-        };
+        let set = crate::harness::set_entry;
         let ci = 1e-6;
         let cp = s.case.join("CFD/constant/couplingProperties");
         set(&cp, "couplingInterval", &format!("{ci:e}"))?;

@@ -55,19 +55,7 @@ fn slm_foam_exe(env: &Environment) -> Result<PathBuf, Failure> {
 
 /// Set an entry of a case file with foamDictionary.
 pub fn set(case: &Path, file: &str, entry: &str, value: &str) -> Result<(), Failure> {
-    let env = Environment::discover();
-    let out = env
-        .foam_command(&env.foam_dictionary, case)
-        .arg(case.join(file))
-        .args(["-entry", entry, "-set", value])
-        .output()?;
-    if !out.status.success() {
-        return Err(Failure::Run(format!(
-            "foamDictionary {file} -entry {entry} -set {value}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        )));
-    }
-    Ok(())
+    crate::harness::set_entry(&case.join(file), entry, value)
 }
 
 /// Set a top-level `name value;` line of a case file by text (blockMeshDict macros:

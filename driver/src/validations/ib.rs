@@ -66,27 +66,26 @@ impl Sphere {
 
     /// Scratch copy of the tutorial with this run's settings.
     pub fn prepare(&self) -> Result<Scratch, Failure> {
-        let env = crate::env::Environment::discover();
         let s = Scratch::of("validation/settlingSphere")?;
         let cfd = s.case.join("CFD");
         let bm = cfd.join("system/blockMeshDict");
         for (k, v) in [("Lx", self.box_m[0]), ("Ly", self.box_m[1]), ("Lz", self.box_m[2])] {
-            set(&env, &bm, k, &format!("{v:e}"))?;
+            crate::harness::set_entry(&bm, k, &format!("{v:e}"))?;
         }
         for (k, v) in [("nx", self.cells[0]), ("ny", self.cells[1]), ("nz", self.cells[2])] {
-            set(&env, &bm, k, &v.to_string())?;
+            crate::harness::set_entry(&bm, k, &v.to_string())?;
         }
         let tp = cfd.join("constant/transportProperties");
-        set(&env, &tp, "metal.rho", &format!("{:e}", self.rho_f))?;
-        set(&env, &tp, "metal.nu", &format!("{:e}", self.mu_f / self.rho_f))?;
+        crate::harness::set_entry(&tp, "metal.rho", &format!("{:e}", self.rho_f))?;
+        crate::harness::set_entry(&tp, "metal.nu", &format!("{:e}", self.mu_f / self.rho_f))?;
         let cp = cfd.join("constant/couplingProperties");
-        set(&env, &cp, "couplingInterval", &format!("{:e}", self.coupling_interval))?;
-        set(&env, &cp, "voidFractionSamples", &self.samples.to_string())?;
+        crate::harness::set_entry(&cp, "couplingInterval", &format!("{:e}", self.coupling_interval))?;
+        crate::harness::set_entry(&cp, "voidFractionSamples", &self.samples.to_string())?;
         let cd = cfd.join("system/controlDict");
-        set(&env, &cd, "endTime", &format!("{:e}", self.end_time))?;
-        set(&env, &cd, "writeInterval", &format!("{:e}", self.end_time))?;
-        set(&env, &cd, "deltaT", &format!("{:e}", self.coupling_interval))?;
-        set(&env, &cd, "maxDeltaT", &format!("{:e}", self.coupling_interval))?;
+        crate::harness::set_entry(&cd, "endTime", &format!("{:e}", self.end_time))?;
+        crate::harness::set_entry(&cd, "writeInterval", &format!("{:e}", self.end_time))?;
+        crate::harness::set_entry(&cd, "deltaT", &format!("{:e}", self.coupling_interval))?;
+        crate::harness::set_entry(&cd, "maxDeltaT", &format!("{:e}", self.coupling_interval))?;
         let script = s.case.join("DEM/in.liggghts_run");
         let mut text = std::fs::read_to_string(&script)?;
         let vars = [
@@ -130,21 +129,6 @@ fn set_index_variable(text: &str, name: &str, value: f64) -> Option<String> {
     found.then(|| out.join("\n") + "\n")
 }
 
-fn set(env: &crate::env::Environment, file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
-    let st = env
-        .foam_command(&env.foam_dictionary, file.parent().unwrap())
-        .args(["-entry", entry, "-set", value])
-        .arg(file)
-        .output()?;
-    if !st.status.success() {
-        return Err(Failure::Run(format!(
-            "foamDictionary -entry {entry} -set {value} failed on {}: {}",
-            file.display(),
-            String::from_utf8_lossy(&st.stderr)
-        )));
-    }
-    Ok(())
-}
 
 /// One row of particles.csv (the one particle of the case).
 #[derive(Debug, Clone, Copy)]
