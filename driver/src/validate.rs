@@ -18,6 +18,7 @@ pub fn all() -> Vec<Validation> {
     v.extend_from_slice(crate::validations::dem::VALIDATIONS);
     v.extend_from_slice(crate::validations::heat::VALIDATIONS);
     v.extend_from_slice(crate::validations::flow::VALIDATIONS);
+    v.extend_from_slice(crate::validations::drop3d::VALIDATIONS);
     v.extend_from_slice(crate::validations::bare_plate::VALIDATIONS);
     v.extend_from_slice(crate::validations::ib::VALIDATIONS);
     v

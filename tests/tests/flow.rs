@@ -20,6 +20,12 @@ fn validate_static_drop() {
     validate("static-drop");
 }
 
+/// Issue 4 a in 3D: one octant of a sphere, R/dx 8 (4,096 cells, about 10 s).
+#[test]
+fn validate_static_drop_3d() {
+    validate("static-drop-3d");
+}
+
 #[test]
 fn validate_oscillating_drop() {
     validate("oscillating-drop");

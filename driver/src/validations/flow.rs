@@ -110,7 +110,7 @@ pub(crate) fn write_field_pub(case: &Path, field: &str, v: &[f64]) -> Result<(),
 }
 
 /// Replace `internalField uniform ...;` of 0/<field> by the list.
-fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
+pub(crate) fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
     let f = case.join("0").join(field);
     let text = std::fs::read_to_string(&f)?;
     let i = text.find("internalField").ok_or_else(|| Failure::Run(format!("{}: no internalField", f.display())))?;
@@ -121,7 +121,7 @@ fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
     Ok(())
 }
 
-fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
+pub(crate) fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
     let s = std::fs::read_to_string(path)?;
     let bad = || Failure::Run(format!("{}: cannot read internalField", path.display()));
     let i = s.find("internalField").ok_or_else(bad)?;
@@ -140,7 +140,7 @@ fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
 }
 
 /// Time folders of a serial case, sorted, with their times.
-fn times(case: &Path) -> Result<Vec<(f64, std::path::PathBuf)>, Failure> {
+pub(crate) fn times(case: &Path) -> Result<Vec<(f64, std::path::PathBuf)>, Failure> {
     let mut v: Vec<(f64, std::path::PathBuf)> = std::fs::read_dir(case)?
         .flatten()
         .filter_map(|e| e.file_name().to_string_lossy().parse::<f64>().ok().map(|t| (t, e.path())))
@@ -167,7 +167,7 @@ pub fn flow_lines(log: &str) -> Vec<HashMap<String, f64>> {
         .collect()
 }
 
-fn series(lines: &[HashMap<String, f64>], key: &str) -> Vec<f64> {
+pub(crate) fn series(lines: &[HashMap<String, f64>], key: &str) -> Vec<f64> {
     lines.iter().map(|l| l.get(key).copied().unwrap_or(f64::NAN)).collect()
 }
 

@@ -5,5 +5,6 @@ pub mod coupling;
 pub mod dem;
 pub mod heat;
 pub mod flow;
+pub mod drop3d;
 pub mod bare_plate;
 pub mod ib;

@@ -1,0 +1,160 @@
+//! Issue 4 a in three dimensions: a static spherical drop of melt in gas, one octant
+//! (symmetry planes x = 0, y = 0, z = 0, the centre in the corner). The pressure jump
+//! against Laplace's 2 sigma / R, the largest spurious velocity and its growth, at one mesh
+//! (--quick) or three (the full run prints error and wall time per mesh: what accuracy costs).
+
+use crate::error::Failure;
+use crate::harness::{Figure, Scratch};
+use crate::validate::Validation;
+use crate::validations::flow::{flow_lines, read_list, series, stability, times, write_field, Bounds};
+use crate::validations::heat::{prepare, run_slm_foam, set, set_macro};
+use std::time::Instant;
+
+pub const VALIDATIONS: &[Validation] = &[Validation {
+    name: "static-drop-3d",
+    about: "3D drop of melt in gas (one octant): pressure jump 2 sigma/R, largest spurious velocity, no growth",
+    run: static_drop_3d,
+}];
+
+/// The case's numbers (tutorials/validation/static-drop-3d holds the same).
+const SIGMA: f64 = 1.5; // N/m, Table 1 of the paper, at the liquidus
+const MU_METAL: f64 = 4000.0 * 1e-6; // rho nu of the case's metal, Pa s
+const R: f64 = 0.3e-3; // drop radius, m
+const BOX: f64 = 0.6e-3; // octant edge: R of gas between the drop and the walls
+
+/// Volume fraction of each cell of an n^3 block of edge `BOX` inside the sphere of radius R
+/// about the origin, on 6^3 samples (cells ordered x fastest, then y, then z, as blockMesh).
+fn sphere_fraction(n: usize) -> Vec<f64> {
+    let d = BOX / n as f64;
+    let m = 6;
+    let mut out = Vec::with_capacity(n * n * n);
+    for k in 0..n {
+        for j in 0..n {
+            for i in 0..n {
+                let mut inside = 0;
+                for a in 0..m {
+                    for b in 0..m {
+                        for c in 0..m {
+                            let x = (i as f64 + (a as f64 + 0.5) / m as f64) * d;
+                            let y = (j as f64 + (b as f64 + 0.5) / m as f64) * d;
+                            let z = (k as f64 + (c as f64 + 0.5) / m as f64) * d;
+                            inside += (x * x + y * y + z * z < R * R) as usize;
+                        }
+                    }
+                }
+                out.push(inside as f64 / (m * m * m) as f64);
+            }
+        }
+    }
+    out
+}
+
+/// curvatureSmoothing of the case (tutorials/validation/static-drop-3d) at 16 cells per edge.
+const SMOOTH_PASSES_AT_16: f64 = 2.0;
+
+/// Writes over a run (the jump is averaged over those of the second half).
+const WRITES: usize = 20;
+
+/// Mean p well inside (r < R/2) minus mean p well outside (r > 3R/2) of one written p field
+/// (equal cells: plain means).
+fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
+    if p.len() != n * n * n {
+        return Err(Failure::Run(format!("{what}/p: {} values, expected {}", p.len(), n * n * n)));
+    }
+    let d = BOX / n as f64;
+    let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0usize, 0.0, 0usize);
+    for (c, pc) in p.iter().enumerate() {
+        let (i, j, k) = (c % n, (c / n) % n, c / (n * n));
+        let (x, y, z) = ((i as f64 + 0.5) * d, (j as f64 + 0.5) * d, (k as f64 + 0.5) * d);
+        let r = (x * x + y * y + z * z).sqrt();
+        if r < 0.5 * R {
+            pin += pc;
+            nin += 1;
+        } else if r > 1.5 * R {
+            pout += pc;
+            nout += 1;
+        }
+    }
+    if nin == 0 || nout == 0 {
+        return Err(Failure::Run(format!("{what}: no cell inside r < R/2 or outside r > 3R/2")));
+    }
+    Ok(pin / nin as f64 - pout / nout as f64)
+}
+
+/// One mesh: n cells per edge, run to `end`. Returns the figures of this mesh and the
+/// relative error of the jump.
+fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
+    let t0 = Instant::now();
+    let s = Scratch::of("validation/static-drop-3d")?;
+    set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
+    set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
+    prepare(&s.case, 1)?;
+    write_field(&s.case, "alpha.metal", &sphere_fraction(n))?;
+    set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
+    set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", end / WRITES as f64))?;
+    // The curvature's smoothing width held in metres, not in cells: a pass of cell-face-cell
+    // averaging spreads alpha by about one cell, n passes by sqrt(n) cells, so the case's 2
+    // passes at R/dx 8 become 2 (n/16)^2 passes. With 2 passes on every mesh the jump's error
+    // grows with refinement (0.6 / 1.5 / 6.8 % at R/dx 8 / 12 / 16, docs/flow.md): the
+    // curvature of a VoF field smoothed over a fixed number of cells does not converge
+    // (Cummins, Francois and Kothe 2005, Comput. Struct. 83).
+    let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
+    set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
+    let (log, _) = run_slm_foam(&s.case, 1, &[])?;
+    let wall = t0.elapsed().as_secs_f64();
+    // The jump is averaged over the writes of the second half of the run: the drop starts
+    // from a sampled sphere and rings at its capillary modes (viscous damping time about
+    // R^2 / (5 nu) = 18 ms, far longer than the run), so one instant is one phase of that.
+    let written = times(&s.case)?;
+    let second_half: Vec<_> = written.iter().filter(|(t, _)| *t > 0.5 * end * (1.0 - 1e-9)).collect();
+    if second_half.is_empty() {
+        return Err(Failure::Run(format!("{}: no time folder written in the second half of the run", s.case.display())));
+    }
+    let mut jumps = Vec::new();
+    for (_, dir) in &second_half {
+        jumps.push(jump_of(&read_list(&dir.join("p"))?, n, &dir.display().to_string())?);
+    }
+    let jump = jumps.iter().sum::<f64>() / jumps.len() as f64;
+    let spread = jumps.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - jumps.iter().cloned().fold(f64::INFINITY, f64::min);
+    let d = BOX / n as f64;
+    let reference = 2.0 * SIGMA / R;
+    let l = flow_lines(&log);
+    let u = series(&l, "maxU");
+    if u.len() < 8 {
+        return Err(Failure::Run(format!("static-drop-3d: n {n}: only {} slmFlow lines in the log", u.len())));
+    }
+    let umax = u.iter().cloned().fold(0.0, f64::max);
+    let early = u[u.len() / 4..u.len() / 2].iter().cloned().fold(0.0, f64::max);
+    let late = u[3 * u.len() / 4..].iter().cloned().fold(0.0, f64::max);
+    let label = format!("R/dx {:.0}", R / d);
+    let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "static-drop-3d".into(), metric, value, reference, tolerance_pct: tol, wall };
+    let mut v = vec![
+        fig(format!("pressure_jump(2 sigma/R, {label}, {} cells, {} steps, {wall:.1} s, mean of {} writes, spread {spread:.3e} Pa)", n * n * n, u.len(), jumps.len()), jump, reference, 5.0),
+        // capillary number of the spurious currents mu u / sigma, a bound rather than a
+        // reference (CSF without balanced-force curvature leaves Ca of order 1e-3; the 2D
+        // static drop keeps the same bound): absolute tolerance 1e-2
+        fig(format!("spurious_capillary_number({label}, max |u| {umax:.3e} m/s)"), MU_METAL * umax / SIGMA, 0.0, 1e-2),
+        // growth: max |u| over the last quarter of the run against the second quarter
+        fig(format!("spurious_velocity_growth({label}, late {late:.3e} / early {early:.3e})"), (late / early).max(1.0), 1.0, 50.0),
+    ];
+    v.extend(stability("static-drop-3d", &label, &log, &Bounds { t_max: 1e9, dt_floor: 1e-12 }, wall));
+    Ok((v, (jump - reference).abs() / reference))
+}
+
+fn static_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
+    // the capillary time sqrt(rho R^3 / sigma) is 0.28 ms: 2 ms is 7 of them
+    let (meshes, end): (&[usize], f64) = if quick { (&[16], 1e-3) } else { (&[16, 24, 32], 2e-3) };
+    let mut all = Vec::new();
+    let mut errors = Vec::new();
+    for &n in meshes {
+        let (v, e) = one_mesh(n, end)?;
+        all.extend(v);
+        errors.push(e);
+    }
+    if errors.len() > 1 {
+        // what accuracy costs: the error per mesh, next to the wall times of the figures above
+        let e: Vec<String> = meshes.iter().zip(&errors).map(|(n, e)| format!("R/dx {:.0}: {:.2} %", R * *n as f64 / BOX, 100.0 * e)).collect();
+        println!("static-drop-3d error per mesh: {}", e.join(", "));
+    }
+    Ok(all)
+}
