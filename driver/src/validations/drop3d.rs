@@ -6,15 +6,22 @@
 use crate::error::Failure;
 use crate::harness::{Figure, Scratch};
 use crate::validate::Validation;
-use crate::validations::flow::{flow_lines, read_list, series, stability, times, write_field, Bounds};
+use crate::validations::flow::{crossings, damped_period, flow_lines, read_list, series, stability, times, write_field, Bounds};
 use crate::validations::heat::{prepare, run_slm_foam, set, set_macro};
 use std::time::Instant;
 
-pub const VALIDATIONS: &[Validation] = &[Validation {
-    name: "static-drop-3d",
-    about: "3D drop of melt in gas (one octant): pressure jump 2 sigma/R, largest spurious velocity, no growth",
-    run: static_drop_3d,
-}];
+pub const VALIDATIONS: &[Validation] = &[
+    Validation {
+        name: "static-drop-3d",
+        about: "3D drop of melt in gas (one octant): pressure jump 2 sigma/R, largest spurious velocity, no growth",
+        run: static_drop_3d,
+    },
+    Validation {
+        name: "oscillating-drop-3d",
+        about: "3D drop (one octant), mode 2 (P2 shape): period against Lamb's omega^2 = 24 sigma / (R^3 (3 rho_d + 2 rho_o))",
+        run: oscillating_drop_3d,
+    },
+];
 
 /// The case's numbers (tutorials/validation/static-drop-3d holds the same).
 const SIGMA: f64 = 1.5; // N/m, Table 1 of the paper, at the liquidus
@@ -25,6 +32,11 @@ const BOX: f64 = 0.6e-3; // octant edge: R of gas between the drop and the walls
 /// Volume fraction of each cell of an n^3 block of edge `BOX` inside the sphere of radius R
 /// about the origin, on 6^3 samples (cells ordered x fastest, then y, then z, as blockMesh).
 fn sphere_fraction(n: usize) -> Vec<f64> {
+    drop_fraction(n, 0.0)
+}
+
+/// The same for the drop r < R (1 + eps P2(cos theta)), theta from the z axis.
+fn drop_fraction(n: usize, eps: f64) -> Vec<f64> {
     let d = BOX / n as f64;
     let m = 6;
     let mut out = Vec::with_capacity(n * n * n);
@@ -38,7 +50,10 @@ fn sphere_fraction(n: usize) -> Vec<f64> {
                             let x = (i as f64 + (a as f64 + 0.5) / m as f64) * d;
                             let y = (j as f64 + (b as f64 + 0.5) / m as f64) * d;
                             let z = (k as f64 + (c as f64 + 0.5) / m as f64) * d;
-                            inside += (x * x + y * y + z * z < R * R) as usize;
+                            let r2 = x * x + y * y + z * z;
+                            let c2 = if r2 > 0.0 { z * z / r2 } else { 0.0 };
+                            let rs = R * (1.0 + eps * 0.5 * (3.0 * c2 - 1.0));
+                            inside += (r2 < rs * rs) as usize;
                         }
                     }
                 }
@@ -155,6 +170,94 @@ fn static_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
         // what accuracy costs: the error per mesh, next to the wall times of the figures above
         let e: Vec<String> = meshes.iter().zip(&errors).map(|(n, e)| format!("R/dx {:.0}: {:.2} %", R * *n as f64 / BOX, 100.0 * e)).collect();
         println!("static-drop-3d error per mesh: {}", e.join(", "));
+    }
+    Ok(all)
+}
+
+// ------------------------------------------------------------------------------------------
+// Oscillating drop, mode 2
+
+/// Lamb (1932, Hydrodynamics, section 275) for a drop in another fluid:
+/// omega^2 = n (n - 1) (n + 1) (n + 2) sigma / (R^3 ((n + 1) rho_d + n rho_o)).
+fn lamb_3d(n: f64, sigma: f64, r: f64, rho_d: f64, rho_o: f64) -> f64 {
+    let w2 = n * (n - 1.0) * (n + 1.0) * (n + 2.0) * sigma / (r.powi(3) * ((n + 1.0) * rho_d + n * rho_o));
+    2.0 * std::f64::consts::PI / w2.sqrt()
+}
+
+/// Viscous decay rate of mode n of a drop (Lamb, section 355): (n - 1) (2 n + 1) nu / R^2.
+fn decay_3d(n: f64, nu: f64, r: f64) -> f64 {
+    (n - 1.0) * (2.0 * n + 1.0) * nu / (r * r)
+}
+
+fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
+    // the drop's density and gas of the case; nu 1e-5 m^2/s as in the 2D oscillating drop
+    // (Oh 0.03: the spurious currents of the CSF stay below the mode's own speed); eps 0.1:
+    // the amplitude spans at least a cell at R/dx 12 (the finite-amplitude shift of the
+    // period is of order eps^2, about 1 %)
+    let (rho, rho_gas, nu, eps) = (4000.0, 1.0, 1e-5, 0.1);
+    let period0 = lamb_3d(2.0, SIGMA, R, rho, rho_gas);
+    let gamma = decay_3d(2.0, nu, R);
+    let period = damped_period(period0, gamma);
+    // quick: R/dx 12 (about 2 min); R/dx 8 puts the amplitude eps R under one cell
+    let meshes: &[usize] = if quick { &[24] } else { &[16, 24, 32] };
+    let end = if quick { 1.8 * period } else { 2.3 * period };
+    let mut all = Vec::new();
+    let mut errors = Vec::new();
+    for &n in meshes {
+        let t0 = Instant::now();
+        let s = Scratch::of("validation/static-drop-3d")?;
+        set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
+        set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
+        prepare(&s.case, 1)?;
+        write_field(&s.case, "alpha.metal", &drop_fraction(n, eps))?;
+        set(&s.case, "constant/transportProperties", "metal.nu", &format!("{nu:e}"))?;
+        set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
+        set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
+        let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
+        set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
+        let (log, _) = run_slm_foam(&s.case, 1, &[])?;
+        // the mode-2 moment sum alpha (z^2 - (x^2 + y^2)/2) of each written alpha field
+        let d = BOX / n as f64;
+        let (mut t, mut m) = (Vec::new(), Vec::new());
+        for (ti, dir) in times(&s.case)? {
+            let a = read_list(&dir.join("alpha.metal"))?;
+            if a.len() != n * n * n {
+                return Err(Failure::Run(format!("{}/alpha.metal: {} values, expected {}", dir.display(), a.len(), n * n * n)));
+            }
+            let mut sum = 0.0;
+            for (c, ac) in a.iter().enumerate() {
+                let (i, j, k) = (c % n, (c / n) % n, c / (n * n));
+                let (x, y, z) = ((i as f64 + 0.5) * d, (j as f64 + 0.5) * d, (k as f64 + 0.5) * d);
+                sum += ac * (z * z - 0.5 * (x * x + y * y));
+            }
+            t.push(ti);
+            m.push(sum);
+        }
+        let zc = crossings(&t, &m);
+        if zc.len() < 2 {
+            return Err(Failure::Run(format!("oscillating-drop-3d: n {n}: {} zero crossings of the mode-2 moment", zc.len())));
+        }
+        let got = 2.0 * (zc[zc.len() - 1] - zc[0]) / (zc.len() - 1) as f64;
+        let wall = t0.elapsed().as_secs_f64();
+        let label = format!("R/dx {:.0}", R / d);
+        all.push(Figure {
+            name: "oscillating-drop-3d".into(),
+            metric: format!(
+                "mode2_period_lamb_damped({label}, {} cells, {} zero crossings, eps {eps}, nu {nu:e}, gamma {gamma:.0}/s, undamped {period0:.4e} s)",
+                n * n * n,
+                zc.len()
+            ),
+            value: got,
+            reference: period,
+            tolerance_pct: 5.0,
+            wall,
+        });
+        all.extend(stability("oscillating-drop-3d", &label, &log, &Bounds { t_max: 1e9, dt_floor: 1e-12 }, wall));
+        errors.push((got - period).abs() / period);
+    }
+    if errors.len() > 1 {
+        let e: Vec<String> = meshes.iter().zip(&errors).map(|(n, e)| format!("R/dx {:.0}: {:.2} %", R * *n as f64 / BOX, 100.0 * e)).collect();
+        println!("oscillating-drop-3d error per mesh: {}", e.join(", "));
     }
     Ok(all)
 }

@@ -273,7 +273,7 @@ fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
 // b. Oscillating drop
 
 /// Zero crossings of a sampled signal, by linear interpolation.
-fn crossings(t: &[f64], y: &[f64]) -> Vec<f64> {
+pub(crate) fn crossings(t: &[f64], y: &[f64]) -> Vec<f64> {
     let mut out = Vec::new();
     for i in 1..y.len() {
         if (y[i - 1] > 0.0) != (y[i] > 0.0) {
@@ -323,7 +323,7 @@ fn decay_2d(n: f64, nu: f64, r: f64) -> f64 {
 }
 
 /// Period of the damped oscillation 2 pi / sqrt(omega0^2 - gamma^2).
-fn damped_period(period0: f64, gamma: f64) -> f64 {
+pub(crate) fn damped_period(period0: f64, gamma: f64) -> f64 {
     let w0 = 2.0 * std::f64::consts::PI / period0;
     2.0 * std::f64::consts::PI / (w0 * w0 - gamma * gamma).sqrt()
 }
