@@ -23,6 +23,8 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
     ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
     ("displaceMelt", "slmFoam: yes/no (default yes): at the first coupling step the particles displace the melt (alpha1 <= eps), so alpha' = alpha1 + 1 - eps counts no metal twice; no: one fluid inside and outside the particles"),
+    ("surfaceForcesOnParticles", "slmFoam: yes/no (default yes): the particles' load includes the surface forces (CSF, Marangoni, recoil) in their cells, which balance the pressure jump where melt touches a particle; no: -grad p + div tau only"),
+    ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 5; 0: none)"),
     ("liquidusTemperature", "slmFoam: T_l in K for meltCriterion liquidus when constant/materialProperties gives none"),
     ("solidusTemperature", "slmFoam: T_s in K for meltCriterion solidus when constant/materialProperties gives none"),
 ];
@@ -118,6 +120,7 @@ impl Case {
         // slmFoam reads it; a value that is not a switch is an error here, before any run
         coupling.switch("immersedBoundary")?;
         coupling.switch("displaceMelt")?;
+        coupling.switch("surfaceForcesOnParticles")?;
         let cfd_procs = match ov.cfd_procs {
             Some(n) => n,
             None => coupling.integer("cfdProcs", expect("cfdProcs"))?.unwrap_or(1),

@@ -3,6 +3,9 @@
 
 immersedBoundary ib(mesh, couplingProperties, p_rgh);
 
+// The load's terms and its surface-force part (meltCheck/particleLoadTerms.H)
+particleLoadTerms loadTerms(mesh, couplingProperties);
+
 const meltCheck melting
 (
     mesh,

@@ -14,6 +14,35 @@ if (coupling.active())
     }
 
     const double tLoad0 = couplingInterface::clock();
-    ib.accumulateLoad(coupling.particles(), painter, U, p, mixture.mu());
+
+    // The surface forces of the momentum equation as a cell force density
+    // (no buoyancy: that one is in -grad p), for the load and its log
+    // (meltCheck/particleLoadTerms.H)
+    tmp<volVectorField> tfSurface;
+    if (flowTerms.anySurfaceForce())
+    {
+        const surfaceScalarField noGhf("noGhf", 0*ghf);
+        tfSurface = fvc::reconstruct
+        (
+            flowTerms.faceForces(noGhf)*mesh.magSf()
+        );
+    }
+    const volVectorField* fSurfacePtr =
+        tfSurface.valid() ? tfSurface.get() : nullptr;
+
+    ib.accumulateLoad
+    (
+        coupling.particles(), painter, U, p, mixture.mu(),
+        loadTerms.surfaceForces() ? fSurfacePtr : nullptr
+    );
+    loadTerms.accumulate
+    (
+        coupling.particles(), painter, U, p, mixture.mu(), fSurfacePtr
+    );
+    if (!coupling.stepRunning())
+    {
+        loadTerms.logAndReset(coupling.particles(), g.value());
+    }
+
     coupling.addCouplingTime(couplingInterface::clock() - tLoad0);
 }

@@ -1,6 +1,7 @@
 //! The main job at a reduced size: a powder bed made by `slm-couple powder`, one laser track
-//! over it with every term on and the IB coupling; the energy ledger closes within 1 % and
-//! the melting particles leave LIGGGHTS.
+//! over it with every term on and the IB coupling; the energy ledger closes within 1 %, the
+//! melting particles leave LIGGGHTS, and the melt events throw no particle out of the bed
+//! (issue 6).
 
 use slm_tests::*;
 
@@ -33,4 +34,47 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     for p in ["pictures/particle_paths.png", "pictures/surface_height.png", "pictures/psd.png"] {
         assert!(case.join(p).is_file(), "{p} not drawn");
     }
+
+    // Issue 6: no particle thrown out by a melt event.
+    let log = std::fs::read_to_string(case.join("log.slmFoam")).unwrap();
+    // The premise: no boiling, so no recoil jet or vapour plume to lift powder
+    // (T_LV 3133 K, Table 1, constant/slmProperties Tboil).
+    let t_max = log
+        .lines()
+        .filter(|l| l.starts_with("slmFlow:"))
+        .filter_map(|l| l.split_whitespace().find_map(|w| w.strip_prefix("maxT=")))
+        .filter_map(|v| v.parse::<f64>().ok())
+        .fold(f64::NAN, f64::max);
+    assert!(t_max < 3133.0, "peak temperature {t_max} K: boiling, the premise of the checks below fails");
+    // The load in the coupling step of the first melt event. The new melt starts at rest (it
+    // was a particle moving at mm/s), so on a particle it touches its Laplace pressure
+    // (2 sigma/R ~ 1e5 Pa) is balanced by the surface tension at the same interface: the sent
+    // load must be a small part of the pressure part. What may remain is the capillary flow
+    // that starts within the step, rho u^2/2 at u <= 2.6 m/s: <= 15 % of 2 sigma/R. Without
+    // the surface forces in the load (surfaceForcesOnParticles no) sent = pressure, 5e3-2e4
+    // times the particles' weight, and they flew off at 1-5 m/s.
+    let first_melt = log.lines().position(|l| l.starts_with("Melt: particle")).expect("no melt event");
+    let mut checked = 0;
+    let lines = log.lines().skip(first_melt).skip_while(|l| !l.starts_with("particleLoad "));
+    for l in lines.take_while(|l| l.starts_with("particleLoad ")) {
+        let norm = |key: &str| -> f64 {
+            let v = l.split(&format!("{key}=(")).nth(1).and_then(|r| r.split(')').next()).unwrap();
+            v.split_whitespace().map(|x| x.parse::<f64>().unwrap().powi(2)).sum::<f64>().sqrt()
+        };
+        let f_w: f64 = l.split_whitespace().find_map(|w| w.strip_prefix("F/W=")).unwrap().parse().unwrap();
+        let (pressure, sent) = (norm("pressure"), norm("sent"));
+        let weight = sent / f_w;
+        // Only the particles the melt touches: a pressure part above 100 weights comes from
+        // the melt (buoyancy in the gas is 1/4420 of a weight)
+        if pressure > 100.0 * weight {
+            assert!(sent < 0.15 * pressure, "unbalanced load after the first melt event: {l}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 1, "no particle touched by the first melt event in the particleLoad lines");
+    // And none rose by more than its diameter (summary: particles_ejected). Gas drag on a dry
+    // particle is a few weights at 1 m/s of gas and melt pulls the particles it touches in,
+    // so a rise of a diameter within 0.15 ms (>= 0.12-0.37 m/s upwards for r = 9-28 um) is
+    // a throw (old load: one particle 2.8 diameters up within these 15 steps).
+    assert_eq!(scene["particles_ejected"].as_i64().unwrap(), 0, "particles thrown out of the bed");
 }

@@ -173,7 +173,8 @@ void Foam::immersedBoundary::accumulateLoad
     const particlePainter& painter,
     const volVectorField& U,
     const volScalarField& p,
-    const volScalarField& mu
+    const volScalarField& mu,
+    const volVectorField* fSurface
 )
 {
     const label n = label(particles.size());
@@ -192,7 +193,7 @@ void Foam::immersedBoundary::accumulateLoad
 
     // Force density: -grad p + div(mu (grad U + grad U^T))
     const volTensorField gradU(fvc::grad(U));
-    const volVectorField fDensity
+    volVectorField fDensity
     (
         "fDensity",
         -fvc::grad(p)
@@ -202,6 +203,12 @@ void Foam::immersedBoundary::accumulateLoad
             mesh_.Sf() & fvc::interpolate(mu*dev2(T(gradU)))
         )
     );
+    if (fSurface)
+    {
+        // The surface forces that balance the pressure jump at an interface
+        // on the particle's surface (issue 6)
+        fDensity += *fSurface;
+    }
 
     const scalarField& V = mesh_.V();
     const volVectorField& C = mesh_.C();

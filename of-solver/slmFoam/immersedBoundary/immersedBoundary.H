@@ -120,14 +120,17 @@ public:
             const label pRefCell
         );
 
-        //- Add this time step's load (dt-weighted) to the coupling step's
+        //- Add this time step's load (dt-weighted) to the coupling step's;
+        //  fSurface (optional): the surface-force density of the momentum
+        //  equation, added to the force density (meltCheck/particleLoadTerms.H)
         void accumulateLoad
         (
             const std::vector<slm_particle>& particles,
             const particlePainter& painter,
             const volVectorField& U,
             const volScalarField& p,
-            const volScalarField& mu
+            const volScalarField& mu,
+            const volVectorField* fSurface = nullptr
         );
 
         //- Forget the accumulated load (start of a coupling step)

@@ -118,4 +118,6 @@ public:
 
 } // End namespace Foam
 
+#include "particleLoadTerms.H"
+
 #endif

@@ -1,0 +1,172 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- particleLoadTerms
+\*---------------------------------------------------------------------------*/
+
+#include "particleLoadTerms.H"
+#include "fvc.H"
+#include "Pstream.H"
+#include "mathematicalConstants.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::particleLoadTerms::particleLoadTerms
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict
+)
+:
+    mesh_(mesh),
+    surfaceForces_
+    (
+        couplingDict.lookupOrDefault<Switch>("surfaceForcesOnParticles", true)
+    ),
+    logLines_(couplingDict.lookupOrDefault<label>("loadTermsLog", 5)),
+    sums_(),
+    time_(0)
+{
+    Info<< "Particle load: -grad p + div tau"
+        << (surfaceForces_ ? " + surface forces (CSF, Marangoni, recoil)" : "")
+        << " over the painted cells; terms logged for " << logLines_
+        << " particles per step" << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::particleLoadTerms::accumulate
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu,
+    const volVectorField* fSurface
+)
+{
+    const label n = label(particles.size());
+    if (logLines_ <= 0)
+    {
+        return;
+    }
+    if (sums_.size() != 9*n)
+    {
+        sums_.setSize(9*n);
+        sums_ = Zero;
+        time_ = 0;
+    }
+
+    const scalar dt = mesh_.time().deltaTValue();
+    time_ += dt;
+
+    // The same discrete terms as immersedBoundary::accumulateLoad
+    const volVectorField gradP(fvc::grad(p));
+    const volTensorField gradU(fvc::grad(U));
+    const volVectorField fVisc
+    (
+        fvc::laplacian(mu, U)
+      + fvc::surfaceIntegrate
+        (
+            mesh_.Sf() & fvc::interpolate(mu*dev2(T(gradU)))
+        )
+    );
+    const scalarField& V = mesh_.V();
+
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        vector Fp(Zero), Fv(Zero), Fs(Zero);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const scalar w = solid[i]*V[c];
+            Fp -= w*gradP[c];
+            Fv += w*fVisc[c];
+            if (fSurface)
+            {
+                Fs += w*(*fSurface)[c];
+            }
+        }
+        scalar* s = &sums_[9*pi];
+        for (direction d = 0; d < 3; ++d)
+        {
+            s[d] += dt*Fp[d];
+            s[3 + d] += dt*Fv[d];
+            s[6 + d] += dt*Fs[d];
+        }
+    }
+}
+
+
+void Foam::particleLoadTerms::logAndReset
+(
+    const std::vector<slm_particle>& particles,
+    const vector& g
+)
+{
+    const label n = label(particles.size());
+    if (logLines_ <= 0 || sums_.size() != 9*n || n == 0)
+    {
+        sums_.clear();
+        time_ = 0;
+        return;
+    }
+
+    scalarList sum(sums_);
+    Pstream::listCombineGather(sum, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sum);
+    const scalar tInv = time_ > 0 ? 1/time_ : 0;
+
+    // Load relative to weight
+    std::vector<std::pair<scalar, label>> order;
+    order.reserve(n);
+    const scalar gMag = mag(g);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const scalar W =
+            prt.density*4.0/3.0*constant::mathematical::pi
+           *pow3(prt.radius)*gMag;
+        vector F(Zero);
+        for (direction d = 0; d < 3; ++d)
+        {
+            F[d] = (sum[9*pi + d] + sum[9*pi + 3 + d]
+                  + (surfaceForces_ ? sum[9*pi + 6 + d] : 0))*tInv;
+        }
+        order.push_back({W > 0 ? mag(F)/W : 0, pi});
+    }
+    std::sort
+    (
+        order.begin(), order.end(),
+        [](const std::pair<scalar, label>& a, const std::pair<scalar, label>& b)
+        {
+            return a.first > b.first;
+        }
+    );
+
+    const label nLog = min(logLines_, n);
+    for (label k = 0; k < nLog; ++k)
+    {
+        const label pi = order[k].second;
+        const scalar* s = &sum[9*pi];
+        const vector Fp(s[0]*tInv, s[1]*tInv, s[2]*tInv);
+        const vector Fv(s[3]*tInv, s[4]*tInv, s[5]*tInv);
+        const vector Fs(s[6]*tInv, s[7]*tInv, s[8]*tInv);
+        const vector sent = Fp + Fv + (surfaceForces_ ? Fs : vector::zero);
+        Info<< "particleLoad time=" << mesh_.time().value()
+            << " id=" << label(particles[pi].id)
+            << " F/W=" << order[k].first
+            << " pressure=" << Fp
+            << " viscous=" << Fv
+            << " surface=" << Fs
+            << " sent=" << sent << endl;
+    }
+
+    sums_.clear();
+    time_ = 0;
+}
+
+
+// ************************************************************************* //
