@@ -285,6 +285,11 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
         h.t0 = dem.timestep();
         let _ = send_msg::<_, NoErr>(parent, 0, h, &infos);
     }
+    // DEM time not integrated by LIGGGHTS because no particle was left: LIGGGHTS 3.8 refuses
+    // to run with no atoms ("Atom types must start from 1 for granular simulations"), but
+    // with nothing to integrate the DEM state is just the clock, kept here.
+    let mut idle_time = 0.0;
+    let mut idle_noted = false;
     loop {
         let (hdr, payload) = next_request(world, parent, me);
         match hdr.kind as u32 {
@@ -297,14 +302,25 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
                 }
                 let wall = Instant::now();
                 let cpu = user_cpu_seconds();
-                let t0 = dem.time();
-                dem.run(hdr.nsteps)?;
+                let t0 = dem.time() + idle_time;
+                if dem.natoms() == 0 {
+                    if !idle_noted && me == 0 {
+                        eprintln!(
+                            "slm-dem: no particle left at coupling step {}: LIGGGHTS is no longer run, the DEM clock goes on",
+                            hdr.step
+                        );
+                    }
+                    idle_noted = true;
+                    idle_time += hdr.nsteps as f64 * dem.timestep();
+                } else {
+                    dem.run(hdr.nsteps)?;
+                }
                 let t_run = wall.elapsed().as_secs_f64();
                 let parts = dem.gather(me == 0)?;
                 if me == 0 {
                     let mut h = header(SLM_MSG_PARTICLES, hdr.step);
                     h.t0 = t0;
-                    h.t1 = dem.time();
+                    h.t1 = dem.time() + idle_time;
                     h.nsteps = hdr.nsteps;
                     let _ = send_msg::<_, NoErr>(parent, 0, h, &parts);
                     let report = slm_step_report {
@@ -317,7 +333,7 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
                     };
                     let mut d = header(SLM_MSG_DONE, hdr.step);
                     d.t0 = t0;
-                    d.t1 = dem.time();
+                    d.t1 = dem.time() + idle_time;
                     let _ = send_msg::<_, NoErr>(parent, 0, d, std::slice::from_ref(&report));
                 }
             }

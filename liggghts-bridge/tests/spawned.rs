@@ -258,8 +258,30 @@ fn coupled_run(tmp: &Path, np: i32) {
         close(q.radius, r, 1e-12, "radius after deletion");
     }
 
-    // 5. STOP: restart written, clean exit.
-    child.send::<u8>(header(SLM_MSG_STOP, 4), &[]);
+    // 5. Melt the last seven. LIGGGHTS 3.8 refuses to run with no atoms; slm-dem stops running
+    // it and keeps the DEM clock: two more steps, each 10 DEM steps long, with no particle.
+    let rest: Vec<slm_melt_event> = p.iter().map(|q| slm_melt_event { id: q.id, ..Default::default() }).collect();
+    child.send(header(SLM_MSG_MELT, 3), &rest);
+    for k in 0..2 {
+        let mut h = header(SLM_MSG_ADVANCE, 4 + k);
+        h.nsteps = 10;
+        child.send::<u8>(h, &[]);
+        let (ph, pb) = child.expect(SLM_MSG_PARTICLES);
+        assert_eq!(ph.step, 4 + k);
+        assert_eq!(ph.count, 0, "particles left after the last melt");
+        assert!(records::<slm_particle>(&pb).is_empty());
+        let t_k = t4 + (k as f64) * 10.0 * DT;
+        close(ph.t0, t_k, 1e-9, "DEM clock at the start of an empty step");
+        close(ph.t1, t_k + 10.0 * DT, 1e-9, "DEM clock at the end of an empty step");
+        let (_, db) = child.expect(SLM_MSG_DONE);
+        let rep: Vec<slm_step_report> = records(&db);
+        assert_eq!(rep[0].n_particles, 0);
+        assert_eq!(rep[0].sub_steps, 10);
+    }
+    println!("np={np}: no particle left: the DEM clock goes on");
+
+    // 6. STOP: restart written, clean exit.
+    child.send::<u8>(header(SLM_MSG_STOP, 6), &[]);
     child.disconnect();
     let restart = case.join("DEM/post/restart.final");
     let deadline = Instant::now() + Duration::from_secs(30);
