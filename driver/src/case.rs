@@ -24,7 +24,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
     ("displaceMelt", "slmFoam: yes/no (default yes): at the first coupling step the particles displace the melt (alpha1 <= eps), so alpha' = alpha1 + 1 - eps counts no metal twice; no: one fluid inside and outside the particles"),
     ("surfaceForcesOnParticles", "slmFoam: yes/no (default yes): the particles' load includes the surface forces (CSF, Marangoni, recoil) in their cells, which balance the pressure jump where melt touches a particle; no: -grad p + div tau only"),
-    ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 5; 0: none)"),
+    ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 0: none)"),
     ("liquidusTemperature", "slmFoam: T_l in K for meltCriterion liquidus when constant/materialProperties gives none"),
     ("solidusTemperature", "slmFoam: T_s in K for meltCriterion solidus when constant/materialProperties gives none"),
 ];

@@ -6,6 +6,7 @@ flowTerms.correct();
 // 2 rho/(rho1 + rho2)) and buoyancy -ghf snGrad(rho); the pressure equation
 // uses the same field (balanced force)
 const surfaceScalarField phiForces(flowTerms.faceForces(ghf));
+couplingFaceForces = phiForces;   // for the particles' load (ibCorrect.H)
 
 tmp<fvVectorMatrix> tViscous;
 if (flowTerms.variableViscosity())

@@ -6,6 +6,16 @@ immersedBoundary ib(mesh, couplingProperties, p_rgh);
 // The load's terms and its surface-force part (meltCheck/particleLoadTerms.H)
 particleLoadTerms loadTerms(mesh, couplingProperties);
 
+// The face forces of the last momentum predictor (UEqn.H): the load's surface
+// part is taken from them, so that it is the force the pressure balanced
+surfaceScalarField couplingFaceForces
+(
+    IOobject("couplingFaceForces", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar(dimForce/dimVolume, Zero)
+);
+couplingFaceForces.setOriented();
+
 const meltCheck melting
 (
     mesh,

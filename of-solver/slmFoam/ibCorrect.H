@@ -19,13 +19,20 @@ if (coupling.active())
     // (no buoyancy: that one is in -grad p), for the load and its log
     // (meltCheck/particleLoadTerms.H)
     tmp<volVectorField> tfSurface;
-    if (flowTerms.anySurfaceForce())
+    if
+    (
+        flowTerms.anySurfaceForce()
+     && (loadTerms.surfaceForces() || loadTerms.logging())
+    )
     {
-        const surfaceScalarField noGhf("noGhf", 0*ghf);
-        tfSurface = fvc::reconstruct
-        (
-            flowTerms.faceForces(noGhf)*mesh.magSf()
-        );
+        // Those of the last momentum predictor, less buoyancy: alpha and rho
+        // have not changed since
+        surfaceScalarField fs(couplingFaceForces);
+        if (flowTerms.buoyancy())
+        {
+            fs += ghf*fvc::snGrad(rho);
+        }
+        tfSurface = fvc::reconstruct(fs*mesh.magSf());
     }
     const volVectorField* fSurfacePtr =
         tfSurface.valid() ? tfSurface.get() : nullptr;

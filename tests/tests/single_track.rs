@@ -13,6 +13,8 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // 15 of the tutorial's 28 coupling steps: the first particles melt after about 9.
     set_entry(&case.join("CFD/system/controlDict"), "endTime", "1.5e-4");
     set_entry(&case.join("CFD/system/controlDict"), "writeInterval", "1.5e-4");
+    // The load's terms (pressure, viscous, surface) of the largest loads, for issue 6's check
+    set_entry(&case.join("CFD/constant/couplingProperties"), "loadTermsLog", "6");
     let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "run failed:\n{}", text(&o));
     let s = summary(&case);
@@ -52,7 +54,7 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // load must be a small part of the pressure part. What may remain is the capillary flow
     // that starts within the step, rho u^2/2 at u <= 2.6 m/s: <= 15 % of 2 sigma/R. Without
     // the surface forces in the load (surfaceForcesOnParticles no) sent = pressure, 5e3-2e4
-    // times the particles' weight, and they flew off at 1-5 m/s.
+    // times the particles' weight, and they flew off at 0.5-3.5 m/s.
     let first_melt = log.lines().position(|l| l.starts_with("Melt: particle")).expect("no melt event");
     let mut checked = 0;
     let lines = log.lines().skip(first_melt).skip_while(|l| !l.starts_with("particleLoad "));
@@ -75,6 +77,8 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // And none rose by more than its diameter (summary: particles_ejected). Gas drag on a dry
     // particle is a few weights at 1 m/s of gas and melt pulls the particles it touches in,
     // so a rise of a diameter within 0.15 ms (>= 0.12-0.37 m/s upwards for r = 9-28 um) is
-    // a throw (old load: one particle 2.8 diameters up within these 15 steps).
+    // a throw. (The old load came to 0.98 diameters, id 132, within these 15 steps, and
+    // to 13 particles over the 28 steps of the main job: the balance check above is the
+    // one that catches it here.)
     assert_eq!(scene["particles_ejected"].as_i64().unwrap(), 0, "particles thrown out of the bed");
 }

@@ -22,7 +22,7 @@ Foam::particleLoadTerms::particleLoadTerms
     (
         couplingDict.lookupOrDefault<Switch>("surfaceForcesOnParticles", true)
     ),
-    logLines_(couplingDict.lookupOrDefault<label>("loadTermsLog", 5)),
+    logLines_(couplingDict.lookupOrDefault<label>("loadTermsLog", 0)),
     sums_(),
     time_(0)
 {

@@ -29,7 +29,9 @@ Description
 
     Switches (constant/couplingProperties):
         surfaceForcesOnParticles  yes;   // default yes; no: the old load
-        loadTermsLog              5;     // particles logged per step (0: none)
+        loadTermsLog              0;     // particles logged per step (default 0:
+                                         // none; the terms cost as much again
+                                         // as the load itself)
 
     Log, once per coupling step, for the particles with the largest load
     relative to their weight W = rho_p (4/3) pi r^3 |g|:
@@ -80,6 +82,12 @@ public:
     bool surfaceForces() const
     {
         return surfaceForces_;
+    }
+
+    //- Whether the terms are logged (and so evaluated)
+    bool logging() const
+    {
+        return logLines_ > 0;
     }
 
     //- Add this time step's terms (fSurface may be null: no surface force)
