@@ -32,7 +32,22 @@ if (coupling.active())
         {
             fs += ghf*fvc::snGrad(rho);
         }
-        tfSurface = fvc::reconstruct(fs*mesh.magSf());
+        tfSurface = tmp<volVectorField>
+        (
+            new volVectorField
+            (
+                IOobject("fSurface", runTime.timeName(), mesh),
+                mesh,
+                dimensionedVector(dimForce/dimVolume, Zero)
+            )
+        );
+        particleLoadTerms::reconstructInParticles
+        (
+            fs,
+            painter,
+            label(coupling.particles().size()),
+            tfSurface.ref()
+        );
     }
     const volVectorField* fSurfacePtr =
         tfSurface.valid() ? tfSurface.get() : nullptr;

@@ -35,6 +35,72 @@ Foam::particleLoadTerms::particleLoadTerms
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::particleLoadTerms::reconstructInParticles
+(
+    const surfaceScalarField& fs,
+    const particlePainter& painter,
+    const label nParticles,
+    volVectorField& out
+)
+{
+    const fvMesh& mesh = fs.mesh();
+    const cellList& meshCells = mesh.cells();
+    const surfaceVectorField& Sf = mesh.Sf();
+    const surfaceScalarField& magSf = mesh.magSf();
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const label nInternal = mesh.nInternalFaces();
+
+    vectorField& o = out.primitiveFieldRef();
+    o = Zero;
+    boolList done(mesh.nCells(), false);
+
+    for (label pi = 0; pi < nParticles; ++pi)
+    {
+        const DynamicList<label>& cells = painter.cells(pi);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            if (done[c])
+            {
+                continue;
+            }
+            done[c] = true;
+
+            // reconstruct: inv(sum S S/|S|) & sum S fs, over the cell's faces
+            tensor A(Zero);
+            vector b(Zero);
+            for (const label facei : meshCells[c])
+            {
+                vector S;
+                scalar m, f;
+                if (facei < nInternal)
+                {
+                    S = Sf[facei];
+                    m = magSf[facei];
+                    f = fs[facei];
+                }
+                else
+                {
+                    const label patchi = patches.whichPatch(facei);
+                    const label k = facei - patches[patchi].start();
+                    const fvsPatchScalarField& fp = fs.boundaryField()[patchi];
+                    if (fp.empty())
+                    {
+                        continue;
+                    }
+                    S = Sf.boundaryField()[patchi][k];
+                    m = magSf.boundaryField()[patchi][k];
+                    f = fp[k];
+                }
+                A += (S*S)/m;
+                b += S*f;
+            }
+            o[c] = inv(A) & b;
+        }
+    }
+}
+
+
 void Foam::particleLoadTerms::accumulate
 (
     const std::vector<slm_particle>& particles,

@@ -90,6 +90,18 @@ public:
         return logLines_ > 0;
     }
 
+    //- The cell force density of face forces fs (N/m^3 along the face
+    //  normals) in the painted cells, as fvc::reconstruct(fs |S_f|) would
+    //  give it there; zero elsewhere (a whole-mesh reconstruct costs as much
+    //  as the load integration itself)
+    static void reconstructInParticles
+    (
+        const surfaceScalarField& fs,
+        const particlePainter& painter,
+        const label nParticles,
+        volVectorField& out
+    );
+
     //- Add this time step's terms (fSurface may be null: no surface force)
     void accumulate
     (
