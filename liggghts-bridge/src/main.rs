@@ -353,7 +353,16 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
                             Failure::bridge(format!("cannot create DEM/post for the final restart: {e}"))
                         })?;
                     }
-                    dem.write_restart("post/restart.final")?;
+                    match dem.write_restart("post/restart.final") {
+                        // With no particle left some scripts' LIGGGHTS set-up cannot write
+                        // one ("Atom types must start from 1"); there is nothing to keep
+                        Err(_) if dem.natoms() == 0 => {
+                            if me == 0 {
+                                eprintln!("slm-dem: no particle left and LIGGGHTS writes no restart without atoms: no final restart");
+                            }
+                        }
+                        r => r?,
+                    }
                 }
                 return Ok(());
             }

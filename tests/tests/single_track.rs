@@ -82,3 +82,37 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // one that catches it here.)
     assert_eq!(scene["particles_ejected"].as_i64().unwrap(), 0, "particles thrown out of the bed");
 }
+
+/// The last particle of a scene melts: LIGGGHTS 3.8 cannot run (nor, with this script, write
+/// a restart) without atoms, so slm-dem stops running it and keeps the DEM clock; the coupled
+/// run goes on to its end with no particle. The ib-melt case (a cold particle in a 2100 K
+/// bath, melted at about 2.5e-4 s) without the second particle it keeps outside the CFD box.
+#[test]
+fn the_run_goes_on_after_the_last_particle_melts() {
+    let (_d, case) = scratch_case("validation/ibMelt");
+    let script = case.join("DEM/in.liggghts_run");
+    let text = std::fs::read_to_string(&script).unwrap();
+    let one: String = text.lines().filter(|l| !l.starts_with("create_atoms    1 single 3.6e-4")).map(|l| format!("{l}\n")).collect();
+    assert_eq!(one.matches("create_atoms").count(), 1, "the script's second particle not found");
+    std::fs::write(&script, one).unwrap();
+    let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
+    let out = text_of(&o);
+    assert!(o.status.success(), "run failed:\n{out}");
+    assert!(!out.contains("non-zero"), "a program exited with an error:\n{out}");
+    let s = summary(&case);
+    assert_eq!(s["steps_completed"], 30);
+    let steps = s["steps"].as_array().unwrap();
+    let melted: i64 = steps.iter().map(|x| x["n_melted"].as_i64().unwrap()).sum();
+    assert_eq!(melted, 1, "the particle did not melt");
+    let last = steps.last().unwrap();
+    assert_eq!(last["n_particles"].as_i64().unwrap(), 0);
+    // The DEM clock went on: the run ended at endTime, 3e-4 s
+    assert!((s["t_completed"].as_f64().unwrap() - 3e-4).abs() < 1e-12);
+    let dem_log = std::fs::read_to_string(case.join("log.slm-dem")).unwrap();
+    assert!(dem_log.contains("no particle left"), "slm-dem did not note the empty scene:\n{dem_log}");
+    assert!(!dem_log.contains("ERROR"), "slm-dem failed:\n{dem_log}");
+}
+
+fn text_of(o: &std::process::Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
+}
