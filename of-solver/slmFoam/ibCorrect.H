@@ -14,6 +14,57 @@ if (coupling.active())
     }
 
     const double tLoad0 = couplingInterface::clock();
-    ib.accumulateLoad(coupling.particles(), painter, U, p, mixture.mu());
+
+    // The surface forces of the momentum equation as a cell force density
+    // (no buoyancy: that one is in -grad p), for the load and its log
+    // (meltCheck/particleLoadTerms.H)
+    tmp<volVectorField> tfSurface;
+    if
+    (
+        flowTerms.anySurfaceForce()
+     && (loadTerms.surfaceForces() || loadTerms.logging())
+    )
+    {
+        // Those of the last momentum predictor, less buoyancy: alpha and rho
+        // have not changed since
+        surfaceScalarField fs(couplingFaceForces);
+        if (flowTerms.buoyancy())
+        {
+            fs += ghf*fvc::snGrad(rho);
+        }
+        tfSurface = tmp<volVectorField>
+        (
+            new volVectorField
+            (
+                IOobject("fSurface", runTime.timeName(), mesh),
+                mesh,
+                dimensionedVector(dimForce/dimVolume, Zero)
+            )
+        );
+        particleLoadTerms::reconstructInParticles
+        (
+            fs,
+            painter,
+            label(coupling.particles().size()),
+            tfSurface.ref()
+        );
+    }
+    const volVectorField* fSurfacePtr =
+        tfSurface.valid() ? tfSurface.get() : nullptr;
+
+    ib.accumulateLoad
+    (
+        coupling.particles(), painter, U, p, mixture.mu(),
+        loadTerms.surfaceForces() ? fSurfacePtr : nullptr
+    );
+    loadTerms.accumulate
+    (
+        coupling.particles(), painter, U, p, mixture.mu(), fSurfacePtr
+    );
+    if (!coupling.stepRunning())
+    {
+        loadTerms.logAndReset(coupling.particles(), g.value());
+    }
+
     coupling.addCouplingTime(couplingInterface::clock() - tLoad0);
 }

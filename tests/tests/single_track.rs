@@ -1,6 +1,7 @@
 //! The main job at a reduced size: a powder bed made by `slm-couple powder`, one laser track
-//! over it with every term on and the IB coupling; the energy ledger closes within 1 % and
-//! the melting particles leave LIGGGHTS.
+//! over it with every term on and the IB coupling; the energy ledger closes within 1 %, the
+//! melting particles leave LIGGGHTS, and the melt events throw no particle out of the bed
+//! (issue 6).
 
 use slm_tests::*;
 
@@ -12,6 +13,8 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // 15 of the tutorial's 28 coupling steps: the first particles melt after about 9.
     set_entry(&case.join("CFD/system/controlDict"), "endTime", "1.5e-4");
     set_entry(&case.join("CFD/system/controlDict"), "writeInterval", "1.5e-4");
+    // The load's terms (pressure, viscous, surface) of the largest loads, for issue 6's check
+    set_entry(&case.join("CFD/constant/couplingProperties"), "loadTermsLog", "6");
     let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "run failed:\n{}", text(&o));
     let s = summary(&case);
@@ -33,4 +36,83 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     for p in ["pictures/particle_paths.png", "pictures/surface_height.png", "pictures/psd.png"] {
         assert!(case.join(p).is_file(), "{p} not drawn");
     }
+
+    // Issue 6: no particle thrown out by a melt event.
+    let log = std::fs::read_to_string(case.join("log.slmFoam")).unwrap();
+    // The premise: no boiling, so no recoil jet or vapour plume to lift powder
+    // (T_LV 3133 K, Table 1, constant/slmProperties Tboil).
+    let t_max = log
+        .lines()
+        .filter(|l| l.starts_with("slmFlow:"))
+        .filter_map(|l| l.split_whitespace().find_map(|w| w.strip_prefix("maxT=")))
+        .filter_map(|v| v.parse::<f64>().ok())
+        .fold(f64::NAN, f64::max);
+    assert!(t_max < 3133.0, "peak temperature {t_max} K: boiling, the premise of the checks below fails");
+    // The load in the coupling step of the first melt event. The new melt starts at rest (it
+    // was a particle moving at mm/s), so on a particle it touches its Laplace pressure
+    // (2 sigma/R ~ 1e5 Pa) is balanced by the surface tension at the same interface: the sent
+    // load must be a small part of the pressure part. What may remain is the capillary flow
+    // that starts within the step, rho u^2/2 at u <= 2.6 m/s: <= 15 % of 2 sigma/R. Without
+    // the surface forces in the load (surfaceForcesOnParticles no) sent = pressure, 5e3-2e4
+    // times the particles' weight, and they flew off at 0.5-3.5 m/s.
+    let first_melt = log.lines().position(|l| l.starts_with("Melt: particle")).expect("no melt event");
+    let mut checked = 0;
+    let lines = log.lines().skip(first_melt).skip_while(|l| !l.starts_with("particleLoad "));
+    for l in lines.take_while(|l| l.starts_with("particleLoad ")) {
+        let norm = |key: &str| -> f64 {
+            let v = l.split(&format!("{key}=(")).nth(1).and_then(|r| r.split(')').next()).unwrap();
+            v.split_whitespace().map(|x| x.parse::<f64>().unwrap().powi(2)).sum::<f64>().sqrt()
+        };
+        let f_w: f64 = l.split_whitespace().find_map(|w| w.strip_prefix("F/W=")).unwrap().parse().unwrap();
+        let (pressure, sent) = (norm("pressure"), norm("sent"));
+        let weight = sent / f_w;
+        // Only the particles the melt touches: a pressure part above 100 weights comes from
+        // the melt (buoyancy in the gas is 1/4420 of a weight)
+        if pressure > 100.0 * weight {
+            assert!(sent < 0.15 * pressure, "unbalanced load after the first melt event: {l}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 1, "no particle touched by the first melt event in the particleLoad lines");
+    // And none rose by more than its diameter (summary: particles_ejected). Gas drag on a dry
+    // particle is a few weights at 1 m/s of gas and melt pulls the particles it touches in,
+    // so a rise of a diameter within 0.15 ms (>= 0.12-0.37 m/s upwards for r = 9-28 um) is
+    // a throw. (The old load came to 0.98 diameters, id 132, within these 15 steps, and
+    // to 13 particles over the 28 steps of the main job: the balance check above is the
+    // one that catches it here.)
+    assert_eq!(scene["particles_ejected"].as_i64().unwrap(), 0, "particles thrown out of the bed");
+}
+
+/// The last particle of a scene melts: LIGGGHTS 3.8 cannot run (nor, with this script, write
+/// a restart) without atoms, so slm-dem stops running it and keeps the DEM clock; the coupled
+/// run goes on to its end with no particle. The ib-melt case (a cold particle in a 2100 K
+/// bath, melted at about 2.5e-4 s) without the second particle it keeps outside the CFD box.
+#[test]
+fn the_run_goes_on_after_the_last_particle_melts() {
+    let (_d, case) = scratch_case("validation/ibMelt");
+    let script = case.join("DEM/in.liggghts_run");
+    let text = std::fs::read_to_string(&script).unwrap();
+    let one: String = text.lines().filter(|l| !l.starts_with("create_atoms    1 single 3.6e-4")).map(|l| format!("{l}\n")).collect();
+    assert_eq!(one.matches("create_atoms").count(), 1, "the script's second particle not found");
+    std::fs::write(&script, one).unwrap();
+    let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
+    let out = text_of(&o);
+    assert!(o.status.success(), "run failed:\n{out}");
+    assert!(!out.contains("non-zero"), "a program exited with an error:\n{out}");
+    let s = summary(&case);
+    assert_eq!(s["steps_completed"], 30);
+    let steps = s["steps"].as_array().unwrap();
+    let melted: i64 = steps.iter().map(|x| x["n_melted"].as_i64().unwrap()).sum();
+    assert_eq!(melted, 1, "the particle did not melt");
+    let last = steps.last().unwrap();
+    assert_eq!(last["n_particles"].as_i64().unwrap(), 0);
+    // The DEM clock went on: the run ended at endTime, 3e-4 s
+    assert!((s["t_completed"].as_f64().unwrap() - 3e-4).abs() < 1e-12);
+    let dem_log = std::fs::read_to_string(case.join("log.slm-dem")).unwrap();
+    assert!(dem_log.contains("no particle left"), "slm-dem did not note the empty scene:\n{dem_log}");
+    assert!(!dem_log.contains("ERROR"), "slm-dem failed:\n{dem_log}");
+}
+
+fn text_of(o: &std::process::Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
 }
