@@ -4,8 +4,10 @@
 //!   160 mm box, u_max against the experiment for E1 and E2 (E4 on request) at several
 //!   resolutions D/dx, with the wall time of each run. Long: select with environment
 //!   variables SLM_IB_SETTLING_CASES (default "E1,E2"), SLM_IB_SETTLING_DPD (cells per
-//!   diameter, default "4,6,8"), SLM_IB_SETTLING_END (s, default 1.5) and
-//!   SLM_IB_SETTLING_DT (coupling interval = CFD step, s, default 2e-3).
+//!   diameter, default "4,6,8"), SLM_IB_SETTLING_END (s, default 1.5),
+//!   SLM_IB_SETTLING_DT (coupling interval = CFD step, s, default 2e-3) and
+//!   SLM_IB_SETTLING_MESH ("graded" (default): uniform cells in a 2 D column around the
+//!   sphere's path, growing 3x towards the side walls; "uniform"; or both, "uniform,graded").
 //! * `ib-coupling-cost`: the share of the coupling step spent in coupling work (exchange
 //!   through the driver, painting, force integration) with the IB on, for about 1e3 and
 //!   1e4 particles (tutorials/bench/exchange lattice in the settling-sphere fluid), and the
@@ -14,7 +16,7 @@
 use crate::bench::Bench;
 use crate::error::Failure;
 use crate::harness;
-use crate::validations::ib::{track, Sphere, D};
+use crate::validations::ib::{check_mesh, track, Column, Sphere, D};
 use std::time::Instant;
 
 pub const BENCHES: &[Bench] = &[
@@ -42,10 +44,16 @@ fn env_f64(name: &str, default: f64) -> f64 {
     std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
 
+/// u_max is taken from t >= U_MAX_FROM on: the explicit coupling's first step has no
+/// fluid force yet (the sphere falls freely, u = g dt, 0.039 m/s for dt = 4 ms), an
+/// artefact of the start that would otherwise pass for the maximum of the slower cases.
+const U_MAX_FROM: f64 = 0.1;
+
 fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = Vec::new();
     let end = env_f64("SLM_IB_SETTLING_END", 1.5);
     let dt = env_f64("SLM_IB_SETTLING_DT", 2e-3);
+    let meshes = env_list("SLM_IB_SETTLING_MESH", "graded");
     for name in env_list("SLM_IB_SETTLING_CASES", "E1,E2") {
         let &(n, rho_f, mu_f, u_ref) = CASES
             .iter()
@@ -53,30 +61,53 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
             .ok_or_else(|| Failure::Run(format!("ib-settling: unknown case {name} (E1, E2, E4)")))?;
         for dpd in env_list("SLM_IB_SETTLING_DPD", "4,6,8") {
             let dpd: f64 = dpd.parse().map_err(|_| Failure::Run(format!("ib-settling: bad D/dx '{dpd}'")))?;
-            let dx = D / dpd;
-            let cells = [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64];
-            let sp = Sphere {
-                box_m: [0.1, 0.1, 0.16],
-                cells,
-                centre: [0.05, 0.05, 0.1275],
-                rho_p: crate::validations::ib::RHO_P,
-                rho_f,
-                mu_f,
-                coupling_interval: dt,
-                end_time: end,
-                integrate: true,
-                samples: 4,
-            };
-            let t0 = Instant::now();
-            let s = sp.prepare()?;
-            harness::run_case(&s.case, &[])?;
-            let rows = track(&s.case)?;
-            let wall = t0.elapsed().as_secs_f64();
-            let (t_max, u_max) = rows.iter().map(|r| (r.t, -r.v[2])).fold((0.0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
-            let tag = format!("{n} D/dx={dpd} cells={}x{}x{} dt={dt:e}s end={end}s", cells[0], cells[1], cells[2]);
-            out.push((format!("{tag} u_max"), u_max, format!("m/s (experiment {u_ref}, at t = {t_max:.3} s)")));
-            out.push((format!("{tag} u_max_error"), 100.0 * (u_max - u_ref) / u_ref, "%".into()));
-            out.push((format!("{tag} wall"), wall, "s".into()));
+            for mesh in &meshes {
+                let dx = D / dpd;
+                let column = match mesh.as_str() {
+                    "uniform" => None,
+                    // 2 D wide: the sphere's surface stays D/2 inside the uniform part
+                    "graded" => Some(Column { width: 2.0 * D, dx, ratio: 3.0 }),
+                    m => return Err(Failure::Run(format!("ib-settling: mesh '{m}' (uniform, graded)"))),
+                };
+                let sp = Sphere {
+                    box_m: [0.1, 0.1, 0.16],
+                    cells: [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64],
+                    centre: [0.05, 0.05, 0.1275],
+                    rho_p: crate::validations::ib::RHO_P,
+                    rho_f,
+                    mu_f,
+                    coupling_interval: dt,
+                    end_time: end,
+                    integrate: true,
+                    samples: 4,
+                    column,
+                };
+                let cells = match column {
+                    Some(c) => [c.axis(0.1).0, c.axis(0.1).0, sp.cells[2]],
+                    None => sp.cells,
+                };
+                let t0 = Instant::now();
+                let s = sp.prepare()?;
+                let (summary, _) = harness::run_case(&s.case, &[])?;
+                check_mesh(&s.case, cells)?;
+                let rows = track(&s.case)?;
+                let wall = t0.elapsed().as_secs_f64();
+                let steps = summary["steps"].as_array().cloned().unwrap_or_default();
+                let cpu: f64 = steps.iter().skip(1).filter_map(|s| s["cfd_cpu"].as_f64()).sum::<f64>() / (steps.len().max(2) - 1) as f64;
+                let (t_max, u_max, z_max) = rows
+                    .iter()
+                    .filter(|r| r.t >= U_MAX_FROM - 1e-9)
+                    .map(|r| (r.t, -r.v[2], r.z))
+                    .fold((f64::NAN, f64::MIN, f64::NAN), |a, b| if b.1 > a.1 { b } else { a });
+                let at = |t: f64| rows.iter().min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs())).map_or(f64::NAN, |r| -r.v[2]);
+                let tag = format!("{n} D/dx={dpd} {mesh} cells={}x{}x{}={} dt={dt:e}s end={end}s", cells[0], cells[1], cells[2], cells[0] * cells[1] * cells[2]);
+                let u_t: Vec<String> = [0.2, 0.4, 0.6, 0.8, 1.0, 1.2].iter().filter(|&&t| t <= end + 1e-9).map(|&t| format!("{:.4}", at(t))).collect();
+                out.push((format!("{tag} u(0.2,0.4,..s)"), at(0.2), format!("m/s: {}", u_t.join(" / "))));
+                out.push((format!("{tag} u_max"), u_max, format!("m/s (t >= {U_MAX_FROM} s; at t = {t_max:.3} s, z = {:.1} mm; experiment {u_ref})", 1e3 * z_max)));
+                out.push((format!("{tag} u_max_error"), 100.0 * (u_max - u_ref) / u_ref, "%".into()));
+                out.push((format!("{tag} cfd_cpu_per_step"), cpu, "s".into()));
+                out.push((format!("{tag} wall"), wall, "s".into()));
+            }
         }
     }
     Ok(out)

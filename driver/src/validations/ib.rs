@@ -45,6 +45,55 @@ pub struct Sphere {
     /// false: the sphere is held fixed (no time integration in LIGGGHTS)
     pub integrate: bool,
     pub samples: i64,
+    /// Some: graded in x and y (the cells of x, y are then set by it), see `Column`
+    pub column: Option<Column>,
+}
+
+/// A uniform column of cells of width `dx` around the box's vertical centre line, `width`
+/// wide, with cells growing geometrically from `dx` to about `ratio` dx towards the side
+/// walls (x and y alike; z stays uniform, the sphere falls through all of it).
+#[derive(Debug, Clone, Copy)]
+pub struct Column {
+    pub width: f64,
+    pub dx: f64,
+    pub ratio: f64,
+}
+
+impl Column {
+    /// Cells and the blockMesh multi-section grading across a box side of length `l`:
+    /// (cells, "((L_o n_o 1/r) (W n_c 1) (L_o n_o r))").
+    pub fn axis(&self, l: f64) -> (i64, String) {
+        let n_c = (self.width / self.dx).round().max(1.0) as i64;
+        let w = n_c as f64 * self.dx;
+        let outer = 0.5 * (l - w);
+        // n cells growing by q from dx fill `outer`: dx (q^n - 1)/(q - 1) = outer; take
+        // the n whose last/first width q^(n-1) is nearest the asked ratio
+        let fill = |n: i64| -> f64 {
+            let (mut lo, mut hi) = (1.0_f64, 4.0_f64);
+            for _ in 0..200 {
+                let q = 0.5 * (lo + hi);
+                let sum = if (q - 1.0).abs() < 1e-12 { n as f64 } else { (q.powi(n as i32) - 1.0) / (q - 1.0) };
+                if sum * self.dx > outer {
+                    hi = q;
+                } else {
+                    lo = q;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        let mut best = (1_i64, f64::MAX, 1.0_f64);
+        for n in 1..=((outer / self.dx).ceil() as i64) {
+            let q = fill(n);
+            let r = q.powi((n - 1) as i32);
+            let miss = (r.ln() - self.ratio.ln()).abs();
+            if miss < best.1 {
+                best = (n, miss, r);
+            }
+        }
+        let (n_o, _, r) = best;
+        let spec = format!("(({outer:e} {n_o} {:e}) ({w:e} {n_c} 1) ({outer:e} {n_o} {r:e}))", 1.0 / r);
+        (2 * n_o + n_c, spec)
+    }
 }
 
 impl Sphere {
@@ -61,6 +110,7 @@ impl Sphere {
             end_time: 3e-3,
             integrate: true,
             samples: 4,
+            column: None,
         }
     }
 
@@ -68,12 +118,22 @@ impl Sphere {
     pub fn prepare(&self) -> Result<Scratch, Failure> {
         let s = Scratch::of("validation/settlingSphere")?;
         let cfd = s.case.join("CFD");
-        let bm = cfd.join("system/blockMeshDict");
+        // By text: foamDictionary -set would write blockMeshDict back with its $macros
+        // expanded, and later settings of Lx, nx, gx would no longer reach the block
+        let set_macro = |k: &str, v: &str| crate::validations::heat::set_macro(&cfd, "system/blockMeshDict", k, v);
         for (k, v) in [("Lx", self.box_m[0]), ("Ly", self.box_m[1]), ("Lz", self.box_m[2])] {
-            crate::harness::set_entry(&bm, k, &format!("{v:e}"))?;
+            set_macro(k, &format!("{v:e}"))?;
         }
-        for (k, v) in [("nx", self.cells[0]), ("ny", self.cells[1]), ("nz", self.cells[2])] {
-            crate::harness::set_entry(&bm, k, &v.to_string())?;
+        let mut cells = self.cells;
+        if let Some(col) = self.column {
+            for (d, g) in [(0, "gx"), (1, "gy")] {
+                let (n, spec) = col.axis(self.box_m[d]);
+                cells[d] = n;
+                set_macro(g, &spec)?;
+            }
+        }
+        for (k, v) in [("nx", cells[0]), ("ny", cells[1]), ("nz", cells[2])] {
+            set_macro(k, &v.to_string())?;
         }
         let tp = cfd.join("constant/transportProperties");
         crate::harness::set_entry(&tp, "metal.rho", &format!("{:e}", self.rho_f))?;
@@ -130,6 +190,21 @@ fn set_index_variable(text: &str, name: &str, value: f64) -> Option<String> {
 }
 
 
+/// Cells of the mesh blockMesh made (log.blockMesh), checked against what the run asked
+/// for: the resolution is what these validations are about.
+pub fn check_mesh(case: &Path, cells: [i64; 3]) -> Result<i64, Failure> {
+    let log = std::fs::read_to_string(case.join("log.blockMesh"))?;
+    let n = log
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("nCells:").and_then(|v| v.trim().parse::<i64>().ok()))
+        .ok_or_else(|| Failure::Run(format!("{}: no nCells in log.blockMesh", case.display())))?;
+    let want = cells[0] * cells[1] * cells[2];
+    if n != want {
+        return Err(Failure::Run(format!("{}: blockMesh made {n} cells, the run asked for {want}", case.display())));
+    }
+    Ok(n)
+}
+
 /// One row of particles.csv (the one particle of the case).
 #[derive(Debug, Clone, Copy)]
 pub struct TrackRow {
@@ -182,6 +257,7 @@ fn rest(quick: bool) -> Result<Vec<Figure>, Failure> {
     sp.end_time = 3.0 * sp.coupling_interval;
     let s = sp.prepare()?;
     harness::run_case(&s.case, &[])?;
+    check_mesh(&s.case, sp.cells)?;
     let rows = track(&s.case)?;
     let last = rows.last().unwrap();
     let wall = t0.elapsed().as_secs_f64();
@@ -211,12 +287,13 @@ fn rest(quick: bool) -> Result<Vec<Figure>, Failure> {
 /// smears the boundary.
 fn accel(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let mut sp = Sphere::cube(0.06, if quick { 20 } else { 30 });
+    let mut sp = Sphere::cube(0.06, if quick { 30 } else { 40 });
     sp.mu_f = 1e-3;
     sp.coupling_interval = 2.5e-4;
     sp.end_time = 5e-3;
     let s = sp.prepare()?;
     harness::run_case(&s.case, &[])?;
+    check_mesh(&s.case, sp.cells)?;
     let rows = track(&s.case)?;
     let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.t >= 2e-3 - 1e-9).map(|r| (r.t, -r.v[2])).collect();
     if pts.len() < 3 {
@@ -384,6 +461,19 @@ mod tests {
     fn slope_of_a_line() {
         let p: Vec<(f64, f64)> = (0..5).map(|i| (i as f64, 3.0 * i as f64 + 1.0)).collect();
         assert!((super::slope(&p) - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn graded_column_fills_the_side() {
+        // D/dx 8 in the ten Cate box: 16 uniform cells of 1.875 mm in the 30 mm column
+        let c = super::Column { width: 0.03, dx: 0.015 / 8.0, ratio: 3.0 };
+        let (n, spec) = c.axis(0.1);
+        assert!(n > 30 && n < 40, "{n} {spec}");
+        let w: Vec<f64> = spec.replace(['(', ')'], " ").split_whitespace().map(|x| x.parse().unwrap()).collect();
+        assert!((w[0] + w[3] + w[6] - 0.1).abs() < 1e-12);
+        assert_eq!(w[4] as i64, 16);
+        assert_eq!(w[1] as i64 * 2 + 16, n);
+        assert!((w[8] - 3.0).abs() < 0.5 && (w[2] * w[8] - 1.0).abs() < 1e-12);
     }
 
     #[test]

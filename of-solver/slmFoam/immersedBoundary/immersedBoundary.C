@@ -40,6 +40,191 @@ Foam::wordList Foam::immersedBoundary::pIBTypes(const volScalarField& p_rgh)
 }
 
 
+Foam::label Foam::immersedBoundary::addSlot(const label celli)
+{
+    if (slot_[celli] < 0)
+    {
+        slot_[celli] = gradCells_.size();
+        gradCells_.append(celli);
+    }
+    return slot_[celli];
+}
+
+
+void Foam::immersedBoundary::forceDensity
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu
+)
+{
+    // The same discretisation as fvc::grad (Gauss linear) and
+    // fvc::laplacian (Gauss linear corrected) on the whole mesh, evaluated
+    // on the painted cells (slots 0 .. nLoad-1) and, for grad U, on their
+    // face neighbours as well (the dev2 term interpolates grad U to faces)
+    if (slot_.size() != mesh_.nCells())
+    {
+        slot_.setSize(mesh_.nCells());
+        slot_ = -1;
+    }
+    gradCells_.clear();
+
+    const label n = label(particles.size());
+    for (label pi = 0; pi < n; ++pi)
+    {
+        for (const label celli : painter.cells(pi))
+        {
+            addSlot(celli);
+        }
+    }
+    const label nLoad = gradCells_.size();
+
+    const cellList& cellFaces = mesh_.cells();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const label nInternal = mesh_.nInternalFaces();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    for (label s = 0; s < nLoad; ++s)
+    {
+        for (const label facei : cellFaces[gradCells_[s]])
+        {
+            if (facei < nInternal)
+            {
+                addSlot(own[facei] == gradCells_[s] ? nei[facei] : own[facei]);
+            }
+        }
+    }
+    const label nGrad = gradCells_.size();
+
+    const vectorField& Sf = mesh_.Sf();
+    const scalarField& magSf = mesh_.magSf();
+    const scalarField& w = mesh_.weights();
+    const scalarField& V = mesh_.V();
+    const vectorField& Ui = U;
+    const scalarField& pIn = p;
+    const scalarField& mui = mu;
+
+    // Boundary face -> (patch, local face); -1 for empty (no fvPatch faces)
+    auto patchFace = [&](const label facei, label& patchi) -> label
+    {
+        patchi = pbm.whichPatch(facei);
+        if (U.boundaryField()[patchi].empty())
+        {
+            return -1;
+        }
+        return facei - pbm[patchi].start();
+    };
+
+    // grad U (Gauss linear), cell by cell
+    gradU_.setSize(nGrad);
+    for (label s = 0; s < nGrad; ++s)
+    {
+        const label celli = gradCells_[s];
+        tensor g(Zero);
+        for (const label facei : cellFaces[celli])
+        {
+            if (facei < nInternal)
+            {
+                const vector Uf =
+                    w[facei]*Ui[own[facei]] + (1 - w[facei])*Ui[nei[facei]];
+                g += (own[facei] == celli ? 1 : -1)*(Sf[facei]*Uf);
+            }
+            else
+            {
+                label patchi;
+                const label f = patchFace(facei, patchi);
+                if (f >= 0)
+                {
+                    g += mesh_.Sf().boundaryField()[patchi][f]
+                        *U.boundaryField()[patchi][f];
+                }
+            }
+        }
+        gradU_[s] = g/V[celli];
+    }
+
+    // snGrad U of the patches the painted cells touch (computed on demand)
+    PtrList<vectorField> snGradU(pbm.size());
+    // correctedSnGrad: always corrected (zero on orthogonal meshes)
+    const surfaceVectorField& corrVec = mesh_.nonOrthCorrectionVectors();
+
+    fDensity_.setSize(nLoad);
+    for (label s = 0; s < nLoad; ++s)
+    {
+        const label celli = gradCells_[s];
+        vector gradP(Zero);
+        vector lapl(Zero);
+        vector divDev(Zero);
+
+        for (const label facei : cellFaces[celli])
+        {
+            if (facei < nInternal)
+            {
+                const label o = own[facei];
+                const label nb = nei[facei];
+                const scalar sign = (o == celli ? 1 : -1);
+                const scalar wf = w[facei];
+                const label so = slot_[o];
+                const label sn = slot_[nb];
+
+                gradP += sign*Sf[facei]*(wf*pIn[o] + (1 - wf)*pIn[nb]);
+
+                vector snGrad =
+                    mesh_.nonOrthDeltaCoeffs()[facei]*(Ui[nb] - Ui[o]);
+                snGrad += corrVec[facei]
+                  & (wf*gradU_[so] + (1 - wf)*gradU_[sn]);
+                lapl += sign*(wf*mui[o] + (1 - wf)*mui[nb])*magSf[facei]*snGrad;
+
+                const tensor tauf =
+                    wf*mui[o]*dev2(gradU_[so].T())
+                  + (1 - wf)*mui[nb]*dev2(gradU_[sn].T());
+                divDev += sign*(Sf[facei] & tauf);
+            }
+            else
+            {
+                label patchi;
+                const label f = patchFace(facei, patchi);
+                if (f < 0)
+                {
+                    continue;
+                }
+                const fvPatchVectorField& Up = U.boundaryField()[patchi];
+                if (!snGradU.set(patchi))
+                {
+                    snGradU.set(patchi, Up.snGrad().ptr());
+                }
+                const vector& Sb = mesh_.Sf().boundaryField()[patchi][f];
+                const scalar mub = mu.boundaryField()[patchi][f];
+                const vector& snb = snGradU[patchi][f];
+
+                gradP += Sb*p.boundaryField()[patchi][f];
+
+                // Coupled (processor) faces: the neighbour's grad U is not
+                // at hand, the own cell's stands in for the face value
+                tensor gb = gradU_[s];
+                vector snGrad = snb;
+                if (!Up.coupled())
+                {
+                    const vector nb = Sb/mesh_.magSf().boundaryField()[patchi][f];
+                    gb += nb*(snb - (nb & gb));
+                }
+                else
+                {
+                    snGrad += corrVec.boundaryField()[patchi][f] & gb;
+                }
+                lapl += mub*mesh_.magSf().boundaryField()[patchi][f]*snGrad;
+                divDev += Sb & (mub*dev2(gb.T()));
+            }
+        }
+
+        fDensity_[s] = (-gradP + lapl + divDev)/V[celli];
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::immersedBoundary::immersedBoundary
@@ -190,18 +375,8 @@ void Foam::immersedBoundary::accumulateLoad
         return;
     }
 
-    // Force density: -grad p + div(mu (grad U + grad U^T))
-    const volTensorField gradU(fvc::grad(U));
-    const volVectorField fDensity
-    (
-        "fDensity",
-        -fvc::grad(p)
-      + fvc::laplacian(mu, U)
-      + fvc::surfaceIntegrate
-        (
-            mesh_.Sf() & fvc::interpolate(mu*dev2(T(gradU)))
-        )
-    );
+    // Force density on the painted cells only, O(painted cells)
+    forceDensity(particles, painter, U, p, mu);
 
     const scalarField& V = mesh_.V();
     const volVectorField& C = mesh_.C();
@@ -218,7 +393,8 @@ void Foam::immersedBoundary::accumulateLoad
         forAll(cells, i)
         {
             const label celli = cells[i];
-            const vector dF = solid[i]*V[celli]*fDensity[celli];
+            const vector dF =
+                solid[i]*V[celli]*fDensity_[slot_[celli]];
             F += dF;
             Tq += (C[celli] - xp) ^ dF;
         }
@@ -230,6 +406,13 @@ void Foam::immersedBoundary::accumulateLoad
             v[3 + d] += dt*Tq[d];
         }
     }
+
+    // Leave the slot map clean for the next call
+    for (const label celli : gradCells_)
+    {
+        slot_[celli] = -1;
+    }
+    gradCells_.clear();
 }
 
 

@@ -33,7 +33,10 @@ Description
     each particle integrated over its painted volume
         F = sum f V (-grad p + div tau),   p = p_rgh + rho g.h (buoyancy in)
         T = sum f V (x - x_p) x (-grad p + div tau)
-    with tau = mu (grad U + grad U^T); weighted by the sub-step length, so
+    with tau = mu (grad U + grad U^T), discretised as fvc::grad (Gauss
+    linear) and fvc::laplacian (Gauss linear corrected) would on the whole
+    mesh but evaluated on the painted cells only (and grad U on their face
+    neighbours), whatever fvSchemes says; weighted by the sub-step length, so
     that the load sent for a coupling step is its time average over the
     step (the pressure impulse of the IB projection, i.e. the added mass,
     is in the sub-step where the particle velocity changed).
@@ -82,11 +85,34 @@ class immersedBoundary
         //- Largest divergence of phi after the last correction (|div phi| V^-1 dt)
         scalar lastContinuity_;
 
+        //- Load integration work space: per cell its slot (-1: none), the
+        //  cells with a slot (painted cells first, then their neighbours),
+        //  grad U per slot and the force density per painted slot
+        labelList slot_;
+        DynamicList<label> gradCells_;
+        DynamicList<tensor> gradU_;
+        DynamicList<vector> fDensity_;
+
 
     // Private Member Functions
 
         //- Boundary types of p_IB from those of p_rgh
         static wordList pIBTypes(const volScalarField& p_rgh);
+
+        //- Give a cell a slot in the load work space
+        label addSlot(const label celli);
+
+        //- -grad p + div(mu (grad U + grad U^T)) on the painted cells
+        //  (fDensity_), with the fvc discretisation (Gauss linear, linear
+        //  corrected) evaluated cell by cell: O(painted cells), not O(mesh)
+        void forceDensity
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& mu
+        );
 
 
 public:
