@@ -22,6 +22,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("particleTrackInterval", "coupling steps between records of every particle in case/particles.csv (0: none; default 1)"),
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
     ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
+    ("ibLoad", "slmFoam: solidFraction (default) or viscousOutside: how the IB load is integrated over the painted cells (immersedBoundary.H, docs/coupling.md)"),
     ("displaceMelt", "slmFoam: yes/no (default yes): at the first coupling step the particles displace the melt (alpha1 <= eps), so alpha' = alpha1 + 1 - eps counts no metal twice; no: one fluid inside and outside the particles"),
     ("liquidusTemperature", "slmFoam: T_l in K for meltCriterion liquidus when constant/materialProperties gives none"),
     ("solidusTemperature", "slmFoam: T_s in K for meltCriterion solidus when constant/materialProperties gives none"),

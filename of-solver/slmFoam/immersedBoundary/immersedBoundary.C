@@ -151,7 +151,8 @@ void Foam::immersedBoundary::forceDensity
     // correctedSnGrad: always corrected (zero on orthogonal meshes)
     const surfaceVectorField& corrVec = mesh_.nonOrthCorrectionVectors();
 
-    fDensity_.setSize(nLoad);
+    fPressure_.setSize(nLoad);
+    fViscous_.setSize(nLoad);
     for (label s = 0; s < nLoad; ++s)
     {
         const label celli = gradCells_[s];
@@ -220,7 +221,8 @@ void Foam::immersedBoundary::forceDensity
             }
         }
 
-        fDensity_[s] = (-gradP + lapl + divDev)/V[celli];
+        fPressure_[s] = -gradP/V[celli];
+        fViscous_[s] = (lapl + divDev)/V[celli];
     }
 }
 
@@ -250,11 +252,29 @@ Foam::immersedBoundary::immersedBoundary
         dimensionedScalar(p_rgh.dimensions(), Zero),
         pIBTypes(p_rgh)
     ),
+    viscousOutside_(false),
     load_(),
     loadTime_(0),
     lastContinuity_(0)
 {
     mesh.setFluxRequired(pIB_.name());
+
+    const word load
+    (
+        couplingDict.lookupOrDefault<word>("ibLoad", "solidFraction")
+    );
+    if (load != "solidFraction" && load != "viscousOutside")
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "ibLoad " << load << ": solidFraction or viscousOutside"
+            << exit(FatalIOError);
+    }
+    viscousOutside_ = (load == "viscousOutside");
+    Info<< "Immersed-boundary load: " << load
+        << (viscousOutside_
+            ? " (pressure by solid fraction, viscous stress on whole cells)"
+            : " (painted cells weighted by solid fraction)")
+        << endl;
 
     Info<< "Immersed boundary (rigid-body velocity in particles, projection):"
         << (active_ ? " on" : " off") << nl << endl;
@@ -393,8 +413,15 @@ void Foam::immersedBoundary::accumulateLoad
         forAll(cells, i)
         {
             const label celli = cells[i];
-            const vector dF =
-                solid[i]*V[celli]*fDensity_[slot_[celli]];
+            // viscousOutside: div tau over the painted cells taken whole, by
+            // Gauss the viscous traction on their outer faces, in the fluid
+            // just outside the sphere; the pressure keeps the solid fraction
+            const label s = slot_[celli];
+            const vector dF = V[celli]*
+            (
+                solid[i]*fPressure_[s]
+              + (viscousOutside_ ? scalar(1) : solid[i])*fViscous_[s]
+            );
             F += dF;
             Tq += (C[celli] - xp) ^ dF;
         }

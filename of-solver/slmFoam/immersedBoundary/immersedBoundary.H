@@ -33,7 +33,17 @@ Description
     each particle integrated over its painted volume
         F = sum f V (-grad p + div tau),   p = p_rgh + rho g.h (buoyancy in)
         T = sum f V (x - x_p) x (-grad p + div tau)
-    with tau = mu (grad U + grad U^T), discretised as fvc::grad (Gauss
+    (ibLoad solidFraction, the default), or with `ibLoad viscousOutside;`
+        F = sum (f V (-grad p) + V div tau)
+    the viscous part over the painted cells taken whole: by Gauss the
+    viscous traction on their outer faces, in the fluid just outside the
+    sphere. The pressure is continuous across the smeared surface, so its
+    solid-fraction weighted integral stands for the surface integral (and
+    keeps buoyancy and added mass); the viscous stress is not: it drops
+    from the fluid's value to zero (rigid motion) across the interface
+    cells, where f < 1, so the solid-fraction weighting counts only part
+    of the friction (ten Cate E1 sphere: docs/coupling.md).
+    tau = mu (grad U + grad U^T), discretised as fvc::grad (Gauss
     linear) and fvc::laplacian (Gauss linear corrected) would on the whole
     mesh but evaluated on the painted cells only (and grad U on their face
     neighbours), whatever fvSchemes says; weighted by the sub-step length, so
@@ -77,6 +87,9 @@ class immersedBoundary
         //- Projection potential p_IB, Pa
         volScalarField pIB_;
 
+        //- ibLoad viscousOutside (else solidFraction)
+        bool viscousOutside_;
+
         //- Per particle: time integral of force (3), torque (3) over the
         //  current coupling step, and the time integrated
         scalarList load_;
@@ -87,11 +100,13 @@ class immersedBoundary
 
         //- Load integration work space: per cell its slot (-1: none), the
         //  cells with a slot (painted cells first, then their neighbours),
-        //  grad U per slot and the force density per painted slot
+        //  grad U per slot and the force density per painted slot, pressure
+        //  (-grad p) and viscous (div tau) apart
         labelList slot_;
         DynamicList<label> gradCells_;
         DynamicList<tensor> gradU_;
-        DynamicList<vector> fDensity_;
+        DynamicList<vector> fPressure_;
+        DynamicList<vector> fViscous_;
 
 
     // Private Member Functions
@@ -103,7 +118,7 @@ class immersedBoundary
         label addSlot(const label celli);
 
         //- -grad p + div(mu (grad U + grad U^T)) on the painted cells
-        //  (fDensity_), with the fvc discretisation (Gauss linear, linear
+        //  (fPressure_, fViscous_), with the fvc discretisation (Gauss linear, linear
         //  corrected) evaluated cell by cell: O(painted cells), not O(mesh)
         void forceDensity
         (
