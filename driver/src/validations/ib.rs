@@ -283,11 +283,13 @@ fn rest(quick: bool) -> Result<Vec<Figure>, Failure> {
 /// lowers the acceleration: the wall of the 4 D box raises C_m by about 5 % (sphere in a
 /// sphere of radius 4 R: C_m = (1 + 2 (R/b)^3) / (2 (1 - (R/b)^3)) = 0.524, -1.4 % on a0),
 /// the history force 6 R^2 sqrt(pi rho mu) int a / sqrt(t - s) ds is 5-10 % of the
-/// added-mass force at 2-5 ms, and the coarse mesh (D/dx = 5 in --quick, 7.5 otherwise)
-/// smears the boundary.
+/// added-mass force at 2-5 ms, and the mesh smears the boundary: measured (solidFraction
+/// and viscousOutside alike, the pressure carries this test) -12.4 % at D/dx 5 (20^3),
+/// -9.5 % at 7.5 (30^3), -5.9 % at 10 (40^3, --quick), so --quick runs 40^3 and the full
+/// one 50^3 (D/dx 12.5).
 fn accel(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let mut sp = Sphere::cube(0.06, if quick { 30 } else { 40 });
+    let mut sp = Sphere::cube(0.06, if quick { 40 } else { 50 });
     sp.mu_f = 1e-3;
     sp.coupling_interval = 2.5e-4;
     sp.end_time = 5e-3;
