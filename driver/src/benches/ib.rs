@@ -4,8 +4,8 @@
 //!   160 mm box, u_max against the experiment for E1 and E2 (E4 on request) at several
 //!   resolutions D/dx, with the wall time of each run. Long: select with environment
 //!   variables SLM_IB_SETTLING_CASES (default "E1,E2"), SLM_IB_SETTLING_DPD (cells per
-//!   diameter, default "4,6,8"), SLM_IB_SETTLING_END (s, default 1.5),
-//!   SLM_IB_SETTLING_DT (coupling interval = CFD step, s, default 2e-3) and
+//!   diameter, default "4,6,8"), SLM_IB_SETTLING_END (s, default 1.0),
+//!   SLM_IB_SETTLING_DT (coupling interval = CFD step, s, default 4e-3) and
 //!   SLM_IB_SETTLING_MESH ("graded" (default): uniform cells in a 2 D column around the
 //!   sphere's path, growing 3x towards the side walls; "uniform"; or both, "uniform,graded").
 //! * `ib-coupling-cost`: the share of the coupling step spent in coupling work (exchange
@@ -22,7 +22,7 @@ use std::time::Instant;
 pub const BENCHES: &[Bench] = &[
     Bench {
         name: "ib-settling",
-        about: "ten Cate settling sphere, full box: u_max vs experiment for E1, E2 at D/dx 4, 6, 8 (hours; see SLM_IB_SETTLING_*)",
+        about: "ten Cate settling sphere, full box: u_max vs experiment for E1, E2 at D/dx 4, 6, 8, graded mesh (about 20 min; see SLM_IB_SETTLING_*)",
         run: settling,
     },
     Bench {
@@ -51,8 +51,8 @@ const U_MAX_FROM: f64 = 0.1;
 
 fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = Vec::new();
-    let end = env_f64("SLM_IB_SETTLING_END", 1.5);
-    let dt = env_f64("SLM_IB_SETTLING_DT", 2e-3);
+    let end = env_f64("SLM_IB_SETTLING_END", 1.0);
+    let dt = env_f64("SLM_IB_SETTLING_DT", 4e-3);
     let meshes = env_list("SLM_IB_SETTLING_MESH", "graded");
     for name in env_list("SLM_IB_SETTLING_CASES", "E1,E2") {
         let &(n, rho_f, mu_f, u_ref) = CASES
