@@ -22,6 +22,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("particleTrackInterval", "coupling steps between records of every particle in case/particles.csv (0: none; default 1)"),
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
     ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
+    ("ibLoad", "slmFoam: solidFraction (default) or viscousOutside: how the IB load is integrated over the painted cells (immersedBoundary.H, docs/coupling.md)"),
     ("displaceMelt", "slmFoam: yes/no (default yes): at the first coupling step the particles displace the melt (alpha1 <= eps), so alpha' = alpha1 + 1 - eps counts no metal twice; no: one fluid inside and outside the particles"),
     ("surfaceForcesOnParticles", "slmFoam: yes/no (default yes): the particles' load includes the surface forces (CSF, Marangoni, recoil) in their cells, which balance the pressure jump where melt touches a particle; no: -grad p + div tau only"),
     ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 0: none)"),

@@ -30,6 +30,8 @@ pub struct RunOptions {
 enum WaitError {
     Died { program: &'static str, rank: usize, pid: i32, log: PathBuf },
     Stalled(Duration),
+    /// A message from the solver arrived while the driver was sending to it.
+    Incoming,
 }
 
 /// The processes of every solver of the run, watched while the driver waits for any one:
@@ -81,6 +83,7 @@ impl<'a> Link<'a> {
             TransportError::Aborted(WaitError::Stalled(d)) => {
                 (self.solver.name, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
             }
+            TransportError::Aborted(WaitError::Incoming) => (self.solver.name, "sent a message out of turn".to_string(), self.solver.log.clone()),
             TransportError::TooLarge(n) => (self.solver.name, format!("sent a message of {n} bytes"), self.solver.log.clone()),
         };
         format!(
@@ -119,8 +122,26 @@ impl<'a> Link<'a> {
         transport::recv_payload(self.solver.comm, 0, h, &mut check).map_err(|e| self.fail(what, e))
     }
 
-    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T]) {
-        let _: Result<(), TransportError<()>> = transport::send_msg(self.solver.comm, 0, h, payload);
+    /// Send to rank 0 without blocking for good: while the send waits for the solver to
+    /// take it, the solver's processes are watched and a header coming the other way (a
+    /// solver that stopped to report an error) ends the wait and is read as `expect` reads it.
+    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T], what: &str) -> Result<(), String> {
+        let comm = self.solver.comm;
+        let mut watch = self.check();
+        let mut check = move || {
+            if transport::header_waiting(comm) {
+                return Err(WaitError::Incoming);
+            }
+            watch()
+        };
+        match transport::send_msg_checked(comm, 0, h, payload, &mut check) {
+            Ok(()) => Ok(()),
+            Err(TransportError::Aborted(WaitError::Incoming)) => {
+                let got = self.expect(u32::MAX, what)?;
+                Err(format!("{}: protocol error: message kind {} while the driver sent {what}", self.solver.name, got.kind))
+            }
+            Err(e) => Err(self.fail(&format!("it to take {what}"), e)),
+        }
     }
 }
 
@@ -389,7 +410,7 @@ fn couple<'a>(
             h.nsteps = case.dem_steps_per_coupling;
             h.t0 = t0;
             h.t1 = t1;
-            d.send::<u8>(h, &[]);
+            d.send::<u8>(h, &[], "ADVANCE")?;
             let ph = d.expect(SLM_MSG_PARTICLES, "particle states")?;
             particles = d.payload(&ph, "particle states")?;
             let dh = d.expect(SLM_MSG_DONE, "the end of the DEM step")?;
@@ -408,8 +429,8 @@ fn couple<'a>(
         let mut h = transport::header(SLM_MSG_ADVANCE, k);
         h.t0 = t0;
         h.t1 = t1;
-        cfd.send::<u8>(h, &[]);
-        cfd.send(transport::header(SLM_MSG_PARTICLES, k), &particles);
+        cfd.send::<u8>(h, &[], "ADVANCE")?;
+        cfd.send(transport::header(SLM_MSG_PARTICLES, k), &particles, "the particles")?;
         let fh = cfd.expect(SLM_MSG_FORCES, "particle forces")?;
         let forces: Vec<slm_particle_force> = cfd.payload(&fh, "particle forces")?;
         if forces.len() != particles.len() {
@@ -435,8 +456,8 @@ fn couple<'a>(
         // Melted particles leave DEM; the new loads apply from the next DEM step on.
         let phase = Instant::now();
         if let Some(d) = &dem {
-            d.send(transport::header(SLM_MSG_FORCES, k), &forces);
-            d.send(transport::header(SLM_MSG_MELT, k), &melts);
+            d.send(transport::header(SLM_MSG_FORCES, k), &forces, "the particle forces")?;
+            d.send(transport::header(SLM_MSG_MELT, k), &melts, "the melt events")?;
         }
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
@@ -476,9 +497,9 @@ fn couple<'a>(
     if let Some(d) = &dem {
         summary.programs.insert("slm-dem".into(), cost_of(d, summary, false));
     }
-    cfd.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[]);
+    cfd.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[], "STOP")?;
     if let Some(d) = &dem {
-        d.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[]);
+        d.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[], "STOP")?;
     }
     Ok((cfd, dem))
 }

@@ -92,6 +92,77 @@ pub fn send_msg<T: Record, E>(
     Ok(())
 }
 
+/// As send_msg, but with non-blocking sends waited on without spinning, calling `check`
+/// between polls: a blocking MPI_Send of a large payload waits for the receiver to post its
+/// receive, and hangs for good when the receiver has died or stopped to report an error.
+/// On `Aborted` the sends are left pending (the caller ends the run).
+pub fn send_msg_checked<T: Record, E>(
+    comm: ffi::MPI_Comm,
+    dest: i32,
+    mut hdr: slm_msg_header,
+    payload: &[T],
+    check: &mut dyn FnMut() -> Result<(), E>,
+) -> Result<(), TransportError<E>> {
+    hdr.count = payload.len() as i64;
+    let hb = bytes_of(std::slice::from_ref(&hdr));
+    let pb = bytes_of(payload);
+    let mut reqs: [ffi::MPI_Request; 2] = unsafe { std::mem::zeroed() };
+    let mut n: c_int = 0;
+    unsafe {
+        ffi::MPI_Isend(
+            hb.as_ptr() as *const _,
+            count_of(hb.len())?,
+            ffi::RSMPI_UINT8_T,
+            dest,
+            crate::wire::SLM_TAG_HEADER as c_int,
+            comm,
+            &mut reqs[0],
+        );
+        n += 1;
+        if !payload.is_empty() {
+            ffi::MPI_Isend(
+                pb.as_ptr() as *const _,
+                count_of(pb.len())?,
+                ffi::RSMPI_UINT8_T,
+                dest,
+                crate::wire::SLM_TAG_PAYLOAD as c_int,
+                comm,
+                &mut reqs[1],
+            );
+            n += 1;
+        }
+    }
+    let mut nap = Duration::from_micros(20);
+    let max = Duration::from_micros(500);
+    loop {
+        let mut flag: c_int = 0;
+        unsafe { ffi::MPI_Testall(n, reqs.as_mut_ptr(), &mut flag, ffi::RSMPI_STATUSES_IGNORE) };
+        if flag != 0 {
+            return Ok(());
+        }
+        if let Err(e) = check() {
+            // the receiver may have taken the message and answered between the two calls
+            unsafe { ffi::MPI_Testall(n, reqs.as_mut_ptr(), &mut flag, ffi::RSMPI_STATUSES_IGNORE) };
+            if flag != 0 {
+                return Ok(());
+            }
+            return Err(TransportError::Aborted(e));
+        }
+        std::thread::sleep(nap);
+        if nap < max {
+            nap = nap * 3 / 2;
+        }
+    }
+}
+
+/// Is a header from any rank of `comm` waiting to be received?
+pub fn header_waiting(comm: ffi::MPI_Comm) -> bool {
+    let mut flag: c_int = 0;
+    let mut status: ffi::MPI_Status = unsafe { std::mem::zeroed() };
+    unsafe { ffi::MPI_Iprobe(ffi::RSMPI_ANY_SOURCE, crate::wire::SLM_TAG_HEADER as c_int, comm, &mut flag, &mut status) };
+    flag != 0
+}
+
 /// Wait (sleeping, not spinning) until a message with `tag` from `src` is there.
 pub fn probe_nospin<E>(
     comm: ffi::MPI_Comm,
