@@ -1,7 +1,7 @@
 // One parseable line per time step, after the last pressure corrector:
 // slmFlow: time= dt= alphaMin= alphaMax= metalVolume= metalVolumeChange=
 //          maxU= maxT= capDt= pIters= UIters= alphaBounded= dtFloored=
-//          sigmaFloored=
+//          sigmaFloored= marangoniClipped=
 {
     const scalarField& a = alpha1.primitiveField();
     const scalar metalVol = gSum(a*mesh.V().field());
@@ -25,6 +25,7 @@
         << " alphaBounded=" << flowAlphaBoundedTotal
         << " dtFloored=" << flowTerms.nDeltaTFloored()
         << " sigmaFloored=" << flowTerms.nSigmaFlooredTotal()
+        << " marangoniClipped=" << flowTerms.nMarangoniClippedTotal()
         << endl;
 
     flowPIters = 0;

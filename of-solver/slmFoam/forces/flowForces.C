@@ -55,7 +55,13 @@ Foam::slmForces::flowForces::flowForces
     }
     if (physics.on("marangoni"))
     {
-        marangoni_.reset(new marangoniForce(alpha1, needT("marangoni"), dict));
+        marangoni_.reset
+        (
+            new marangoniForce
+            (
+                alpha1, needT("marangoni"), dict, surfaceTension_.get()
+            )
+        );
     }
     if (physics.on("recoil"))
     {
@@ -210,6 +216,12 @@ Foam::label Foam::slmForces::flowForces::nSigmaFloored() const
 Foam::label Foam::slmForces::flowForces::nSigmaFlooredTotal() const
 {
     return surfaceTension_.valid() ? surfaceTension_->nFlooredTotal() : 0;
+}
+
+
+Foam::label Foam::slmForces::flowForces::nMarangoniClippedTotal() const
+{
+    return marangoni_.valid() ? marangoni_->nClippedTotal() : 0;
 }
 
 

@@ -131,6 +131,10 @@ public:
         label nSigmaFloored() const;
         label nSigmaFlooredTotal() const;
 
+        //- Interface cells where the Marangoni stress was clipped with the
+        //  floored sigma (cell evaluations summed over the run)
+        label nMarangoniClippedTotal() const;
+
         void report(Ostream& os) const;
 };
 

@@ -3,27 +3,72 @@
 \*---------------------------------------------------------------------------*/
 
 #include "marangoniForce.H"
+#include "surfaceTensionForce.H"
 #include "fvc.H"
 
 Foam::slmForces::marangoniForce::marangoniForce
 (
     const volScalarField& alpha1,
     const volScalarField& T,
-    const dictionary& dict
+    const dictionary& dict,
+    const surfaceTensionForce* st
 )
 :
     alpha1_(alpha1),
     T_(T),
-    dSigmadT_(dict.get<scalar>("dSigmadT"))
-{}
+    dSigmadT_(dict.get<scalar>("dSigmadT")),
+    clip_(false),
+    Tf_(0),
+    nClipped_(0),
+    nClippedTotal_(0)
+{
+    if (st && dSigmadT_ != 0)
+    {
+        clip_ = st->floorTemperature(Tf_);
+    }
+}
 
 
 Foam::tmp<Foam::volVectorField>
 Foam::slmForces::marangoniForce::force(const volVectorField* nHat) const
 {
-    const volVectorField gradT(fvc::grad(T_));
     const volVectorField gradAlpha(fvc::grad(alpha1_));
     const volScalarField magGradAlpha(mag(gradAlpha));
+
+    // T clipped at the floor temperature: dSigmadT grad(Tc) is the gradient
+    // of the floored sigma (dSigmadT < 0: floored above Tf; > 0: below)
+    tmp<volScalarField> tTc(new volScalarField("Tmarangoni", T_));
+    if (clip_)
+    {
+        volScalarField& Tc = tTc.ref();
+        // an interface cell: |grad alpha1| dx above 1e-6 (alpha1 not 0 or 1
+        // by round-off)
+        const scalarField& V = alpha1_.mesh().V();
+        label n = 0;
+        forAll(Tc, i)
+        {
+            const bool beyond = dSigmadT_ < 0 ? Tc[i] > Tf_ : Tc[i] < Tf_;
+            if (beyond)
+            {
+                Tc[i] = Tf_;
+                if (magGradAlpha[i]*Foam::cbrt(V[i]) > 1e-6)
+                {
+                    ++n;
+                }
+            }
+        }
+        forAll(Tc.boundaryField(), pi)
+        {
+            fvPatchScalarField& tp = Tc.boundaryFieldRef()[pi];
+            forAll(tp, fi)
+            {
+                tp[fi] = dSigmadT_ < 0 ? min(tp[fi], Tf_) : max(tp[fi], Tf_);
+            }
+        }
+        nClipped_ = returnReduce(n, sumOp<label>());
+        nClippedTotal_ += nClipped_;
+    }
+    const volVectorField gradT(fvc::grad(tTc()));
 
     tmp<volVectorField> tn;
     if (nHat)
@@ -51,5 +96,11 @@ Foam::slmForces::marangoniForce::force(const volVectorField* nHat) const
 void Foam::slmForces::marangoniForce::report(Ostream& os) const
 {
     os  << "    Marangoni: dSigmadT " << dSigmadT_
-        << " N/(m K), tangential gradient of T times |grad alpha1|" << endl;
+        << " N/(m K), tangential gradient of T times |grad alpha1|";
+    if (clip_)
+    {
+        os  << "; T clipped at " << Tf_ << " K, where sigma(T) reaches its"
+            << " floor (interface cells beyond it counted)";
+    }
+    os  << endl;
 }

@@ -12,6 +12,16 @@ Description
     of alpha1 itself. It enters the momentum equation as a face flux
     (interpolated to the faces like gravity), so the pressure equation sees it.
 
+    Consistent with the floored sigma(T) of surfaceTensionForce: where
+    sigma(T) = sigma0 + dSigmadT (T - Tliquidus) reaches sigmaMin (T beyond
+    the floor temperature Tf), sigma no longer varies with T, so its
+    tangential gradient is zero. The force is therefore the tangential
+    gradient of the floored sigma itself, dSigmadT grad_s(T clipped at Tf):
+    without the clip the stress would keep pulling where the surface has
+    (almost) no restoring tension. Interface cells beyond Tf are counted
+    (log: marangoniClipped=, cell evaluations summed over the run). Without
+    surface tension (constant or absent sigma) there is no floor and no clip.
+
     Entries (sub-dictionary flow of constant/slmProperties):
         dSigmadT    N/(m K)
 
@@ -28,24 +38,40 @@ namespace Foam
 namespace slmForces
 {
 
+class surfaceTensionForce;
+
 class marangoniForce
 {
     const volScalarField& alpha1_;
     const volScalarField& T_;
     scalar dSigmadT_;
 
+    //- Floor temperature of sigma(T) (clip_ false: none)
+    bool clip_;
+    scalar Tf_;
+
+    //- Interface cells beyond Tf in the last evaluation, and summed
+    mutable label nClipped_;
+    mutable label nClippedTotal_;
+
 public:
 
+    //- st: the surface tension whose floored sigma(T) the stress follows
+    //  (nullptr: no floor)
     marangoniForce
     (
         const volScalarField& alpha1,
         const volScalarField& T,
-        const dictionary& flowDict
+        const dictionary& flowDict,
+        const surfaceTensionForce* st
     );
 
     //- Cell force density (N/m^3) without the sharp-surface factor;
     //  nHat: unit interface normal (nullptr: from alpha1)
     tmp<volVectorField> force(const volVectorField* nHat) const;
+
+    label nClipped() const { return nClipped_; }
+    label nClippedTotal() const { return nClippedTotal_; }
 
     void report(Ostream& os) const;
 };

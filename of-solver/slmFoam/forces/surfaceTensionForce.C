@@ -179,6 +179,18 @@ Foam::scalar Foam::slmForces::surfaceTensionForce::sigmaMax() const
 }
 
 
+bool Foam::slmForces::surfaceTensionForce::floorTemperature(scalar& Tf) const
+{
+    if (!T_)
+    {
+        return false;
+    }
+    // sigma0 + dSigmadT (Tf - Tl) = sigmaMin
+    Tf = Tl_ + (sigmaMin_ - sigma0_)/dSigmadT_;
+    return true;
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::slmForces::surfaceTensionForce::faceForce() const
 {

@@ -109,6 +109,11 @@ public:
         //- Largest sigma in the domain (for the capillary time step)
         scalar sigmaMax() const;
 
+        //- The temperature at which sigma(T) reaches sigmaMin (beyond it
+        //  sigma is floored and does not vary with T); false for a constant
+        //  sigma
+        bool floorTemperature(scalar& Tf) const;
+
         const volScalarField& K() const { return K_; }
         const volVectorField& nHat() const { return nHat_; }
 
