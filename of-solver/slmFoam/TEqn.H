@@ -92,7 +92,7 @@
           - fvm::laplacian(kappaf, T)
         );
 
-        if (physics.on("flow"))
+        if (physics.on("flow") && !enthalpyTransport)
         {
             // Advection of T in non-conservative form, cEff u.grad T =
             // div(phiC T) - T div(phiC), phiC = phi times the upwind cEff:
@@ -176,7 +176,7 @@
     }
     iter = min(iter, energyMaxIter);
 
-    if (physics.on("flow"))
+    if (physics.on("flow") && !enthalpyTransport)
     {
         // The integral of the advection term (zero for a conservative form):
         // enthalpy moved by the flow, reported with the VoF's

@@ -50,6 +50,10 @@ scalar hConv = 0, TRef = 300, emissivity = 1, pAmbient = 101000;
 // Energy equation controls
 label energyMaxIter = 50;
 scalar energyTolerance = 1e-7;     // K: linearisation residual of H
+// Heat transport by the flow (energySolution.transport): temperature (the
+// implicit cEff u.grad T of TEqn.H) or enthalpy (enthalpyTransport.H: the
+// VoF's own metal flux carries the metal's enthalpy, conservative)
+bool enthalpyTransport = false;
 
 // Energy ledger, cumulative (J); see TEqn.H
 scalar ledgerH0 = 0, ledgerHPrev = 0;
@@ -115,6 +119,14 @@ if (physics.on("energy"))
     {
         energyMaxIter = ed->lookupOrDefault<label>("maxIterations", energyMaxIter);
         energyTolerance = ed->lookupOrDefault<scalar>("tolerance", energyTolerance);
+        const word tr(ed->lookupOrDefault<word>("transport", "temperature"));
+        if (tr != "temperature" && tr != "enthalpy")
+        {
+            FatalIOErrorInFunction(*ed)
+                << "energySolution.transport " << tr
+                << ": temperature or enthalpy" << exit(FatalIOError);
+        }
+        enthalpyTransport = (tr == "enthalpy");
     }
 
     ledgerH0 = gSum(mesh.V()*thermo->H(T, alphaMetal)().primitiveField());

@@ -5,6 +5,7 @@ while (pimple.loop())
 {
     #include "alphaControls.H"
     #include "alphaEqnSubCycle.H"
+    #include "enthalpyTransport.H"
 
     mixture.correct();
 
