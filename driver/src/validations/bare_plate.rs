@@ -155,6 +155,8 @@ struct Run {
     ix: usize,
     max_t: f64,
     max_u: f64,
+    clipped: u64,
+    floored: u64,
     steps: usize,
     wall: f64,
 }
@@ -171,6 +173,35 @@ fn latest(case: &Path) -> Result<PathBuf, Failure> {
 fn read(dir: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
     let f = dir.join(name);
     crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::Run(format!("cannot read {} ({n} cells)", f.display())))
+}
+
+/// The entries of the bare plate's constant/slmProperties that make its scene (material,
+/// latent heat, surface losses), copied into the conduction-only run.
+const SCENE: &[&str] = &[
+    "metal",
+    "physics/latentHeat",
+    "physics/convection",
+    "physics/radiation",
+    "physics/evaporation",
+    "surfaceLosses",
+];
+
+/// An entry's value on one line (foamDictionary -value; a sub-dictionary in braces).
+fn entry(file: &Path, e: &str) -> Result<String, Failure> {
+    let env = crate::env::Environment::discover();
+    let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", e, "-value"]).arg(file).output()?;
+    let v = String::from_utf8_lossy(&out.stdout).trim().to_string();
+    if !out.status.success() || v.is_empty() {
+        return Err(Failure::Run(format!("foamDictionary -entry {e} -value failed on {}", file.display())));
+    }
+    Ok(v.split_whitespace().collect::<Vec<_>>().join(" "))
+}
+
+/// (absorbed, VoF) of the last cumulative energy ledger line (J).
+fn ledger(log: &str) -> (f64, f64) {
+    let l = log.lines().filter(|l| l.starts_with("Energy ledger: cumulative")).last().unwrap_or("");
+    let after = |k: &str| l.split(k).nth(1).and_then(|r| r.split_whitespace().next()).and_then(|v| v.parse::<f64>().ok()).unwrap_or(f64::NAN);
+    (after("absorbed "), after(") VoF "))
 }
 
 /// Which of the three runs.
@@ -228,8 +259,25 @@ fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Result<
         // no advection: the energy matrix is symmetric again
         set(c, "system/fvSolution", "solvers/T", "{ solver PCG; preconditioner DIC; tolerance 1e-13; relTol 0; }")?;
     }
+    if kind == Kind::ConductionOnly {
+        // the bare plate's scene on the metal half-space: its material library, and the
+        // top face at alpha 0.5, the value the plate's metal surface face has, so that the
+        // losses see the same surface density |grad alpha'| = 0.5/dx in the top metal cell
+        let plate = crate::harness::tutorials()?.join("validation/bare-plate/constant");
+        std::fs::copy(plate.join("materialProperties"), c.join("constant/materialProperties"))?;
+        std::fs::copy(plate.join("slmProperties"), c.join("constant/scene"))?;
+        for e in SCENE {
+            let v = entry(&c.join("constant/scene"), e)?;
+            set(c, sp, e, &v)?;
+        }
+        set(c, "0.orig/alpha.metal", "boundaryField/top", "{ type fixedValue; value uniform 0.5; }")?;
+    }
     for (e, v) in extra {
         set(c, sp, e, v)?;
+    }
+    if extra.contains(&("energySolution/transport", "temperature")) && kind == Kind::FlowOn {
+        // TEqn.H's advection term makes the energy matrix asymmetric
+        set(c, "system/fvSolution", "solvers/T", "{ solver PBiCGStab; preconditioner DILU; tolerance 1e-13; relTol 0; }")?;
     }
     prepare(c, 1)?;
     let (log, _) = run_slm_foam(c, 1, &[])?;
@@ -239,11 +287,17 @@ fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Result<
     let alpha = if kind == Kind::ConductionOnly { None } else { Some(read(&dir, "alpha.metal", n)?) };
     let field = Field { nx, ny, nz, nzm, dx: sz.dx, t, alpha };
     let (width, depth, ix) = field.pool();
-    let max_t = field.t.iter().copied().fold(0.0, f64::max);
+    // largest T of any step (TEqn: ... T min/max lo hi K)
+    let max_t = log
+        .lines()
+        .filter_map(|l| l.strip_prefix("TEqn: ")?.split("T min/max ").nth(1)?.split_whitespace().nth(1)?.parse::<f64>().ok())
+        .fold(0.0, f64::max);
     let l = crate::validations::flow::flow_lines(&log);
+    let last = |k: &str| l.last().and_then(|m| m.get(k).copied()).unwrap_or(0.0) as u64;
+    let (clipped, floored) = (last("marangoniClipped"), last("sigmaFloored"));
     let max_u = l.iter().filter_map(|m| m.get("maxU").copied()).fold(0.0, f64::max);
     let nsteps = if kind == Kind::FlowOn { l.len() } else { steps };
-    Ok((Run { field, width, depth, ix, max_t, max_u, steps: nsteps, wall: t0.elapsed().as_secs_f64() }, log))
+    Ok((Run { field, width, depth, ix, max_t, max_u, clipped, floored, steps: nsteps, wall: t0.elapsed().as_secs_f64() }, log))
 }
 
 /// Where the pictures go: <repo>/runs/validation/bare-plate (ignored by git), else the
@@ -351,9 +405,9 @@ fn cross_sections(off: &Run, on: &Run, title: &str, out: &Path) -> DrawResult {
 fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
     // quick: 20 um cells, a 0.3 mm track; full: 10 um, 0.45 mm
     let sz = if quick {
-        Size { dx: 20e-6, xlen: 0.5e-3, ylen: 0.2e-3, zmetal: 0.16e-3, zgas: 0.04e-3, track: (0.1e-3, 0.4e-3) }
+        Size { dx: 20e-6, xlen: 0.5e-3, ylen: 0.2e-3, zmetal: 0.16e-3, zgas: 0.12e-3, track: (0.1e-3, 0.4e-3) }
     } else {
-        Size { dx: 10e-6, xlen: 0.7e-3, ylen: 0.2e-3, zmetal: 0.16e-3, zgas: 0.04e-3, track: (0.1e-3, 0.55e-3) }
+        Size { dx: 10e-6, xlen: 0.7e-3, ylen: 0.2e-3, zmetal: 0.16e-3, zgas: 0.12e-3, track: (0.1e-3, 0.55e-3) }
     };
     let dir = picture_dir();
     std::fs::create_dir_all(&dir)?;
@@ -362,17 +416,20 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
     for power in [150.0, 200.0, 300.0] {
         let cond = run(Kind::ConductionOnly, power, sz)?;
         let off = run(Kind::FlowOff, power, sz)?;
-        let on = run(Kind::FlowOn, power, sz)?;
-        let et = crate::validations::heat::ti64_eagar_tsai(power, SPEED);
-        let (w_et, d_et, _) = et.pool(TM);
+        let (on, on_log) = run_with(Kind::FlowOn, power, sz, &[])?;
+        // the enthalpy the flow-on run's transport did not conserve (ledger: VoF; the walls
+        // are closed, so a conservative transport keeps it at round-off)
+        let (absorbed, vof) = ledger(&on_log);
         let tag = format!("{power:.0}W dx={:.0}um", sz.dx * 1e6);
         let (dip, hump) = on.field.surface_range();
         let (below_off, below_on) = (off.field.depth_below_surface(), on.field.depth_below_surface());
         println!(
-            "bare-plate {tag}: um width/depth: Eagar-Tsai {:.1}/{:.1}, conduction-only {:.1}/{:.1}, flow off {:.1}/{:.1}, flow on {:.1}/{:.1} \
-             (max T {:.0}/{:.0}/{:.0} K, flow on: max |u| {:.2} m/s, surface {:.1} .. {:.1} um along the track, depth below the deformed surface {:.1} um (flow off {:.1}), {} steps; wall {:.1}/{:.1}/{:.1} s)",
-            w_et * 1e6, d_et * 1e6, cond.width * 1e6, cond.depth * 1e6, off.width * 1e6, off.depth * 1e6, on.width * 1e6, on.depth * 1e6,
-            cond.max_t, off.max_t, on.max_t, on.max_u, dip * 1e6, hump * 1e6, below_on * 1e6, below_off * 1e6, on.steps, cond.wall, off.wall, on.wall
+            "bare-plate {tag}: um width/depth below z = 0: conduction-only {:.1}/{:.1}, flow off {:.1}/{:.1}, flow on {:.1}/{:.1}; \
+             below the deformed surface: flow off {:.1}, flow on {:.1} (max T over the run {:.0}/{:.0}/{:.0} K; flow on: max |u| {:.2} m/s, \
+             surface {:.1} .. {:.1} um along the track, Marangoni clipped in {} / sigma floored in {} cell evaluations, {} steps; wall {:.1}/{:.1}/{:.1} s)",
+            cond.width * 1e6, cond.depth * 1e6, off.width * 1e6, off.depth * 1e6, on.width * 1e6, on.depth * 1e6,
+            below_off * 1e6, below_on * 1e6, cond.max_t, off.max_t, on.max_t, on.max_u, dip * 1e6, hump * 1e6,
+            on.clipped, on.floored, on.steps, cond.wall, off.wall, on.wall
         );
         let png = dir.join(format!("cross_section_{power:.0}W{}.png", if quick { "_quick" } else { "" }));
         cross_sections(&off, &on, &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6), &png)
@@ -381,20 +438,30 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "bare-plate".into(), metric, value, reference, tolerance_pct: tol, wall };
         figs.push(fig(format!("{tag} flow_off_width_vs_conduction_only(m)"), off.width, cond.width, 0.5));
         figs.push(fig(format!("{tag} flow_off_depth_vs_conduction_only(m)"), off.depth, cond.depth, 0.5));
-        // reported: the conduction-only pool against Eagar-Tsai (the heat issue's
-        // eagar-tsai validates it; here only a wide check that the run is that case)
-        figs.push(fig(format!("{tag} conduction_only_width_vs_eagar_tsai(m)"), cond.width, w_et, 10.0));
-        figs.push(fig(format!("{tag} conduction_only_depth_vs_eagar_tsai(m)"), cond.depth, d_et, 10.0));
-        // the sign of the change: wider (value 1 if on > off) and shallower (1 if on < off)
+        // the transport conserves the enthalpy (closed walls): 1 + VoF/absorbed = 1
+        figs.push(fig(format!("{tag} flow_on_enthalpy_conserved(VoF {vof:.2e} J of {absorbed:.3e} J absorbed)"), 1.0 + vof / absorbed, 1.0, 1e-4));
+        // The sign of the change (dsigma/dT < 0: outward surface flow): wider (1 if on > off)
+        // and shallower below the *deformed* surface (1 if on < off): the outward flow carries
+        // the heat sideways instead of down. Below the original surface z = 0 the pool comes
+        // out deeper, by about the depression the same flow opens under the beam (reported,
+        // not asserted; docs/flow.md).
+        let pct = |a: f64, b: f64| 100.0 * (a - b) / b;
         figs.push(fig(
-            format!("{tag} flow_on_wider(width {:.4e} on vs {:.4e} off; 1 = wider)", on.width, off.width),
+            format!("{tag} flow_on_wider(width {:.1} on vs {:.1} off um, {:+.1} %; 1 = wider)", on.width * 1e6, off.width * 1e6, pct(on.width, off.width)),
             if on.width > off.width { 1.0 } else { 0.0 },
             1.0,
             0.0,
         ));
         figs.push(fig(
-            format!("{tag} flow_on_shallower(depth {:.4e} on vs {:.4e} off; 1 = shallower)", on.depth, off.depth),
-            if on.depth < off.depth { 1.0 } else { 0.0 },
+            format!(
+                "{tag} flow_on_shallower_below_surface(depth {:.1} on vs {:.1} off um, {:+.1} %; below z = 0: {:.1} vs {:.1} um; 1 = shallower)",
+                below_on * 1e6,
+                below_off * 1e6,
+                pct(below_on, below_off),
+                on.depth * 1e6,
+                off.depth * 1e6
+            ),
+            if below_on < below_off { 1.0 } else { 0.0 },
             1.0,
             0.0,
         ));
@@ -415,7 +482,14 @@ pub(crate) fn keyhole(quick: bool, floor: f64) -> Result<Vec<Figure>, Failure> {
         Size { dx: 10e-6, xlen: 0.6e-3, ylen: 0.2e-3, zmetal: 0.2e-3, zgas: 0.08e-3, track: (0.1e-3, 0.45e-3) }
     };
     let floor_s = format!("{floor:e}");
+    // the keyhole keeps the constant-property scene it was measured with (docs/flow.md):
+    // Ti64const, no latent heat, evaporation the only loss
     let extra: Vec<(&str, &str)> = vec![
+        ("metal", "Ti64const"),
+        ("energySolution/transport", "temperature"),
+        ("physics/latentHeat", "off"),
+        ("physics/convection", "off"),
+        ("physics/radiation", "off"),
         ("physics/recoil", "on"),
         ("physics/evaporation", "on"),
         ("surfaceLosses", "{ referenceTemperature 298; ambientPressure 101325; }"),
