@@ -40,18 +40,21 @@ fn validate_flow_hard() {
     validate("flow-hard");
 }
 
-/// Issue 4 e, the part that holds: with the flow off the bare-plate pool equals the
-/// conduction-only run (0.5 %), widths and depths are reported at 150, 200 and 300 W, and
-/// the cross-sections are drawn into the folder the validation prints.
+/// Issue 4 e, the bare-plate single track (--quick: 20 um cells, nine runs, about 1 min):
+/// with the flow off the pool equals the conduction-only run (0.5 %); with the flow on the
+/// enthalpy is conserved and the pool is wider and shallower below the deformed surface
+/// than with the flow off (outward surface flow of dsigma/dT < 0); widths and depths are
+/// reported at 150, 200 and 300 W, and the cross-sections drawn into the folder printed.
 #[test]
-fn validate_bare_plate_flow_off_is_conduction_only() {
+fn validate_bare_plate() {
     let o = run(&["validate", "bare-plate", "--quick"]);
     let t = text(&o);
     let lines: Vec<&str> = t.lines().filter(|l| l.starts_with("bare-plate ") && l.contains(" value=")).collect();
-    assert_eq!(lines.len(), 18, "figure lines of bare-plate --quick:\n{t}");
-    for l in lines.iter().filter(|l| !l.contains(" flow_on_")) {
+    assert_eq!(lines.len(), 15, "figure lines of bare-plate --quick:\n{t}");
+    for l in &lines {
         assert!(l.ends_with(" PASS"), "{l}\n(all output:\n{t})");
     }
+    assert!(o.status.success(), "slm-couple validate bare-plate --quick failed:\n{t}");
     let dir = t
         .lines()
         .find_map(|l| l.strip_prefix("bare-plate pictures: "))
@@ -62,12 +65,4 @@ fn validate_bare_plate_flow_off_is_conduction_only() {
         let bytes = std::fs::read(&png).unwrap_or_else(|e| panic!("{}: {e}", png.display()));
         assert!(bytes.starts_with(b"\x89PNG"), "{} is not a PNG", png.display());
     }
-}
-
-/// Issue 4 e, the sign: with the flow on the pool must be wider and shallower than with the
-/// flow off (outward surface flow of dsigma/dT < 0). It is not yet: see docs/flow.md.
-#[test]
-#[ignore = "flow on gives a narrower and deeper pool: the surface flow carries the melt out from under the beam (a depression of 2 cells), issue 4"]
-fn validate_bare_plate_marangoni_sign() {
-    validate("bare-plate");
 }

@@ -1,17 +1,23 @@
 //! Issue 4 e: a bare-plate single track of Ti-6Al-4V (no powder) at 150, 200 and 300 W,
 //! 0.6 m/s, with the laser of the Eagar-Tsai table of validation-targets.md (Gaussian
-//! sigma 25 um = D4sigma 100 um, absorptivity 0.35, absorbed at the metal surface) and the
-//! table's constant properties (rho 4420, k 28.8, c 800, melt boundary 1878 K).
+//! sigma 25 um = D4sigma 100 um, absorptivity 0.35, absorbed at the metal surface), on
+//! Ti-6Al-4V of Eq. 10 with latent heat and the surface losses of Eq. 4 (convection,
+//! radiation, evaporation cooling) in all three runs; no recoil. Melt boundary: the
+//! solidus, 1878 K.
 //!
 //! Three runs per power on the same cell size and time step:
-//! * conduction-only: the heat issue's metal half-space (tutorials/validation/eagar-tsai);
+//! * conduction-only: the heat issue's metal half-space (tutorials/validation/eagar-tsai)
+//!   given the bare plate's scene (material, latent heat, losses);
 //! * flow off: the plate under a gas layer (tutorials/validation/bare-plate), flow off;
-//! * flow on: the same with momentum, VoF, CSF with sigma(T), Marangoni, Darcy.
+//! * flow on: the same with momentum, VoF, CSF with sigma(T), Marangoni, Darcy, and the
+//!   conservative enthalpy transport (energySolution.transport enthalpy).
 //!
 //! Figures: flow off equals conduction-only (the gas layer and the VoF fields change
-//! nothing while the flow is off; 0.5 %); flow on changes the pool in the direction of the
-//! outward surface flow of a negative dsigma/dT (wider, shallower: the sign is asserted);
-//! widths and depths reported, and the cross-sections drawn (PNG) into a folder printed.
+//! nothing while the flow is off; 0.5 %); flow on conserves the enthalpy; flow on changes
+//! the pool in the direction of the outward surface flow of a negative dsigma/dT: wider, and
+//! shallower below the deformed surface (asserted); the depth below the original surface is
+//! reported (deeper: the depression). Widths and depths printed, cross-sections drawn (PNG)
+//! into a folder printed.
 
 use crate::error::Failure;
 use crate::harness::{Figure, Scratch};
@@ -23,11 +29,11 @@ use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[Validation {
     name: "bare-plate",
-    about: "single track on bare Ti-6Al-4V, 150/200/300 W at 0.6 m/s: pool width and depth; flow off = conduction-only; flow on wider and shallower (Marangoni, dsigma/dT < 0); cross-section PNG",
+    about: "single track on bare Ti-6Al-4V (Eq. 10, latent heat, losses), 150/200/300 W at 0.6 m/s: pool width and depth; flow off = conduction-only; flow on conserves H, wider and shallower below the surface (Marangoni, dsigma/dT < 0); cross-section PNG",
     run: bare_plate,
 }];
 
-const TM: f64 = 1878.0; // melt boundary of the table (K)
+const TM: f64 = 1878.0; // melt boundary: the solidus of Ti-6Al-4V (materialProperties, K)
 const SPEED: f64 = 0.6;
 
 /// Mesh and track of one size (cubes of dx; metal z in [-zmetal, 0], gas [0, zgas]).
@@ -329,7 +335,13 @@ fn cross_sections(off: &Run, on: &Run, title: &str, out: &Path) -> DrawResult {
         let (ymax, zmin, zmax) = (f.ny as f64 * f.dx * um, -(f.nzm as f64) * f.dx * um, (f.nz - f.nzm) as f64 * f.dx * um);
         let mut chart = ChartBuilder::on(area)
             .caption(
-                format!("{label}: width {:.0} um, depth {:.0} um (x = {:.0} um)", r.width * um, r.depth * um, (r.ix as f64 + 0.5) * f.dx * um),
+                format!(
+                    "{label}: width {:.0} um, depth {:.0} um below z = 0 ({:.0} below the surface), x = {:.0} um",
+                    r.width * um,
+                    r.depth * um,
+                    f.depth_below_surface() * um,
+                    (r.ix as f64 + 0.5) * f.dx * um
+                ),
                 ("sans-serif", 16),
             )
             .margin(10)
