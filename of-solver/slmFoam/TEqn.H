@@ -80,6 +80,8 @@
 
     label iter = 0;
     scalar residual = 0;
+    const scalar TfloorEqn = min(gMin(T.primitiveField()), TRef);
+    label nTfloorEqn = 0;
     for (iter = 1; iter <= energyMaxIter; ++iter)
     {
         const volScalarField Tk("Tk", T);
@@ -162,7 +164,21 @@
             forAll(Ti, i)
             {
                 const scalar Hs = Hk[i] + cEff[i]*(Ti[i] - Tk[i]);
-                const scalar Tn = thermo->TofH(Hs, am[i], Ti[i]);
+                scalar Tn = thermo->TofH(Hs, am[i], Ti[i]);
+                // A cell of little metal in the mushy range has the latent
+                // peak in cEff: a large step down extrapolates H* below any
+                // physical enthalpy (T(H*) < 0 K). No step goes below the
+                // coldest T of the start of the step (or T_ref): held there,
+                // counted; the next iterate linearises at that T
+                if (Tn < TfloorEqn)
+                {
+                    // counted beyond the inversion's round-off
+                    if (Tn < TfloorEqn*(1 - 1e-9))
+                    {
+                        ++nTfloorEqn;
+                    }
+                    Tn = TfloorEqn;
+                }
                 residual = max(residual, mag(Tn - Ti[i]));
                 Ti[i] = Tn;
             }
@@ -175,6 +191,14 @@
         }
     }
     iter = min(iter, energyMaxIter);
+    reduce(nTfloorEqn, sumOp<label>());
+    if (nTfloorEqn)
+    {
+        energyTfloorTotal += nTfloorEqn;
+        Info<< "slmFoam limit: energy iterate held at " << TfloorEqn
+            << " K in " << nTfloorEqn << " cell iterations ("
+            << energyTfloorTotal << " so far)" << endl;
+    }
 
     if (physics.on("flow") && !enthalpyTransport)
     {

@@ -54,6 +54,8 @@ scalar energyTolerance = 1e-7;     // K: linearisation residual of H
 // implicit cEff u.grad T of TEqn.H) or enthalpy (enthalpyTransport.H: the
 // VoF's own metal flux carries the metal's enthalpy, conservative)
 bool enthalpyTransport = false;
+label enthalpyTransportBounded = 0;     // cells held at the bounds (counted)
+label energyTfloorTotal = 0;            // TEqn.H iterates held at the T floor
 
 // Energy ledger, cumulative (J); see TEqn.H
 scalar ledgerH0 = 0, ledgerHPrev = 0;

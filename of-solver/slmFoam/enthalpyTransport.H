@@ -11,7 +11,7 @@
 // T = T(H_new, alpha'_new). Sum of div(F) is the boundary flux only, so the
 // energy ledger's VoF term is that flux (zero for closed walls); and a cell's
 // new T is a weighted mean of its own and its donors' (each donor gives no
-// more metal or gas than it has), so T stays bounded. It replaces TEqn.H's
+// more metal or gas than it has), so T stays bounded (held there, counted). It replaces TEqn.H's
 // non-conservative cEff u.grad T, which loses the enthalpy of the metal the
 // VoF moves from a hot cell to a colder one (docs/flow.md, bare plate).
 // Explicit: one VoF advection per step (nOuterCorrectors 1, nAlphaSubCycles 1).
@@ -49,10 +49,53 @@ if (enthalpyTransport && thermo.valid())
         thermo->H(T, aOld) - runTime.deltaT()*fvc::surfaceIntegrate(F)
     );
 
+    // Bounds of the new T: the extremes of the old T over the cell and its face
+    // neighbours. Exact arithmetic keeps T inside them (a weighted mean of the
+    // cell and its donors); where the VoF's metal flux and the metal it moved
+    // part by round-off or by isoAdvector's bounding, a cell of nearly only gas
+    // (3000 times less heat capacity) can be thrown far out: held at the
+    // bound, counted
+    const scalarField& To = T.primitiveField();
+    scalarField Tlo(To), Thi(To);
+    {
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        forAll(own, f)
+        {
+            const label o = own[f], n = nei[f];
+            Tlo[o] = min(Tlo[o], To[n]); Thi[o] = max(Thi[o], To[n]);
+            Tlo[n] = min(Tlo[n], To[o]); Thi[n] = max(Thi[n], To[o]);
+        }
+        forAll(T.boundaryField(), pi)
+        {
+            const fvPatchScalarField& tp = T.boundaryField()[pi];
+            const labelUList& fc = tp.patch().faceCells();
+            forAll(tp, fi)
+            {
+                Tlo[fc[fi]] = min(Tlo[fc[fi]], tp[fi]);
+                Thi[fc[fi]] = max(Thi[fc[fi]], tp[fi]);
+            }
+        }
+    }
+
     scalarField& Ti = T.primitiveFieldRef();
+    label nBounded = 0;
     forAll(Ti, i)
     {
-        Ti[i] = thermo->TofH(Hnew[i], aNew[i], Ti[i]);
+        const scalar Tn = thermo->TofH(Hnew[i], aNew[i], Ti[i]);
+        Ti[i] = min(max(Tn, Tlo[i]), Thi[i]);
+        // counted beyond round-off of the inversion
+        if (mag(Ti[i] - Tn) > 1e-9*Thi[i])
+        {
+            ++nBounded;
+        }
+    }
+    reduce(nBounded, sumOp<label>());
+    enthalpyTransportBounded += nBounded;
+    if (nBounded)
+    {
+        Info<< "slmFoam limit: enthalpy transport held T at its neighbours' bounds in "
+            << nBounded << " cells (" << enthalpyTransportBounded << " so far)" << endl;
     }
     T.correctBoundaryConditions();
 

@@ -163,6 +163,7 @@ struct Run {
     max_u: f64,
     clipped: u64,
     floored: u64,
+    bounded: u64,
     steps: usize,
     wall: f64,
 }
@@ -301,9 +302,14 @@ fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Result<
     let l = crate::validations::flow::flow_lines(&log);
     let last = |k: &str| l.last().and_then(|m| m.get(k).copied()).unwrap_or(0.0) as u64;
     let (clipped, floored) = (last("marangoniClipped"), last("sigmaFloored"));
+    // cells the enthalpy transport held at its neighbours' bounds (slmFoam limit lines)
+    let bounded: u64 = log
+        .lines()
+        .filter_map(|l| l.strip_prefix("slmFoam limit: enthalpy transport held T at its neighbours' bounds in ")?.split_whitespace().next()?.parse::<u64>().ok())
+        .sum();
     let max_u = l.iter().filter_map(|m| m.get("maxU").copied()).fold(0.0, f64::max);
     let nsteps = if kind == Kind::FlowOn { l.len() } else { steps };
-    Ok((Run { field, width, depth, ix, max_t, max_u, clipped, floored, steps: nsteps, wall: t0.elapsed().as_secs_f64() }, log))
+    Ok((Run { field, width, depth, ix, max_t, max_u, clipped, floored, bounded, steps: nsteps, wall: t0.elapsed().as_secs_f64() }, log))
 }
 
 /// Where the pictures go: <repo>/runs/validation/bare-plate (ignored by git), else the
@@ -438,10 +444,10 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         println!(
             "bare-plate {tag}: um width/depth below z = 0: conduction-only {:.1}/{:.1}, flow off {:.1}/{:.1}, flow on {:.1}/{:.1}; \
              below the deformed surface: flow off {:.1}, flow on {:.1} (max T over the run {:.0}/{:.0}/{:.0} K; flow on: max |u| {:.2} m/s, \
-             surface {:.1} .. {:.1} um along the track, Marangoni clipped in {} / sigma floored in {} cell evaluations, {} steps; wall {:.1}/{:.1}/{:.1} s)",
+             surface {:.1} .. {:.1} um along the track, Marangoni clipped in {} / sigma floored in {} cell evaluations, T of the enthalpy transport bounded in {} cells, {} steps; wall {:.1}/{:.1}/{:.1} s)",
             cond.width * 1e6, cond.depth * 1e6, off.width * 1e6, off.depth * 1e6, on.width * 1e6, on.depth * 1e6,
             below_off * 1e6, below_on * 1e6, cond.max_t, off.max_t, on.max_t, on.max_u, dip * 1e6, hump * 1e6,
-            on.clipped, on.floored, on.steps, cond.wall, off.wall, on.wall
+            on.clipped, on.floored, on.bounded, on.steps, cond.wall, off.wall, on.wall
         );
         let png = dir.join(format!("cross_section_{power:.0}W{}.png", if quick { "_quick" } else { "" }));
         cross_sections(&off, &on, &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6), &png)
@@ -450,8 +456,16 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "bare-plate".into(), metric, value, reference, tolerance_pct: tol, wall };
         figs.push(fig(format!("{tag} flow_off_width_vs_conduction_only(m)"), off.width, cond.width, 0.5));
         figs.push(fig(format!("{tag} flow_off_depth_vs_conduction_only(m)"), off.depth, cond.depth, 0.5));
-        // the transport conserves the enthalpy (closed walls): 1 + VoF/absorbed = 1
-        figs.push(fig(format!("{tag} flow_on_enthalpy_conserved(VoF {vof:.2e} J of {absorbed:.3e} J absorbed)"), 1.0 + vof / absorbed, 1.0, 1e-4));
+        // the transport conserves the enthalpy (closed walls): 1 + VoF/absorbed = 1, but for
+        // the cells it holds at their neighbours' bounds (counted; nearly only gas): 1e-5 of
+        // the absorbed energy at 20 um cells; 0.01 % against the 19-26 % that the
+        // temperature form of TEqn.H lost here (docs/flow.md)
+        figs.push(fig(
+            format!("{tag} flow_on_enthalpy_conserved(VoF {vof:.2e} J of {absorbed:.3e} J absorbed, {} cells bounded)", on.bounded),
+            1.0 + vof / absorbed,
+            1.0,
+            0.01,
+        ));
         // The sign of the change (dsigma/dT < 0: outward surface flow): wider (1 if on > off)
         // and shallower below the *deformed* surface (1 if on < off): the outward flow carries
         // the heat sideways instead of down. Below the original surface z = 0 the pool comes
