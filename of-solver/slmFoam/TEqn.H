@@ -80,7 +80,8 @@
 
     label iter = 0;
     scalar residual = 0;
-    const scalar TfloorEqn = min(gMin(T.primitiveField()), TRef);
+    // (over the cells and the boundary values: a cold wall may pull below them)
+    const scalar TfloorEqn = min(min(T).value(), TRef);
     label nTfloorEqn = 0;
     for (iter = 1; iter <= energyMaxIter; ++iter)
     {
