@@ -9,11 +9,13 @@
 // T_up the upwind (donor) temperature, alphaPhi = dVf/dt the metal flux of
 // isoAdvector (from rhoPhi = (rho1 - rho2) alphaPhi + rho2 phi); then
 // T = T(H_new, alpha'_new). Sum of div(F) is the boundary flux only, so the
-// energy ledger's VoF term is that flux (zero for closed walls); and a cell's
-// new T is a weighted mean of its own and its donors' (each donor gives no
-// more metal or gas than it has), so T stays bounded (held there, counted). It replaces TEqn.H's
-// non-conservative cEff u.grad T, which loses the enthalpy of the metal the
-// VoF moves from a hot cell to a colder one (docs/flow.md, bare plate).
+// energy ledger's VoF term is that flux (zero for closed walls). In exact
+// arithmetic a cell's new T is a weighted mean of its own and its donors'
+// (each donor gives no more metal or gas than it has); where the VoF's flux
+// and the metal it moved part, T is held within its neighbours' (counted,
+// below). It replaces TEqn.H's non-conservative cEff u.grad T, which loses
+// the enthalpy of the metal the VoF moves from a hot cell to a colder one
+// (docs/flow.md, bare plate).
 // Explicit: one VoF advection per step (nOuterCorrectors 1, nAlphaSubCycles 1).
 if (enthalpyTransport && thermo.valid())
 {
