@@ -97,6 +97,8 @@
 
         if (physics.on("flow") && !enthalpyTransport)
         {
+            // (energySolution.transport enthalpy: enthalpyTransport.H moves
+            // H with the VoF's fluxes instead, conservative)
             // Advection of T in non-conservative form, cEff u.grad T =
             // div(phiC T) - T div(phiC), phiC = phi times the upwind cEff:
             // implicit upwind, so bounded (a cell takes the temperature of
