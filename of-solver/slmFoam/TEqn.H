@@ -80,6 +80,9 @@
 
     label iter = 0;
     scalar residual = 0;
+    // (over the cells and the boundary values: a cold wall may pull below them)
+    const scalar TfloorEqn = min(min(T).value(), TRef);
+    label nTfloorEqn = 0;
     for (iter = 1; iter <= energyMaxIter; ++iter)
     {
         const volScalarField Tk("Tk", T);
@@ -92,8 +95,10 @@
           - fvm::laplacian(kappaf, T)
         );
 
-        if (physics.on("flow"))
+        if (physics.on("flow") && !enthalpyTransport)
         {
+            // (energySolution.transport enthalpy: enthalpyTransport.H moves
+            // H with the VoF's fluxes instead, conservative)
             // Advection of T in non-conservative form, cEff u.grad T =
             // div(phiC T) - T div(phiC), phiC = phi times the upwind cEff:
             // implicit upwind, so bounded (a cell takes the temperature of
@@ -162,7 +167,21 @@
             forAll(Ti, i)
             {
                 const scalar Hs = Hk[i] + cEff[i]*(Ti[i] - Tk[i]);
-                const scalar Tn = thermo->TofH(Hs, am[i], Ti[i]);
+                scalar Tn = thermo->TofH(Hs, am[i], Ti[i]);
+                // A cell of little metal in the mushy range has the latent
+                // peak in cEff: a large step down extrapolates H* below any
+                // physical enthalpy (T(H*) < 0 K). No step goes below the
+                // coldest T of the start of the step (or T_ref): held there,
+                // counted; the next iterate linearises at that T
+                if (Tn < TfloorEqn)
+                {
+                    // counted beyond the inversion's round-off
+                    if (Tn < TfloorEqn*(1 - 1e-9))
+                    {
+                        ++nTfloorEqn;
+                    }
+                    Tn = TfloorEqn;
+                }
                 residual = max(residual, mag(Tn - Ti[i]));
                 Ti[i] = Tn;
             }
@@ -175,8 +194,16 @@
         }
     }
     iter = min(iter, energyMaxIter);
+    reduce(nTfloorEqn, sumOp<label>());
+    if (nTfloorEqn)
+    {
+        energyTfloorTotal += nTfloorEqn;
+        Info<< "slmFoam limit: energy iterate held at " << TfloorEqn
+            << " K in " << nTfloorEqn << " cell iterations ("
+            << energyTfloorTotal << " so far)" << endl;
+    }
 
-    if (physics.on("flow"))
+    if (physics.on("flow") && !enthalpyTransport)
     {
         // The integral of the advection term (zero for a conservative form):
         // enthalpy moved by the flow, reported with the VoF's
