@@ -108,51 +108,41 @@ pub fn send_msg_checked<T: Record, E>(
     let pb = bytes_of(payload);
     let mut reqs: [ffi::MPI_Request; 2] = unsafe { std::mem::zeroed() };
     let mut n: c_int = 0;
-    unsafe {
-        ffi::MPI_Isend(
-            hb.as_ptr() as *const _,
-            count_of(hb.len())?,
-            ffi::RSMPI_UINT8_T,
-            dest,
-            crate::wire::SLM_TAG_HEADER as c_int,
-            comm,
-            &mut reqs[0],
-        );
-        n += 1;
-        if !payload.is_empty() {
-            ffi::MPI_Isend(
-                pb.as_ptr() as *const _,
-                count_of(pb.len())?,
-                ffi::RSMPI_UINT8_T,
-                dest,
-                crate::wire::SLM_TAG_PAYLOAD as c_int,
-                comm,
-                &mut reqs[1],
-            );
-            n += 1;
+    for (bytes, tag) in [(hb, crate::wire::SLM_TAG_HEADER), (pb, crate::wire::SLM_TAG_PAYLOAD)] {
+        if bytes.is_empty() {
+            continue;
         }
+        let count = count_of(bytes.len())?;
+        unsafe {
+            ffi::MPI_Isend(bytes.as_ptr() as *const _, count, ffi::RSMPI_UINT8_T, dest, tag as c_int, comm, &mut reqs[n as usize]);
+        }
+        n += 1;
     }
-    let mut nap = Duration::from_micros(20);
-    let max = Duration::from_micros(500);
-    loop {
+    let mut sent = || {
         let mut flag: c_int = 0;
         unsafe { ffi::MPI_Testall(n, reqs.as_mut_ptr(), &mut flag, ffi::RSMPI_STATUSES_IGNORE) };
-        if flag != 0 {
-            return Ok(());
-        }
-        if let Err(e) = check() {
-            // the receiver may have taken the message and answered between the two calls
-            unsafe { ffi::MPI_Testall(n, reqs.as_mut_ptr(), &mut flag, ffi::RSMPI_STATUSES_IGNORE) };
-            if flag != 0 {
-                return Ok(());
-            }
-            return Err(TransportError::Aborted(e));
-        }
+        flag != 0
+    };
+    match poll_nospin(&mut sent, check) {
+        // the receiver may have taken the message and answered between the two calls
+        Err(_) if sent() => Ok(()),
+        r => r,
+    }
+}
+
+/// Poll `done` until it is true, sleeping between polls with a back-off from 20 us to
+/// 0.5 ms and calling `check` between them (its error ends the wait).
+fn poll_nospin<E>(done: &mut dyn FnMut() -> bool, check: &mut dyn FnMut() -> Result<(), E>) -> Result<(), TransportError<E>> {
+    let mut nap = Duration::from_micros(20);
+    let max = Duration::from_micros(500);
+    while !done() {
+        check().map_err(TransportError::Aborted)?;
         std::thread::sleep(nap);
         if nap < max {
             nap = nap * 3 / 2;
         }
     }
+    Ok(())
 }
 
 /// Is a header from any rank of `comm` waiting to be received?
@@ -180,21 +170,16 @@ fn probe_source<E>(
     tag: i32,
     check: &mut dyn FnMut() -> Result<(), E>,
 ) -> Result<i32, TransportError<E>> {
-    let mut nap = Duration::from_micros(20);
-    let max = Duration::from_micros(500);
-    loop {
+    let mut source = 0;
+    let mut there = || {
         let mut flag: c_int = 0;
         let mut status: ffi::MPI_Status = unsafe { std::mem::zeroed() };
         unsafe { ffi::MPI_Iprobe(src, tag, comm, &mut flag, &mut status) };
-        if flag != 0 {
-            return Ok(status.MPI_SOURCE);
-        }
-        check().map_err(TransportError::Aborted)?;
-        std::thread::sleep(nap);
-        if nap < max {
-            nap = nap * 3 / 2;
-        }
-    }
+        source = status.MPI_SOURCE;
+        flag != 0
+    };
+    poll_nospin(&mut there, check)?;
+    Ok(source)
 }
 
 /// Receive one header from `src`.
@@ -287,17 +272,10 @@ pub fn bcast_nospin<T: Record>(comm: ffi::MPI_Comm, root: i32, buf: &mut [T]) {
 
 /// MPI_Wait without spinning.
 pub fn wait_nospin(req: &mut ffi::MPI_Request) {
-    let mut nap = Duration::from_micros(20);
-    let max = Duration::from_micros(500);
-    loop {
+    let mut done = || {
         let mut flag: c_int = 0;
         unsafe { ffi::MPI_Test(req, &mut flag, ffi::RSMPI_STATUS_IGNORE) };
-        if flag != 0 {
-            return;
-        }
-        std::thread::sleep(nap);
-        if nap < max {
-            nap = nap * 3 / 2;
-        }
-    }
+        flag != 0
+    };
+    let _ = poll_nospin::<()>(&mut done, &mut || Ok(()));
 }
