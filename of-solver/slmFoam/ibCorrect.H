@@ -55,11 +55,9 @@ if (coupling.active())
     ib.accumulateLoad
     (
         coupling.particles(), painter, U, p, mixture.mu(),
-        loadTerms.surfaceForces() ? fSurfacePtr : nullptr
-    );
-    loadTerms.accumulate
-    (
-        coupling.particles(), painter, U, p, mixture.mu(), fSurfacePtr
+        fSurfacePtr,
+        loadTerms.surfaceForces(),
+        loadTerms.terms(label(coupling.particles().size()))
     );
     if (!coupling.stepRunning())
     {

@@ -379,7 +379,9 @@ void Foam::immersedBoundary::accumulateLoad
     const volVectorField& U,
     const volScalarField& p,
     const volScalarField& mu,
-    const volVectorField* fSurface
+    const volVectorField* fSurface,
+    const bool surfaceInLoad,
+    scalarList* terms
 )
 {
     const label n = label(particles.size());
@@ -409,6 +411,7 @@ void Foam::immersedBoundary::accumulateLoad
 
         vector F(Zero);
         vector Tq(Zero);
+        vector Fp(Zero), Fv(Zero), Fs(Zero);
         const DynamicList<label>& cells = painter.cells(pi);
         const DynamicList<scalar>& solid = painter.solid(pi);
         forAll(cells, i)
@@ -421,17 +424,32 @@ void Foam::immersedBoundary::accumulateLoad
             // at an interface on the particle's surface (issue 6), weighted
             // like the pressure they balance
             const label s = slot_[celli];
-            const vector fBalance
+            const vector dFp(V[celli]*solid[i]*fPressure_[s]);
+            const vector dFv
             (
-                fSurface ? fPressure_[s] + (*fSurface)[celli] : fPressure_[s]
+                V[celli]*(viscousOutside_ ? scalar(1) : solid[i])*fViscous_[s]
             );
-            const vector dF = V[celli]*
+            const vector dFs
             (
-                solid[i]*fBalance
-              + (viscousOutside_ ? scalar(1) : solid[i])*fViscous_[s]
+                fSurface ? V[celli]*solid[i]*(*fSurface)[celli] : vector::zero
             );
+            const vector dF(surfaceInLoad ? dFp + dFv + dFs : dFp + dFv);
             F += dF;
             Tq += (C[celli] - xp) ^ dF;
+            Fp += dFp;
+            Fv += dFv;
+            Fs += dFs;
+        }
+
+        if (terms)
+        {
+            scalar* t = &(*terms)[9*pi];
+            for (direction d = 0; d < 3; ++d)
+            {
+                t[d] += dt*Fp[d];
+                t[3 + d] += dt*Fv[d];
+                t[6 + d] += dt*Fs[d];
+            }
         }
 
         scalar* v = &load_[6*pi];

@@ -163,7 +163,10 @@ public:
 
         //- Add this time step's load (dt-weighted) to the coupling step's;
         //  fSurface (optional): the surface-force density of the momentum
-        //  equation, added to the force density (meltCheck/particleLoadTerms.H)
+        //  equation (meltCheck/particleLoadTerms.H), added to the load when
+        //  surfaceInLoad; terms (optional): 9 per particle, the dt-weighted
+        //  pressure, viscous and surface parts of the same integral, for the
+        //  particleLoad log line
         void accumulateLoad
         (
             const std::vector<slm_particle>& particles,
@@ -171,7 +174,9 @@ public:
             const volVectorField& U,
             const volScalarField& p,
             const volScalarField& mu,
-            const volVectorField* fSurface = nullptr
+            const volVectorField* fSurface = nullptr,
+            const bool surfaceInLoad = true,
+            scalarList* terms = nullptr
         );
 
         //- Forget the accumulated load (start of a coupling step)

@@ -101,68 +101,20 @@ void Foam::particleLoadTerms::reconstructInParticles
 }
 
 
-void Foam::particleLoadTerms::accumulate
-(
-    const std::vector<slm_particle>& particles,
-    const particlePainter& painter,
-    const volVectorField& U,
-    const volScalarField& p,
-    const volScalarField& mu,
-    const volVectorField* fSurface
-)
+Foam::scalarList* Foam::particleLoadTerms::terms(const label nParticles)
 {
-    const label n = label(particles.size());
     if (logLines_ <= 0)
     {
-        return;
+        return nullptr;
     }
-    if (sums_.size() != 9*n)
+    if (sums_.size() != 9*nParticles)
     {
-        sums_.setSize(9*n);
+        sums_.setSize(9*nParticles);
         sums_ = Zero;
         time_ = 0;
     }
-
-    const scalar dt = mesh_.time().deltaTValue();
-    time_ += dt;
-
-    // The same discrete terms as immersedBoundary::accumulateLoad
-    const volVectorField gradP(fvc::grad(p));
-    const volTensorField gradU(fvc::grad(U));
-    const volVectorField fVisc
-    (
-        fvc::laplacian(mu, U)
-      + fvc::surfaceIntegrate
-        (
-            mesh_.Sf() & fvc::interpolate(mu*dev2(T(gradU)))
-        )
-    );
-    const scalarField& V = mesh_.V();
-
-    for (label pi = 0; pi < n; ++pi)
-    {
-        const DynamicList<label>& cells = painter.cells(pi);
-        const DynamicList<scalar>& solid = painter.solid(pi);
-        vector Fp(Zero), Fv(Zero), Fs(Zero);
-        forAll(cells, i)
-        {
-            const label c = cells[i];
-            const scalar w = solid[i]*V[c];
-            Fp -= w*gradP[c];
-            Fv += w*fVisc[c];
-            if (fSurface)
-            {
-                Fs += w*(*fSurface)[c];
-            }
-        }
-        scalar* s = &sums_[9*pi];
-        for (direction d = 0; d < 3; ++d)
-        {
-            s[d] += dt*Fp[d];
-            s[3 + d] += dt*Fv[d];
-            s[6 + d] += dt*Fs[d];
-        }
-    }
+    time_ += mesh_.time().deltaTValue();
+    return &sums_;
 }
 
 

@@ -30,8 +30,7 @@ Description
     Switches (constant/couplingProperties):
         surfaceForcesOnParticles  yes;   // default yes; no: the old load
         loadTermsLog              0;     // particles logged per step (default 0:
-                                         // none; the terms cost as much again
-                                         // as the load itself)
+                                         // none)
 
     Log, once per coupling step, for the particles with the largest load
     relative to their weight W = rho_p (4/3) pi r^3 |g|:
@@ -102,16 +101,9 @@ public:
         volVectorField& out
     );
 
-    //- Add this time step's terms (fSurface may be null: no surface force)
-    void accumulate
-    (
-        const std::vector<slm_particle>& particles,
-        const particlePainter& painter,
-        const volVectorField& U,
-        const volScalarField& p,
-        const volScalarField& mu,
-        const volVectorField* fSurface
-    );
+    //- Where immersedBoundary::accumulateLoad adds this time step's terms
+    //  (9 per particle), or null when they are not logged
+    scalarList* terms(const label nParticles);
 
     //- Log the coupling step's largest loads, then start the next step
     void logAndReset(const std::vector<slm_particle>& particles, const vector& g);
