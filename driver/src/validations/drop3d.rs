@@ -29,13 +29,9 @@ const MU_METAL: f64 = 4000.0 * 1e-6; // rho nu of the case's metal, Pa s
 const R: f64 = 0.3e-3; // drop radius, m
 const BOX: f64 = 0.6e-3; // octant edge: R of gas between the drop and the walls
 
-/// Volume fraction of each cell of an n^3 block of edge `BOX` inside the sphere of radius R
-/// about the origin, on 6^3 samples (cells ordered x fastest, then y, then z, as blockMesh).
-fn sphere_fraction(n: usize) -> Vec<f64> {
-    drop_fraction(n, 0.0)
-}
-
-/// The same for the drop r < R (1 + eps P2(cos theta)), theta from the z axis.
+/// Volume fraction of each cell of an n^3 block of edge `BOX` inside the drop
+/// r < R (1 + eps P2(cos theta)) about the origin, theta from the z axis, on 6^3 samples
+/// (cells ordered x fastest, then y, then z, as blockMesh).
 fn drop_fraction(n: usize, eps: f64) -> Vec<f64> {
     let d = BOX / n as f64;
     let m = 6;
@@ -96,17 +92,16 @@ fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
     Ok(pin / nin as f64 - pout / nout as f64)
 }
 
-/// One mesh: n cells per edge, run to `end`. Returns the figures of this mesh and the
-/// relative error of the jump.
-fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
-    let t0 = Instant::now();
+/// The octant case on n^3 cells with the drop r < R (1 + eps P2(cos theta)), run to `end`,
+/// written every `write`.
+fn octant_case(n: usize, eps: f64, end: f64, write: f64) -> Result<Scratch, Failure> {
     let s = Scratch::of("validation/static-drop-3d")?;
     set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
     set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
     prepare(&s.case, 1)?;
-    write_field(&s.case, "alpha.metal", &sphere_fraction(n))?;
+    write_field(&s.case, "alpha.metal", &drop_fraction(n, eps))?;
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
-    set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", end / WRITES as f64))?;
+    set(&s.case, "system/controlDict", "writeInterval", &format!("{write:e}"))?;
     // The curvature's smoothing width held in metres, not in cells: a pass of cell-face-cell
     // averaging spreads alpha by about one cell, n passes by sqrt(n) cells, so the case's 2
     // passes at R/dx 8 become 2 (n/16)^2 passes. With 2 passes on every mesh the jump's error
@@ -115,6 +110,14 @@ fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
     // (Cummins, Francois and Kothe 2005, Comput. Struct. 83).
     let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
     set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
+    Ok(s)
+}
+
+/// One mesh: n cells per edge, run to `end`. Returns the figures of this mesh and the
+/// relative error of the jump.
+fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
+    let t0 = Instant::now();
+    let s = octant_case(n, 0.0, end, end / WRITES as f64)?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
     let wall = t0.elapsed().as_secs_f64();
     // The jump is averaged over the writes of the second half of the run: the drop starts
@@ -205,16 +208,8 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
     let mut errors = Vec::new();
     for &n in meshes {
         let t0 = Instant::now();
-        let s = Scratch::of("validation/static-drop-3d")?;
-        set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
-        set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
-        prepare(&s.case, 1)?;
-        write_field(&s.case, "alpha.metal", &drop_fraction(n, eps))?;
+        let s = octant_case(n, eps, end, period / 50.0)?;
         set(&s.case, "constant/transportProperties", "metal.nu", &format!("{nu:e}"))?;
-        set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
-        set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
-        let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
-        set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
         let (log, _) = run_slm_foam(&s.case, 1, &[])?;
         // the mode-2 moment sum alpha (z^2 - (x^2 + y^2)/2) of each written alpha field
         let d = BOX / n as f64;
