@@ -6,7 +6,7 @@
 use crate::error::Failure;
 use crate::harness::{Figure, Scratch};
 use crate::validate::Validation;
-use crate::validations::flow::{crossings, damped_period, flow_lines, read_list, series, stability, times, write_field, Bounds};
+use crate::validations::flow::{crossings, curvature_override, damped_period, flow_lines, read_list, series, stability, times, write_field, Bounds};
 use crate::validations::heat::{prepare, run_slm_foam, set, set_macro};
 use std::time::Instant;
 
@@ -102,14 +102,21 @@ fn octant_case(n: usize, eps: f64, end: f64, write: f64) -> Result<Scratch, Fail
     write_field(&s.case, "alpha.metal", &drop_fraction(n, eps))?;
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{write:e}"))?;
-    // The curvature's smoothing width held in metres, not in cells: a pass of cell-face-cell
-    // averaging spreads alpha by about one cell, n passes by sqrt(n) cells, so the case's 2
-    // passes at R/dx 8 become 2 (n/16)^2 passes. With 2 passes on every mesh the jump's error
-    // grows with refinement (0.6 / 1.5 / 6.8 % at R/dx 8 / 12 / 16, docs/flow.md): the
-    // curvature of a VoF field smoothed over a fixed number of cells does not converge
-    // (Cummins, Francois and Kothe 2005, Comput. Struct. 83).
-    let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
-    set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
+    // The case's curvature is the height function's; SLM_DROP_CURVATURE=smoothedAlpha
+    // gives the earlier curvature of a smoothed alpha1 for comparison (docs/flow.md), with
+    // its smoothing width held in metres, not in cells: a pass of cell-face-cell averaging
+    // spreads alpha by about one cell, n passes by sqrt(n) cells, so the 2 passes at R/dx 8
+    // become 2 (n/16)^2 passes. With 2 passes on every mesh the jump's error grows with
+    // refinement (0.6 / 1.5 / 6.8 % at R/dx 8 / 12 / 16): the curvature of a VoF field
+    // smoothed over a fixed number of cells does not converge (Cummins, Francois and Kothe
+    // 2005, Comput. Struct. 83).
+    if let Some(c) = curvature_override()? {
+        set(&s.case, "constant/slmProperties", "flow.curvature", &c)?;
+        if c == "smoothedAlpha" {
+            let passes = (SMOOTH_PASSES_AT_16 * (n as f64 / 16.0).powi(2)).round();
+            set(&s.case, "constant/slmProperties", "flow.curvatureSmoothing", &format!("{passes}"))?;
+        }
+    }
     Ok(s)
 }
 

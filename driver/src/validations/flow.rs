@@ -218,7 +218,20 @@ pub(crate) fn drop_case(name: &str, grid: Grid, r: f64, eps: f64) -> Result<Scra
         (dx * dx + dy * dy).sqrt() < r * (1.0 + eps * (2.0 * th).cos())
     });
     write_field(&s.case, "alpha.metal", &alpha)?;
+    if let Some(c) = curvature_override()? {
+        set(&s.case, "constant/slmProperties", "flow.curvature", &c)?;
+    }
     Ok(s)
+}
+
+/// SLM_DROP_CURVATURE (smoothedAlpha or heightFunction) replaces the drop cases' curvature
+/// (heightFunction), to compare the two on the same case.
+pub(crate) fn curvature_override() -> Result<Option<String>, Failure> {
+    match std::env::var("SLM_DROP_CURVATURE") {
+        Err(_) => Ok(None),
+        Ok(c) if c == "smoothedAlpha" || c == "heightFunction" => Ok(Some(c)),
+        Ok(c) => Err(Failure::Run(format!("SLM_DROP_CURVATURE={c}: expected smoothedAlpha or heightFunction"))),
+    }
 }
 
 // ------------------------------------------------------------------------------------------

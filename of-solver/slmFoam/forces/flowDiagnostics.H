@@ -1,7 +1,7 @@
 // One parseable line per time step, after the last pressure corrector:
 // slmFlow: time= dt= alphaMin= alphaMax= metalVolume= metalVolumeChange=
 //          maxU= maxT= capDt= pIters= UIters= alphaBounded= dtFloored=
-//          sigmaFloored= marangoniClipped=
+//          sigmaFloored= marangoniClipped= heightFallback=
 {
     const scalarField& a = alpha1.primitiveField();
     const scalar metalVol = gSum(a*mesh.V().field());
@@ -26,6 +26,7 @@
         << " dtFloored=" << flowTerms.nDeltaTFloored()
         << " sigmaFloored=" << flowTerms.nSigmaFlooredTotal()
         << " marangoniClipped=" << flowTerms.nMarangoniClippedTotal()
+        << " heightFallback=" << flowTerms.nHeightFallbackTotal()
         << endl;
 
     flowPIters = 0;

@@ -30,7 +30,19 @@ Foam::slmForces::flowForces::flowForces
     rho2_(rho2),
     buoyancy_(physics.on("buoyancy")),
     dxMin_(GREAT),
-    maxCapillaryCo_(dict.lookupOrDefault<scalar>("maxCapillaryCo", 1)),
+    // The height-function curvature answers a grid-scale wrinkle at its
+    // full strength (the smoothed one filters it): at 1 x the Brackbill
+    // limit the 3D static drop's wrinkles grew (spurious |u| 1-5 m/s), at
+    // 0.7 or less they decay (docs/flow.md)
+    maxCapillaryCo_
+    (
+        dict.lookupOrDefault<scalar>
+        (
+            "maxCapillaryCo",
+            dict.lookupOrDefault<word>("curvature", "smoothedAlpha")
+         == "heightFunction" ? 0.5 : 1
+        )
+    ),
     minDeltaT_(dict.lookupOrDefault<scalar>("minDeltaT", 1e-12)),
     nDeltaTFloored_(0)
 {
@@ -216,6 +228,12 @@ Foam::label Foam::slmForces::flowForces::nSigmaFloored() const
 Foam::label Foam::slmForces::flowForces::nSigmaFlooredTotal() const
 {
     return surfaceTension_.valid() ? surfaceTension_->nFlooredTotal() : 0;
+}
+
+
+Foam::label Foam::slmForces::flowForces::nHeightFallbackTotal() const
+{
+    return surfaceTension_.valid() ? surfaceTension_->nHeightFallbackTotal() : 0;
 }
 
 

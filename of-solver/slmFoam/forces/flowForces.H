@@ -131,6 +131,10 @@ public:
         label nSigmaFloored() const;
         label nSigmaFlooredTotal() const;
 
+        //- Interface cells that kept the smoothed curvature because their
+        //  columns were not heights (curvature heightFunction), run total
+        label nHeightFallbackTotal() const;
+
         //- Interface cells where the Marangoni stress was clipped with the
         //  floored sigma (cell evaluations summed over the run)
         label nMarangoniClippedTotal() const;

@@ -64,6 +64,21 @@ Foam::slmForces::surfaceTensionForce::surfaceTensionForce
 {
     sigmaMin_ = dict.lookupOrDefault<scalar>("sigmaMin", 0.01*sigma0_);
 
+    const word curvature
+    (
+        dict.lookupOrDefault<word>("curvature", "smoothedAlpha")
+    );
+    if (curvature == "heightFunction")
+    {
+        heights_.reset(new heightFunctionCurvature(alpha1.mesh()));
+    }
+    else if (curvature != "smoothedAlpha")
+    {
+        FatalIOErrorInFunction(dict)
+            << "curvature " << curvature << ": expected smoothedAlpha or "
+            << "heightFunction" << exit(FatalIOError);
+    }
+
     if (sigma0_ < 0 || nSmooth_ < 0)
     {
         FatalIOErrorInFunction(dict)
@@ -105,7 +120,36 @@ void Foam::slmForces::surfaceTensionForce::correct()
     K_ = -fvc::div(nHatfv & mesh.Sf());
     nHat_ = gradAlpha/(mag(gradAlpha) + deltaN_);
 
-    if (weighted_)
+    if (heights_.valid())
+    {
+        // Interface cells: mixed, or a face away from the other phase (an
+        // isoAdvector surface can sit on a face between 0 and 1)
+        const scalarField& a = alpha1_.primitiveField();
+        scalarField mask(a.size(), 0);
+        forAll(a, i)
+        {
+            if (a[i] > 1e-8 && a[i] < 1 - 1e-8) mask[i] = 1;
+        }
+        const labelList& own = mesh.faceOwner();
+        const labelList& nei = mesh.faceNeighbour();
+        forAll(nei, f)
+        {
+            if ((a[own[f]] > 0.5) != (a[nei[f]] > 0.5))
+            {
+                mask[own[f]] = 1;
+                mask[nei[f]] = 1;
+            }
+        }
+        heights_->correct(alpha1_, gradAlpha, mask, K_);
+
+        // Only the interface cells carry the face curvature: the
+        // smoothed curvature of the cells off it would dilute the heights'
+        volScalarField w(mag(gradAlpha));
+        w.primitiveFieldRef() *= mask;
+        w.correctBoundaryConditions();
+        Kf_ = fvc::interpolate(w*K_)/(fvc::interpolate(w) + deltaN_);
+    }
+    else if (weighted_)
     {
         // |grad a| in 1/m: the stabilisation deltaN_ has the same unit
         const volScalarField w(mag(gradAlpha));
@@ -205,9 +249,11 @@ Foam::slmForces::surfaceTensionForce::faceForce() const
 
 void Foam::slmForces::surfaceTensionForce::report(Ostream& os) const
 {
-    os  << "    surface tension: CSF, curvature from alpha1 smoothed "
+    os  << "    surface tension: CSF, curvature "
+        << (heights_.valid() ? "from height functions (the smoothed one where a column is not a height, counted), " : "")
+        << "from alpha1 smoothed "
         << nSmooth_ << " times"
-        << (weighted_ ? ", face curvature weighted by |grad alpha|" : "")
+        << (weighted_ || heights_.valid() ? ", face curvature weighted by |grad alpha|" : "")
         << "; sigma " << sigma0_ << " N/m";
     if (T_)
     {

@@ -25,6 +25,10 @@ Description
         dSigmadT            N/(m K) (default 0)
         Tliquidus           K (needed with dSigmadT)
         sigmaMin            N/m (default 0.01 sigma)
+        curvature           smoothedAlpha (default) or heightFunction
+                            (heightFunctionCurvature.H: in the interface
+                            cells, where the heights are valid; the
+                            smoothed curvature elsewhere, counted)
         curvatureSmoothing  passes (default 2)
         curvatureWeighting  on: face curvature = interpolate(|grad a| K)/
                             interpolate(|grad a|), a the smoothed alpha1,
@@ -39,6 +43,7 @@ Description
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "Switch.H"
+#include "heightFunctionCurvature.H"
 
 namespace Foam
 {
@@ -74,6 +79,9 @@ class surfaceTensionForce
 
         //- Unit normal from the smoothed alpha1 (towards the metal)
         volVectorField nHat_;
+
+        //- Height-function curvature (curvature heightFunction), or null
+        autoPtr<heightFunctionCurvature> heights_;
 
         //- Cells where sigma was floored in the last correct()
         label nFloored_;
@@ -116,6 +124,13 @@ public:
 
         const volScalarField& K() const { return K_; }
         const volVectorField& nHat() const { return nHat_; }
+
+        //- Interface cells that kept the smoothed curvature (heightFunction),
+        //  summed over the run
+        label nHeightFallbackTotal() const
+        {
+            return heights_.valid() ? heights_->nFallbackTotal() : 0;
+        }
 
         label nFloored() const { return nFloored_; }
         label nFlooredTotal() const { return nFlooredTotal_; }
