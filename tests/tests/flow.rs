@@ -31,6 +31,12 @@ fn validate_oscillating_drop() {
     validate("oscillating-drop");
 }
 
+/// Issue 4 b in 3D: Lamb's mode 2 of an octant drop, R/dx 12 (13,824 cells, about 50 s).
+#[test]
+fn validate_oscillating_drop_3d() {
+    validate("oscillating-drop-3d");
+}
+
 #[test]
 fn validate_marangoni_layer() {
     validate("marangoni-layer");

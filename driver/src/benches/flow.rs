@@ -54,18 +54,22 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
 
     // Side by side: the same drop case, CSF surface tension of interfaceProperties in
     // interIsoFoam; in slmFoam the same CSF (curvatureSmoothing 0,
-    // curvatureWeighting off) and every other term off.
+    // curvatureWeighting off) and every other term off. The drop case's own curvature is
+    // the height function's: its cost per step against the smoothed one is the last pair.
     let (mut t_iso, mut t_off, mut t_on) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let (mut t_smooth, mut t_heights) = (f64::INFINITY, f64::INFINITY);
     for _round in 0..2 {
         let a = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&a.case, 1e-6)?;
         set(&a.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
         set(&a.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
+        set(&a.case, "constant/slmProperties", "flow.curvature", "smoothedAlpha")?;
         t_iso = t_iso.min(per_step(iso, &a.case)?.0);
         let b = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&b.case, 1e-6)?;
         set(&b.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
         set(&b.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
+        set(&b.case, "constant/slmProperties", "flow.curvature", "smoothedAlpha")?;
         t_off = t_off.min(per_step(&slm, &b.case)?.0);
         // every term on: T imposed 1850 .. 2150 K across the drop region
         let c = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
@@ -78,7 +82,7 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
         crate::validations::flow::write_field_pub(&c.case, "T", &tv)?;
         for (e, v) in [
             ("physics.buoyancy", "on"), ("physics.marangoni", "on"), ("physics.recoil", "on"), ("physics.darcy", "on"),
-            ("flow.curvatureSmoothing", "2"), ("flow.dSigmadT", "-2.6e-4"), ("flow.Tsolidus", "1878"), ("flow.Tliquidus", "1923"),
+            ("flow.curvature", "smoothedAlpha"), ("flow.curvatureSmoothing", "2"), ("flow.dSigmadT", "-2.6e-4"), ("flow.Tsolidus", "1878"), ("flow.Tliquidus", "1923"),
             ("flow.Kc", "1e8"), ("flow.Ck", "1e-3"), ("flow.muSolidus", "1.41"), ("flow.muLiquidus", "0.005"),
             ("flow.Lv", "4.7e6"), ("flow.molarMass", "0.0446"), ("flow.Tboil", "3133"), ("flow.p0", "101000"),
         ] {
@@ -86,12 +90,23 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
         }
         set(&c.case, "constant/g", "value", "(0 -9.81 0)")?;
         t_on = t_on.min(per_step(&slm, &c.case)?.0);
+        // what the convergent curvature costs per step (the whole run also takes about
+        // twice the steps: its capillary step is 0.5 x Brackbill's, docs/flow.md)
+        for (curvature, t) in [("smoothedAlpha", &mut t_smooth), ("heightFunction", &mut t_heights)] {
+            let d = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+            fixed_steps(&d.case, 1e-6)?;
+            set(&d.case, "constant/slmProperties", "flow.curvature", curvature)?;
+            *t = t.min(per_step(&slm, &d.case)?.0);
+        }
     }
     out.push(("interIsoFoam_per_step".into(), t_iso, "s".into()));
     out.push(("slmFoam_terms_off_per_step".into(), t_off, "s".into()));
     out.push(("slmFoam_terms_off_over_interIsoFoam".into(), t_off / t_iso, "ratio (target <= 1.10)".into()));
     out.push(("slmFoam_all_terms_on_per_step".into(), t_on, "s".into()));
     out.push(("slmFoam_all_terms_on_over_terms_off".into(), t_on / t_off, "ratio".into()));
+    out.push(("slmFoam_smoothed_curvature_per_step".into(), t_smooth, "s".into()));
+    out.push(("slmFoam_height_function_per_step".into(), t_heights, "s".into()));
+    out.push(("height_function_over_smoothed_per_step".into(), t_heights / t_smooth, "ratio".into()));
 
     // Hard cases against plain, whole-run cost with the adaptive time step (as in flow-hard)
     let layer = |ratio: f64| -> Result<(f64, usize, f64), Failure> {
