@@ -11,12 +11,23 @@
 //! * `ib-coupling-cost`: the share of the coupling step spent in coupling work (exchange
 //!   through the driver, painting, force integration) with the IB on, for about 1e3 and
 //!   1e4 particles (tutorials/bench/exchange lattice in the settling-sphere fluid), and the
-//!   time per coupling step against the particle count.
+//!   time per coupling step against the particle count. The particles there are smaller
+//!   than the 50 um cells (unresolved), which leaves the CFD almost nothing to do per
+//!   particle: an upper bound of the share, not the resolved scene.
+//! * `ib-coupling-cost-resolved`: the same figures on resolved beds (tutorials/bench/ibBed):
+//!   nside^3 equal spheres of D = 50 um (Ti-6Al-4V density) on a simple cubic lattice of
+//!   spacing a in a closed gas-filled cube of side nside a, each sphere resolved at D/dx
+//!   cells. Environment: SLM_IB_BED_NSIDE (default "10,22": 1,000 and 10,648 particles),
+//!   SLM_IB_BED_DPD (D/dx, default 4), SLM_IB_BED_SPACING (a/D, default 1.25; the cells
+//!   per side, nside a/dx, are rounded to a whole number), SLM_IB_BED_STEPS (coupling steps
+//!   of 1e-5 s, default 6, the first left out of the means), SLM_IB_BED_CFD_STEPS (CFD steps
+//!   per coupling step, default 1), SLM_IB_BED_CFD_PROCS (slmFoam ranks, default 1).
+//!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (about 2 GB for slmFoam).
 
 use crate::bench::Bench;
 use crate::error::Failure;
 use crate::harness;
-use crate::validations::ib::{check_mesh, track, Column, Sphere, D};
+use crate::validations::ib::{check_mesh, set_index_variable, track, Column, Sphere, D};
 use std::time::Instant;
 
 pub const BENCHES: &[Bench] = &[
@@ -29,6 +40,11 @@ pub const BENCHES: &[Bench] = &[
         name: "ib-coupling-cost",
         about: "IB on: coupling share of the step and time per coupling step for 1,000 and 10,648 particles",
         run: coupling_cost,
+    },
+    Bench {
+        name: "ib-coupling-cost-resolved",
+        about: "IB on, resolved beds (D/dx 4): coupling share and time per coupling step for 1,000 and 10,648 spheres (about 10 min; see SLM_IB_BED_*)",
+        run: coupling_cost_resolved,
     },
 ];
 
@@ -154,6 +170,120 @@ fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
     }
     if let [(n0, c0), (n1, c1)] = per_step[..] {
         out.push(("coupling_work_ratio".into(), c1 / c0, format!("(particle ratio {:.2}; linear growth gives that ratio)", n1 / n0)));
+    }
+    Ok(out)
+}
+
+/// Per-step means (the first step left out) of a run's summary.json, as the figures of the
+/// coupling-cost benches: (wall, through the driver, slmFoam's coupling work, CFD wall,
+/// DEM wall, CFD CPU, painted cells, CFD sub-steps).
+struct StepMeans {
+    wall: f64,
+    through_driver: f64,
+    cfd_coupling: f64,
+    cfd_wall: f64,
+    dem_wall: f64,
+    cfd_cpu: f64,
+    cells_painted: f64,
+    sub_steps: f64,
+    steps: usize,
+}
+
+fn step_means(summary: &serde_json::Value) -> StepMeans {
+    let steps = summary["steps"].as_array().cloned().unwrap_or_default();
+    let later: Vec<&serde_json::Value> = steps.iter().skip(1).collect();
+    let g = |s: &serde_json::Value, k: &str| s[k].as_f64().unwrap_or(0.0);
+    let mean = |f: &dyn Fn(&serde_json::Value) -> f64| later.iter().map(|s| f(s)).sum::<f64>() / later.len().max(1) as f64;
+    StepMeans {
+        wall: mean(&|s| g(s, "wall")),
+        through_driver: mean(&|s| g(s, "wall") - g(s, "cfd_wall") - g(s, "dem_wall")),
+        cfd_coupling: mean(&|s| g(s, "cfd_coupling")),
+        cfd_wall: mean(&|s| g(s, "cfd_wall")),
+        dem_wall: mean(&|s| g(s, "dem_wall")),
+        cfd_cpu: mean(&|s| g(s, "cfd_cpu")),
+        cells_painted: mean(&|s| g(s, "cells_painted")),
+        sub_steps: mean(&|s| g(s, "cfd_sub_steps")),
+        steps: later.len(),
+    }
+}
+
+/// Particle diameter of the resolved bed (m): powder size, 12.5 um cells at D/dx 4 as in
+/// tutorials/singleTrack.
+const BED_D: f64 = 5e-5;
+const BED_COUPLING_INTERVAL: f64 = 1e-5;
+
+fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
+    let mut out = Vec::new();
+    let mut per_step = Vec::new();
+    let dpd = env_f64("SLM_IB_BED_DPD", 4.0);
+    let spacing = env_f64("SLM_IB_BED_SPACING", 1.25);
+    let n_steps = env_f64("SLM_IB_BED_STEPS", 6.0).round().max(2.0);
+    let cfd_steps = env_f64("SLM_IB_BED_CFD_STEPS", 1.0).round().max(1.0);
+    let procs = env_f64("SLM_IB_BED_CFD_PROCS", 1.0).round().max(1.0) as i64;
+    if !(dpd > 0.0 && spacing > 1.0) {
+        return Err(Failure::Run(format!("ib-coupling-cost-resolved: D/dx {dpd} must be > 0 and a/D {spacing} > 1")));
+    }
+    for nside in env_list("SLM_IB_BED_NSIDE", "10,22") {
+        let nside: i64 = nside.parse().map_err(|_| Failure::Run(format!("ib-coupling-cost-resolved: bad nside '{nside}'")))?;
+        let a = spacing * BED_D;
+        let l = nside as f64 * a;
+        let n = (l / BED_D * dpd).round().max(1.0) as i64;
+        let dx = l / n as f64;
+        let s = harness::Scratch::of("bench/ibBed")?;
+        let cfd = s.case.join("CFD");
+        // By text: foamDictionary -set would expand and freeze the $macros of blockMeshDict
+        let set_macro = |k: &str, v: &str| crate::validations::heat::set_macro(&cfd, "system/blockMeshDict", k, v);
+        set_macro("L", &format!("{l:e}"))?;
+        set_macro("n", &n.to_string())?;
+        let script = s.case.join("DEM/in.liggghts_run");
+        let mut text = std::fs::read_to_string(&script)?;
+        for (name, value) in [("nside", nside as f64), ("d", BED_D), ("a", a)] {
+            text = set_index_variable(&text, name, value)
+                .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
+        }
+        std::fs::write(&script, text)?;
+        let set = crate::harness::set_entry;
+        let ci = BED_COUPLING_INTERVAL;
+        let dt = ci / cfd_steps;
+        let cp = cfd.join("constant/couplingProperties");
+        set(&cp, "couplingInterval", &format!("{ci:e}"))?;
+        set(&cp, "cfdProcs", &procs.to_string())?;
+        if procs > 1 {
+            let dd = cfd.join("system/decomposeParDict");
+            set(&dd, "numberOfSubdomains", &procs.to_string())?;
+            set(&dd, "coeffs/n", &format!("(1 1 {procs})"))?;
+        }
+        let control = cfd.join("system/controlDict");
+        set(&control, "deltaT", &format!("{dt:e}"))?;
+        set(&control, "maxDeltaT", &format!("{dt:e}"))?;
+        set(&control, "endTime", &format!("{:e}", n_steps * ci))?;
+        set(&control, "writeInterval", &format!("{:e}", n_steps * ci))?;
+        let t0 = Instant::now();
+        let (summary, _) = harness::run_case(&s.case, &[])?;
+        let run_wall = t0.elapsed().as_secs_f64();
+        let cells = check_mesh(&s.case, [n, n, n])?;
+        let particles = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());
+        if particles as i64 != nside.pow(3) {
+            return Err(Failure::Run(format!("ib-coupling-cost-resolved: {particles} particles exchanged, the lattice has {}", nside.pow(3))));
+        }
+        let m = step_means(&summary);
+        let coupling = m.through_driver + m.cfd_coupling;
+        let tag = format!("particles={particles} cells={n}^3={cells} D/dx={:.2}", BED_D / dx);
+        out.push((format!("{tag} coupling_step_wall"), m.wall, format!("s (mean of {} steps, {} CFD step(s) each)", m.steps, m.sub_steps)));
+        out.push((format!("{tag} coupling_work(exchange+painting+forces)"), coupling, "s".into()));
+        out.push((format!("{tag} of_which_through_driver"), m.through_driver, "s".into()));
+        out.push((format!("{tag} of_which_in_slmFoam(painting, loads, exchange)"), m.cfd_coupling, "s".into()));
+        out.push((format!("{tag} coupling_share"), 100.0 * coupling / m.wall, "% of the step".into()));
+        out.push((format!("{tag} cfd_wall"), m.cfd_wall, "s".into()));
+        out.push((format!("{tag} cfd_cpu"), m.cfd_cpu, "s".into()));
+        out.push((format!("{tag} dem_wall"), m.dem_wall, "s".into()));
+        out.push((format!("{tag} cells_painted"), m.cells_painted, "cells".into()));
+        out.push((format!("{tag} run_wall"), run_wall, "s (whole run: meshing, start-up, all steps)".into()));
+        per_step.push((particles as f64, coupling, m.cfd_coupling));
+    }
+    if let [(n0, c0, s0), (n1, c1, s1)] = per_step[..] {
+        out.push(("coupling_work_ratio".into(), c1 / c0, format!("(particle ratio {:.2}; linear growth gives that ratio)", n1 / n0)));
+        out.push(("in_slmFoam_ratio".into(), s1 / s0, format!("(particle ratio {:.2})", n1 / n0)));
     }
     Ok(out)
 }

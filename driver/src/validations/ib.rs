@@ -172,7 +172,7 @@ impl Sphere {
 }
 
 /// Replace the value of `variable NAME index VALUE` in a LIGGGHTS script.
-fn set_index_variable(text: &str, name: &str, value: f64) -> Option<String> {
+pub fn set_index_variable(text: &str, name: &str, value: f64) -> Option<String> {
     let mut found = false;
     let out: Vec<String> = text
         .lines()
