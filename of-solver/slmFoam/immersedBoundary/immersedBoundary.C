@@ -151,14 +151,21 @@ void Foam::immersedBoundary::forceDensity
     // correctedSnGrad: always corrected (zero on orthogonal meshes)
     const surfaceVectorField& corrVec = mesh_.nonOrthCorrectionVectors();
 
+    // Face sums, face by face: an internal face between two painted cells
+    // is evaluated once and its flux added to both (sign for the owner)
+    const scalarField& nonOrthDeltaCoeffs = mesh_.nonOrthDeltaCoeffs();
     fPressure_.setSize(nLoad);
     fViscous_.setSize(nLoad);
+    // sum over faces of S p_f, and of the viscous flux (laplacian + div dev2)
+    for (label s = 0; s < nLoad; ++s)
+    {
+        fPressure_[s] = Zero;
+        fViscous_[s] = Zero;
+    }
+
     for (label s = 0; s < nLoad; ++s)
     {
         const label celli = gradCells_[s];
-        vector gradP(Zero);
-        vector lapl(Zero);
-        vector divDev(Zero);
 
         for (const label facei : cellFaces[celli])
         {
@@ -166,23 +173,40 @@ void Foam::immersedBoundary::forceDensity
             {
                 const label o = own[facei];
                 const label nb = nei[facei];
-                const scalar sign = (o == celli ? 1 : -1);
-                const scalar wf = w[facei];
                 const label so = slot_[o];
                 const label sn = slot_[nb];
+                const label other = (o == celli ? sn : so);
+                // both cells painted: the one of the lower slot does the face
+                if (other < nLoad && other < s)
+                {
+                    continue;
+                }
+                const scalar wf = w[facei];
 
-                gradP += sign*Sf[facei]*(wf*pIn[o] + (1 - wf)*pIn[nb]);
+                const vector pS = Sf[facei]*(wf*pIn[o] + (1 - wf)*pIn[nb]);
 
-                vector snGrad =
-                    mesh_.nonOrthDeltaCoeffs()[facei]*(Ui[nb] - Ui[o]);
+                vector snGrad = nonOrthDeltaCoeffs[facei]*(Ui[nb] - Ui[o]);
                 snGrad += corrVec[facei]
                   & (wf*gradU_[so] + (1 - wf)*gradU_[sn]);
-                lapl += sign*(wf*mui[o] + (1 - wf)*mui[nb])*magSf[facei]*snGrad;
+                const vector lapl =
+                    (wf*mui[o] + (1 - wf)*mui[nb])*magSf[facei]*snGrad;
 
                 const tensor tauf =
                     wf*mui[o]*dev2(gradU_[so].T())
                   + (1 - wf)*mui[nb]*dev2(gradU_[sn].T());
-                divDev += sign*(Sf[facei] & tauf);
+                const vector visc = lapl + (Sf[facei] & tauf);
+
+                // owner: +, neighbour: -
+                if (so < nLoad)
+                {
+                    fPressure_[so] += pS;
+                    fViscous_[so] += visc;
+                }
+                if (sn < nLoad)
+                {
+                    fPressure_[sn] -= pS;
+                    fViscous_[sn] -= visc;
+                }
             }
             else
             {
@@ -201,7 +225,7 @@ void Foam::immersedBoundary::forceDensity
                 const scalar mub = mu.boundaryField()[patchi][f];
                 const vector& snb = snGradU[patchi][f];
 
-                gradP += Sb*p.boundaryField()[patchi][f];
+                fPressure_[s] += Sb*p.boundaryField()[patchi][f];
 
                 // Coupled (processor) faces: the neighbour's grad U is not
                 // at hand, the own cell's stands in for the face value
@@ -216,13 +240,18 @@ void Foam::immersedBoundary::forceDensity
                 {
                     snGrad += corrVec.boundaryField()[patchi][f] & gb;
                 }
-                lapl += mub*mesh_.magSf().boundaryField()[patchi][f]*snGrad;
-                divDev += Sb & (mub*dev2(gb.T()));
+                fViscous_[s] +=
+                    mub*mesh_.magSf().boundaryField()[patchi][f]*snGrad
+                  + (Sb & (mub*dev2(gb.T())));
             }
         }
+    }
 
-        fPressure_[s] = -gradP/V[celli];
-        fViscous_[s] = (lapl + divDev)/V[celli];
+    for (label s = 0; s < nLoad; ++s)
+    {
+        const scalar Vc = V[gradCells_[s]];
+        fPressure_[s] = -fPressure_[s]/Vc;
+        fViscous_[s] /= Vc;
     }
 }
 

@@ -6,7 +6,7 @@
 #include "fvc.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
-#include "HashSet.H"
+#include "Random.H"
 #include "Pstream.H"
 
 #include <cstring>
@@ -28,6 +28,34 @@ const Foam::treeBoundBoxList& Foam::particlePainter::cellBb() const
         }
     }
     return cellBb_;
+}
+
+
+const Foam::indexedOctree<Foam::treeDataCell>&
+Foam::particlePainter::tree() const
+{
+    if (!tree_.valid())
+    {
+        // As polyMesh::cellTree(), but with cached cell bounding boxes
+        treeBoundBox overallBb(mesh_.points());
+        Random rndGen(261782);
+        overallBb = overallBb.extend(rndGen, 1e-4);
+        overallBb.min() -= point(ROOTVSMALL, ROOTVSMALL, ROOTVSMALL);
+        overallBb.max() += point(ROOTVSMALL, ROOTVSMALL, ROOTVSMALL);
+
+        tree_.reset
+        (
+            new indexedOctree<treeDataCell>
+            (
+                treeDataCell(true, mesh_, polyMesh::CELL_TETS),
+                overallBb,
+                8,      // maxLevel
+                10,     // leafsize
+                5.0     // duplicity
+            )
+        );
+    }
+    return tree_();
 }
 
 
@@ -110,6 +138,8 @@ Foam::particlePainter::particlePainter
     eps_(eps),
     nSample_(max(label(1), nSample)),
     cellBb_(),
+    tree_(),
+    isPainted_(mesh.nCells(), false),
     cells_(),
     solid_(),
     nCentre_(),
@@ -127,6 +157,7 @@ void Foam::particlePainter::paint(const std::vector<slm_particle>& particles)
     for (const label celli : painted_)
     {
         eps[celli] = 1;
+        isPainted_[celli] = false;
     }
     painted_.clear();
 
@@ -135,11 +166,9 @@ void Foam::particlePainter::paint(const std::vector<slm_particle>& particles)
     solid_.setSize(n);
     nCentre_.setSize(n);
 
-    const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
+    const indexedOctree<treeDataCell>& tree = this->tree();
     const treeBoundBoxList& bbs = cellBb();
     const volVectorField& C = mesh_.C();
-
-    labelHashSet touched;
 
     for (label pi = 0; pi < n; ++pi)
     {
@@ -169,13 +198,16 @@ void Foam::particlePainter::paint(const std::vector<slm_particle>& particles)
                 cells_[pi].append(celli);
                 solid_[pi].append(f);
                 eps[celli] -= f;
-                touched.insert(celli);
+                if (!isPainted_[celli])
+                {
+                    isPainted_[celli] = true;
+                    painted_.append(celli);
+                }
             }
         }
     }
 
     // Overlapping particles: the solid cannot exceed the cell
-    painted_ = touched.sortedToc();
     for (const label celli : painted_)
     {
         eps[celli] = max(eps[celli], scalar(0));

@@ -9,9 +9,10 @@ Description
     eps (CFDEM convention: 1 in fluid, 0 inside a particle) and integrates
     the hydrodynamic load on each particle over its painted volume.
 
-    Candidate cells of a particle come from a bounding-box query on the
-    mesh's cell octree (polyMesh::cellTree()), so painting costs
-    O(cells near particles), not O(particles x cells).
+    Candidate cells of a particle come from a bounding-box query on a
+    cell octree (as polyMesh::cellTree(), with the cells' bounding boxes
+    cached), so painting costs O(cells near particles), not
+    O(particles x cells).
 
     The solid fraction of a cell is exact 0 or 1 when its bounding box lies
     wholly outside or inside the sphere; otherwise it is sampled on
@@ -39,6 +40,9 @@ SourceFiles
 #include "volFields.H"
 #include "treeBoundBoxList.H"
 #include "DynamicList.H"
+#include "autoPtr.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +69,15 @@ class particlePainter
         //- Cell bounding boxes (built on first use)
         mutable treeBoundBoxList cellBb_;
 
+        //- Cell octree with the cells' bounding boxes cached (built on
+        //  first use). polyMesh::cellTree() caches none: every box test of
+        //  its findBox recomputed the cell's bounding box from its points,
+        //  which was most of the painting's time on resolved beds
+        mutable autoPtr<indexedOctree<treeDataCell>> tree_;
+
+        //- Per cell: painted this step (marker for painted_, no hashing)
+        boolList isPainted_;
+
         //- Per particle: its local cells and their solid fraction
         List<DynamicList<label>> cells_;
         List<DynamicList<scalar>> solid_;
@@ -80,6 +93,9 @@ class particlePainter
 
         //- Cell bounding boxes
         const treeBoundBoxList& cellBb() const;
+
+        //- Cell octree (bounding boxes cached)
+        const indexedOctree<treeDataCell>& tree() const;
 
         //- Solid fraction of a box covered by a sphere
         scalar solidFraction
