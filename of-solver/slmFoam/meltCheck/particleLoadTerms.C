@@ -66,34 +66,56 @@ void Foam::particleLoadTerms::reconstructInParticles
             }
             done[c] = true;
 
-            // reconstruct: inv(sum S S/|S|) & sum S fs, over the cell's faces
-            tensor A(Zero);
+            // reconstruct: inv(sum S S/|S|) & sum S fs, over the cell's faces;
+            // sum S fs first: where it is zero (no surface force on the
+            // cell's faces, most painted cells) so is the result, and the
+            // tensor and its inverse are not needed
             vector b(Zero);
             for (const label facei : meshCells[c])
             {
-                vector S;
-                scalar m, f;
                 if (facei < nInternal)
                 {
-                    S = Sf[facei];
-                    m = magSf[facei];
-                    f = fs[facei];
+                    b += Sf[facei]*fs[facei];
                 }
                 else
                 {
                     const label patchi = patches.whichPatch(facei);
-                    const label k = facei - patches[patchi].start();
                     const fvsPatchScalarField& fp = fs.boundaryField()[patchi];
                     if (fp.empty())
                     {
                         continue;
                     }
+                    const label k = facei - patches[patchi].start();
+                    b += Sf.boundaryField()[patchi][k]*fp[k];
+                }
+            }
+            if (b == vector::zero)
+            {
+                continue;
+            }
+
+            tensor A(Zero);
+            for (const label facei : meshCells[c])
+            {
+                vector S;
+                scalar m;
+                if (facei < nInternal)
+                {
+                    S = Sf[facei];
+                    m = magSf[facei];
+                }
+                else
+                {
+                    const label patchi = patches.whichPatch(facei);
+                    const label k = facei - patches[patchi].start();
+                    if (fs.boundaryField()[patchi].empty())
+                    {
+                        continue;
+                    }
                     S = Sf.boundaryField()[patchi][k];
                     m = magSf.boundaryField()[patchi][k];
-                    f = fp[k];
                 }
                 A += (S*S)/m;
-                b += S*f;
             }
             o[c] = inv(A) & b;
         }
