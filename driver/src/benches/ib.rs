@@ -22,7 +22,7 @@
 //!   per side, nside a/dx, are rounded to a whole number), SLM_IB_BED_STEPS (coupling steps
 //!   of 1e-5 s, default 6, the first left out of the means), SLM_IB_BED_CFD_STEPS (CFD steps
 //!   per coupling step, default 1), SLM_IB_BED_CFD_PROCS (slmFoam ranks, default 1).
-//!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (about 2 GB for slmFoam).
+//!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (slmFoam peaks at 3.3 GB).
 
 use crate::bench::Bench;
 use crate::error::Failure;
@@ -43,7 +43,7 @@ pub const BENCHES: &[Bench] = &[
     },
     Bench {
         name: "ib-coupling-cost-resolved",
-        about: "IB on, resolved beds (D/dx 4): coupling share and time per coupling step for 1,000 and 10,648 spheres (about 10 min; see SLM_IB_BED_*)",
+        about: "IB on, resolved beds (D/dx 4): coupling share and time per coupling step for 1,000 and 10,648 spheres (about 4 min; see SLM_IB_BED_*)",
         run: coupling_cost_resolved,
     },
 ];
