@@ -104,9 +104,56 @@ impl Figure {
 
 pub use crate::fields::cell_centres;
 
+/// Whether dictionary text refers to a `$macro` outside comments.
+fn uses_macros(text: &str) -> bool {
+    let mut in_block = false;
+    for line in text.lines() {
+        let mut rest = line;
+        loop {
+            if in_block {
+                match rest.find("*/") {
+                    Some(i) => {
+                        in_block = false;
+                        rest = &rest[i + 2..];
+                    }
+                    None => break,
+                }
+            }
+            let code = rest.split("//").next().unwrap_or("");
+            let (code, opens) = match code.find("/*") {
+                Some(i) => (&code[..i], true),
+                None => (code, false),
+            };
+            let b = code.as_bytes();
+            if b.windows(2).any(|w| w[0] == b'$' && (w[1].is_ascii_alphabetic() || w[1] == b'_' || w[1] == b'{')) {
+                return true;
+            }
+            if !opens {
+                break;
+            }
+            in_block = true;
+            rest = &rest[rest.find("/*").unwrap() + 2..];
+        }
+    }
+    false
+}
+
 /// Set a dictionary entry with OpenFOAM's own foamDictionary (`a/b` or `a.b` for
 /// sub-dictionary entries).
+///
+/// foamDictionary writes the whole file back with its `$macro` references expanded. In a
+/// blockMeshDict that freezes the geometry (a later edit of `L` or `n` changes nothing: the
+/// settling-sphere mesh stayed at D/dx 8 for a session that way), so a blockMeshDict that
+/// uses macros is refused here: set its macros by text (validations::heat::set_macro). In
+/// other files (fvSolution's `$p_rgh`) the expansion leaves the same values, but a later
+/// edit of the referenced entry no longer reaches the copies.
 pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
+    if file.file_name().is_some_and(|n| n == "blockMeshDict") && uses_macros(&std::fs::read_to_string(file)?) {
+        return Err(Failure::Run(format!(
+            "{}: not setting {entry} with foamDictionary: it would expand the file's $macros and freeze the mesh; set the macro by text instead",
+            file.display()
+        )));
+    }
     let env = crate::env::Environment::discover();
     let out = env
         .foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/")))
@@ -121,4 +168,32 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
         )));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod macro_tests {
+    use super::uses_macros;
+
+    #[test]
+    fn macros_are_found_outside_comments_only() {
+        assert!(uses_macros("vertices ( (0 0 0) ($L 0 0) );"));
+        assert!(uses_macros("p_rghFinal { $p_rgh; relTol 0; }"));
+        assert!(!uses_macros("// ($L 0 0)\nconvertToMeters 1;"));
+        assert!(!uses_macros("/* $L\n $n */ scale 1e-3;"));
+        assert!(uses_macros("/* note */ n $n;"));
+        assert!(!uses_macros("cost 5 $ per cell;"));
+    }
+
+    #[test]
+    fn a_blockmeshdict_with_macros_is_refused() {
+        let d = std::env::temp_dir().join(format!("slm-macro-test-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let f = d.join("blockMeshDict");
+        let text = "L 1;\nvertices ( (0 0 0) ($L 0 0) );\n";
+        std::fs::write(&f, text).unwrap();
+        let e = super::set_entry(&f, "L", "2").unwrap_err().to_string();
+        assert!(e.contains("blockMeshDict") && e.contains("$macros"), "{e}");
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), text, "the file must be left as it was");
+        std::fs::remove_dir_all(&d).unwrap();
+    }
 }
