@@ -78,3 +78,34 @@ fn validate_bare_plate() {
         assert!(bytes.starts_with(b"\x89PNG"), "{} is not a PNG", png.display());
     }
 }
+
+/// The height-function curvature is serial only (its columns do not cross processor
+/// boundaries): a decomposed run with it stops with an error naming the entry.
+#[test]
+fn height_function_curvature_in_parallel_is_refused() {
+    let (_d, c) = scratch_case("validation/static-drop");
+    let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
+    assert!(o.status.success(), "{}", text(&o));
+    copy_tree(&c.join("0.orig"), &c.join("0"));
+    std::fs::write(
+        c.join("system/decomposeParDict"),
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n\
+         numberOfSubdomains 2;\nmethod simple;\nsimpleCoeffs { n (2 1 1); delta 0.001; }\n",
+    )
+    .unwrap();
+    let o = foam_in(&c, std::path::Path::new("decomposePar"), &[]);
+    assert!(o.status.success(), "{}", text(&o));
+    let mut cmd = std::process::Command::new("mpirun");
+    foam_env(&mut cmd)
+        .current_dir(&c)
+        .env("PWD", &c)
+        .args(["-np", "2", "--oversubscribe", "-x", "WM_PROJECT_DIR"])
+        .arg(slm_foam())
+        .arg("-parallel");
+    let o = cmd.output().unwrap();
+    let t = text(&o);
+    assert!(!o.status.success(), "slmFoam ran in parallel with curvature heightFunction:\n{t}");
+    for needle in ["curvature heightFunction needs a serial run", "slmProperties"] {
+        assert!(t.contains(needle), "no '{needle}' in:\n{t}");
+    }
+}

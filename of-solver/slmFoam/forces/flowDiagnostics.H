@@ -1,4 +1,5 @@
-// One parseable line per time step, after the last pressure corrector:
+// One parseable line per time step, after the last pressure corrector (capDt:
+// the capillary limit the step is held to, maxCapillaryCo x Brackbill's):
 // slmFlow: time= dt= alphaMin= alphaMax= metalVolume= metalVolumeChange=
 //          maxU= maxT= capDt= pIters= UIters= alphaBounded= dtFloored=
 //          sigmaFloored= marangoniClipped= heightFallback=
@@ -19,7 +20,7 @@
         << (metalVol - flowMetalVolume0)/max(flowMetalVolume0, VSMALL)
         << " maxU=" << gMax(mag(U.primitiveField())())
         << " maxT=" << maxT
-        << " capDt=" << flowTerms.capillaryDeltaT()
+        << " capDt=" << flowTerms.maxCapillaryCo()*flowTerms.capillaryDeltaT()
         << " pIters=" << flowPIters
         << " UIters=" << flowUIters
         << " alphaBounded=" << flowAlphaBoundedTotal

@@ -22,6 +22,9 @@ Description
     Unlike the curvature of a smoothed alpha it converges with the mesh
     (second order for a smooth surface).
 
+    Serial runs only (surfaceTensionForce refuses it in parallel: the
+    columns do not cross processor boundaries yet).
+
     Symmetry planes and empty patches mirror the columns (a 2D case gives
     the in-plane curvature). A column that leaves the processor, ends at a
     wall or other patch, or does not run from full to empty (the surface

@@ -70,6 +70,17 @@ Foam::slmForces::surfaceTensionForce::surfaceTensionForce
     );
     if (curvature == "heightFunction")
     {
+        // The columns stop at processor boundaries: near one the cells fall
+        // back to the smoothed curvature, and that mix drove the spurious
+        // currents of the 3D static drop from 2.5e-3 m/s (serial) to 10-24
+        // m/s on 2-3 ranks (docs/flow.md)
+        if (Pstream::parRun())
+        {
+            FatalIOErrorInFunction(dict)
+                << "curvature heightFunction needs a serial run: its columns"
+                << " do not cross processor boundaries yet. Use curvature"
+                << " smoothedAlpha in parallel" << exit(FatalIOError);
+        }
         heights_.reset(new heightFunctionCurvature(alpha1.mesh()));
     }
     else if (curvature != "smoothedAlpha")
