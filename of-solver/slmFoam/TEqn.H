@@ -72,7 +72,15 @@
         const volTensorField gradU(fvc::grad(U));
         dissipation.reset
         (
-            new volScalarField("dissipation", mixture.mu()*(twoSymm(gradU) && gradU))
+            new volScalarField
+            (
+                "dissipation",
+                // the momentum equation's viscosity (Eq. 9 where given)
+                (
+                    flowTerms.variableViscosity()
+                  ? flowTerms.mu() : mixture.mu()
+                )*(twoSymm(gradU) && gradU)
+            )
         );
     }
 

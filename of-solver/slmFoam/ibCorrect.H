@@ -52,6 +52,12 @@ if (coupling.active())
     const volVectorField* fSurfacePtr =
         tfSurface.valid() ? tfSurface.get() : nullptr;
 
+    // The load's viscous stress takes the two-phase mixture's mu, not Eq. 9's
+    // of the momentum equation: next to cold metal Eq. 9 gives mu_s = 1.41 Pa s,
+    // a drag c ~ mu_s d on a particle of mass m with c dt/m ~ 20 over one
+    // coupling interval, which the explicit exchange cannot carry (tried on
+    // the main job: CFD steps of 25-96 s instead of 1.5 s, particles thrown;
+    // docs/coupling.md)
     ib.accumulateLoad
     (
         coupling.particles(), painter, U, p, mixture.mu(),
