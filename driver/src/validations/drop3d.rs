@@ -2,6 +2,8 @@
 //! (symmetry planes x = 0, y = 0, z = 0, the centre in the corner). The pressure jump
 //! against Laplace's 2 sigma / R, the largest spurious velocity and its growth, at one mesh
 //! (--quick) or three (the full run prints error and wall time per mesh: what accuracy costs).
+//! The cases use the height-function curvature; SLM_DROP_CURVATURE=smoothedAlpha runs them
+//! with the smoothed one for comparison (docs/flow.md).
 
 use crate::error::Failure;
 use crate::harness::{Figure, Scratch};
@@ -208,7 +210,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
     let period0 = lamb_3d(2.0, SIGMA, R, rho, rho_gas);
     let gamma = decay_3d(2.0, nu, R);
     let period = damped_period(period0, gamma);
-    // quick: R/dx 12 (about 2 min); R/dx 8 puts the amplitude eps R under one cell
+    // quick: R/dx 12 (about 50 s); R/dx 8 puts the amplitude eps R under one cell
     let meshes: &[usize] = if quick { &[24] } else { &[16, 24, 32] };
     let end = if quick { 1.8 * period } else { 2.3 * period };
     let mut all = Vec::new();
