@@ -87,33 +87,38 @@ Foam::slmForces::heightFunctionCurvature::heightFunctionCurvature
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::slmForces::heightFunctionCurvature::walk
+Foam::label Foam::slmForces::heightFunctionCurvature::step
 (
     label celli,
     label axis,
-    label sign,
-    label n
+    label& sign
 ) const
 {
-    for (label i = 0; i < n; ++i)
+    const label next = nbr_[celli][2*axis + (sign > 0 ? 0 : 1)];
+    if (next == MIRROR)
     {
-        const label next = nbr_[celli][2*axis + (sign > 0 ? 0 : 1)];
-        if (next == MIRROR)
-        {
-            // The mirror image of this cell is itself; walking on from the
-            // image is walking back from the cell
-            sign = -sign;
-        }
-        else if (next == NONE)
-        {
-            return -1;
-        }
-        else
-        {
-            celli = next;
-        }
+        // The mirror image of this cell is itself; walking on from the image
+        // is walking back from the cell: the caller's next step turns round
+        sign = -sign;
+        return celli;
     }
-    return celli;
+    return next == NONE ? -1 : next;
+}
+
+
+Foam::label Foam::slmForces::heightFunctionCurvature::offset
+(
+    label celli,
+    label axis,
+    label k
+) const
+{
+    if (k == 0 || celli < 0)
+    {
+        return celli;
+    }
+    label sign = k;
+    return step(celli, axis, sign);
 }
 
 
@@ -134,14 +139,14 @@ bool Foam::slmForces::heightFunctionCurvature::height
     H = a[celli]*extent_[celli][d];
     for (label side = 0; side < 2; ++side)
     {
-        const label s = side == 0 ? -1 : 1;
+        label s = side == 0 ? -1 : 1;
         const scalar want = (side == 0) == metalBelow ? 1 : 0;
         label c = celli;
         label k = 0;
         bool reached = false;
         while (!reached && k < maxReach_)
         {
-            c = walk(c, d, s, 1);
+            c = step(c, d, s);
             if (c < 0)
             {
                 return false;
@@ -178,11 +183,10 @@ bool Foam::slmForces::heightFunctionCurvature::curvatureAlong
     scalar H[3][3];
     for (label i = 0; i < 3; ++i)
     {
-        const label ci = walk(celli, t1, i < 1 ? -1 : 1, mag(i - 1));
+        const label ci = offset(celli, t1, i - 1);
         for (label j = 0; j < 3; ++j)
         {
-            const label cij =
-                ci < 0 ? -1 : walk(ci, t2, j < 1 ? -1 : 1, mag(j - 1));
+            const label cij = offset(ci, t2, j - 1);
             if (cij < 0 || !height(a, cij, d, metalBelow, H[i][j]))
             {
                 return false;
@@ -264,13 +268,13 @@ void Foam::slmForces::heightFunctionCurvature::correct
         label n = 0;
         for (label i = -1; i <= 1; ++i)
         {
-            const label ci = walk(celli, 0, i < 0 ? -1 : 1, mag(i));
+            const label ci = offset(celli, 0, i);
             for (label j = -1; j <= 1 && ci >= 0; ++j)
             {
-                const label cj = walk(ci, 1, j < 0 ? -1 : 1, mag(j));
+                const label cj = offset(ci, 1, j);
                 for (label k = -1; k <= 1 && cj >= 0; ++k)
                 {
-                    const label c = walk(cj, 2, k < 0 ? -1 : 1, mag(k));
+                    const label c = offset(cj, 2, k);
                     if (c >= 0 && valid[c])
                     {
                         sum += Khf[c];

@@ -77,9 +77,13 @@ class heightFunctionCurvature
 
     // Private Member Functions
 
-        //- The cell n steps from celli along axis (sign +-1), mirrors
-        //  reflected; -1 where the walk leaves what this processor holds
-        label walk(label celli, label axis, label sign, label n) const;
+        //- The cell one step from celli along axis (sign +-1); at a mirror
+        //  the cell itself, with sign turned for the next step; -1 where
+        //  the step leaves what this processor holds
+        label step(label celli, label axis, label& sign) const;
+
+        //- The cell k (-1, 0, 1) steps from celli along axis (-1 stays)
+        label offset(label celli, label axis, label k) const;
 
         //- Height of the column around celli along d; false where it does
         //  not run from full to empty within reach
