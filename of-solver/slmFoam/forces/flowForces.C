@@ -30,19 +30,7 @@ Foam::slmForces::flowForces::flowForces
     rho2_(rho2),
     buoyancy_(physics.on("buoyancy")),
     dxMin_(GREAT),
-    // The height-function curvature answers a grid-scale wrinkle at its
-    // full strength (the smoothed one filters it): at 1 x the Brackbill
-    // limit the 3D static drop's wrinkles grew (spurious |u| 1-5 m/s), at
-    // 0.7 or less they decay (docs/flow.md)
-    maxCapillaryCo_
-    (
-        dict.lookupOrDefault<scalar>
-        (
-            "maxCapillaryCo",
-            dict.lookupOrDefault<word>("curvature", "smoothedAlpha")
-         == "heightFunction" ? 0.5 : 1
-        )
-    ),
+    maxCapillaryCo_(1),
     minDeltaT_(dict.lookupOrDefault<scalar>("minDeltaT", 1e-12)),
     nDeltaTFloored_(0)
 {
@@ -65,6 +53,15 @@ Foam::slmForces::flowForces::flowForces
             new surfaceTensionForce(alpha1, T, dict, sigmaTransport)
         );
     }
+    // The height-function curvature answers a grid-scale wrinkle at its
+    // full strength (the smoothed one filters it): at 1 x the Brackbill
+    // limit the 3D static drop's wrinkles grew (spurious |u| 1-5 m/s), at
+    // 0.7 or less they decay (docs/flow.md)
+    maxCapillaryCo_ = dict.lookupOrDefault<scalar>
+    (
+        "maxCapillaryCo",
+        surfaceTension_.valid() && surfaceTension_->heightFunction() ? 0.5 : 1
+    );
     if (physics.on("marangoni"))
     {
         marangoni_.reset

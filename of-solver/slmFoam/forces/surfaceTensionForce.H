@@ -125,6 +125,9 @@ public:
         const volScalarField& K() const { return K_; }
         const volVectorField& nHat() const { return nHat_; }
 
+        //- Whether the curvature comes from height functions
+        bool heightFunction() const { return heights_.valid(); }
+
         //- Interface cells that kept the smoothed curvature (heightFunction),
         //  summed over the run
         label nHeightFallbackTotal() const
