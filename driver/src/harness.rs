@@ -106,36 +106,18 @@ pub use crate::fields::cell_centres;
 
 /// Whether dictionary text refers to a `$macro` outside comments.
 fn uses_macros(text: &str) -> bool {
-    let mut in_block = false;
-    for line in text.lines() {
-        let mut rest = line;
-        loop {
-            if in_block {
-                match rest.find("*/") {
-                    Some(i) => {
-                        in_block = false;
-                        rest = &rest[i + 2..];
-                    }
-                    None => break,
-                }
-            }
-            let code = rest.split("//").next().unwrap_or("");
-            let (code, opens) = match code.find("/*") {
-                Some(i) => (&code[..i], true),
-                None => (code, false),
-            };
-            let b = code.as_bytes();
-            if b.windows(2).any(|w| w[0] == b'$' && (w[1].is_ascii_alphabetic() || w[1] == b'_' || w[1] == b'{')) {
-                return true;
-            }
-            if !opens {
-                break;
-            }
-            in_block = true;
-            rest = &rest[rest.find("/*").unwrap() + 2..];
-        }
+    // drop the /* ... */ comments, then each line's // tail
+    let mut code = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find("/*") {
+        code.push_str(&rest[..i]);
+        rest = rest[i + 2..].find("*/").map_or("", |j| &rest[i + 2 + j + 2..]);
     }
-    false
+    code.push_str(rest);
+    code.lines().any(|l| {
+        let b = l.split("//").next().unwrap_or("").as_bytes();
+        b.windows(2).any(|w| w[0] == b'$' && (w[1].is_ascii_alphabetic() || w[1] == b'_' || w[1] == b'{'))
+    })
 }
 
 /// Set a dictionary entry with OpenFOAM's own foamDictionary (`a/b` or `a.b` for
