@@ -12,7 +12,8 @@
 #   5. make the lnInclude folders slmFoam needs (read from of-solver/*/Make/options)
 #   6. write $SLM_CACHE/openfoam/env.sh (build environment: headers from the cache,
 #      libraries from /usr/lib and /usr/lib/openmpi-system)
-#   7. wmake of-solver/slmFoam                            -> <repo>/build/bin/slmFoam
+#   3b. extract applications/solvers/multiphase/{VoF,interIsoFoam} (headers slmFoam reuses)
+#   7. wmake of-solver/slmModels (libso), of-solver/slmFoam -> <repo>/build/{lib,bin}
 #
 # Idempotent: stages 1-6 leave stamp files and are skipped on later runs; stage 7 calls
 # wmake, which rebuilds only what changed.
@@ -47,7 +48,7 @@ mkdir -p "$OFCACHE"
 STAMP_VER=1
 stamp() { echo "$OFCACHE/.stamp-$1-v$STAMP_VER"; }
 if [ "$FORCE" = 1 ]; then
-    rm -f "$OFCACHE"/.stamp-extract-* "$OFCACHE"/.stamp-wmake-* "$OFCACHE"/.stamp-lninclude-* \
+    rm -f "$OFCACHE"/.stamp-extract-* "$OFCACHE"/.stamp-extract-vof-* "$OFCACHE"/.stamp-wmake-* "$OFCACHE"/.stamp-lninclude-* \
           "$OFCACHE"/.stamp-env-*
 fi
 
@@ -140,6 +141,19 @@ if [ ! -f "$(stamp extract)" ]; then
         '*/wmake' '*/src' '*/etc' '*/bin' '*/META-INFO'
     touch "$(stamp extract)"
     stage_end "$(du -sh "$OFSRC" | cut -f1)"
+else
+    stage_end "cached"
+fi
+
+# 3b. the VoF solvers' shared headers that slmFoam uses as they are (interIsoFoam's
+#     alphaControls.H, VoF's alphaCourantNo.H): applications/solvers/multiphase/{VoF,interIsoFoam}
+stage_begin extract-vof
+if [ ! -f "$(stamp extract-vof)" ]; then
+    tar -xf "$ORIG" -C "$OFSRC" --strip-components=1 \
+        --wildcards --no-wildcards-match-slash \
+        '*/applications/solvers/multiphase/VoF' '*/applications/solvers/multiphase/interIsoFoam'
+    touch "$(stamp extract-vof)"
+    stage_end "applications/solvers/multiphase/{VoF,interIsoFoam}"
 else
     stage_end "cached"
 fi
@@ -253,30 +267,35 @@ else
 fi
 
 # ---------------------------------------------------------------------------------------
-# 7. build slmFoam
+# 7. build the slmModels library, then slmFoam (it links the library)
 if [ "$BUILD" = 1 ]; then
-    stage_begin slmFoam
-    mkdir -p "$BUILD_BIN"
-    LOG="$REPO/build/slmFoam-wmake.log"
-    APPDIR="$REPO/of-solver/slmFoam"
-    build_app() { (cd "$APPDIR" && wmake -j"$JOBS") > "$LOG" 2>&1; }
-    build_failed() {
-        echo "FAILED"
-        tail -n 40 "$LOG" >&2
-        echo "setup-openfoam: wmake failed, full log in $LOG" >&2
-        exit 1
-    }
-    if ! build_app; then
-        if grep -q 'No rule to make target' "$LOG"; then
-            # a header was removed or renamed: stale dependency files, build afresh
-            rm -rf "$APPDIR/Make/$WM_OPTIONS"
-            build_app || build_failed
-        else
-            build_failed
+    mkdir -p "$BUILD_BIN" "$REPO/build/lib"
+    # build_target NAME DIR WMAKE_TARGET ARTEFACT
+    build_target() {
+        local name=$1 dir=$2 target=$3 artefact=$4
+        stage_begin "$name"
+        local log="$REPO/build/$name-wmake.log"
+        run() { (cd "$dir" && wmake -j"$JOBS" $target) > "$log" 2>&1; }
+        failed() {
+            echo "FAILED"
+            tail -n 40 "$log" >&2
+            echo "setup-openfoam: wmake failed, full log in $log" >&2
+            exit 1
+        }
+        if ! run; then
+            if grep -q 'No rule to make target' "$log"; then
+                # a header was removed or renamed: stale dependency files, build afresh
+                rm -rf "$dir/Make/$WM_OPTIONS" "$dir/lnInclude"
+                run || failed
+            else
+                failed
+            fi
         fi
-    fi
-    [ -x "$BUILD_BIN/slmFoam" ] || { echo "FAILED: no $BUILD_BIN/slmFoam" >&2; exit 1; }
-    stage_end "$BUILD_BIN/slmFoam"
+        [ -e "$artefact" ] || { echo "FAILED: no $artefact" >&2; exit 1; }
+        stage_end "$artefact"
+    }
+    build_target slmModels "$REPO/of-solver/slmModels" libso "$REPO/build/lib/libslmModels.so"
+    build_target slmFoam "$REPO/of-solver/slmFoam" "" "$BUILD_BIN/slmFoam"
 fi
 
 echo "setup-openfoam: total $(fmt_s $(( $(ms) - T_ALL )))"
