@@ -9,7 +9,9 @@
  *
  * Every message is a header (slm_msg_header, tag SLM_TAG_HEADER, sizeof bytes as MPI_BYTE)
  * followed, when header.count > 0, by one payload message (tag SLM_TAG_PAYLOAD, MPI_BYTE,
- * count * sizeof(record) bytes) whose record type is fixed by header.kind.
+ * count * sizeof(record) bytes) whose record type is fixed by header.kind in the table
+ * SLM_MESSAGES below. Programs do not send or read these by hand: the Rust Channel
+ * (ffi/src/channel.rs) and the C++ slm::Channel (slm_couple_mpi.hpp) do.
  *
  * All structs are plain data with 8-byte aligned members, so their layout is the same in
  * C, C++ and #[repr(C)] Rust on every platform we target (checked by static asserts below
@@ -24,8 +26,10 @@
 extern "C" {
 #endif
 
-/* Bump on any change of a struct or of the message sequence. */
-#define SLM_PROTOCOL_VERSION 1
+/* Bump on any change of a struct, of the message table or of the message sequence.
+ * 2: HELLO carries slm_hello (it reused header fields before) and RANKS the rank list;
+ *    slm_step_report has named fields instead of value[4]. */
+#define SLM_PROTOCOL_VERSION 2
 
 /* MPI tags */
 #define SLM_TAG_HEADER 7101
@@ -36,25 +40,47 @@ extern "C" {
 #define SLM_ROLE_DEM 2
 
 /*
- * Message kinds (slm_msg_header.kind) and their payload record:
+ * The message table: every kind once, with its payload record and how many records it
+ * carries (NONE: no payload, ONE: exactly one record, MANY: header.count records).
+ * The SLM_MSG_* kinds, slm_msg_name(), slm_msg_record_size(), slm_msg_arity(), the C++
+ * slm::MessageRecord<kind> (slm_couple_mpi.hpp) and the Rust Message enum (ffi/build.rs)
+ * are all made from it. Adding a message is one line here plus its handlers.
  *
- *  HELLO      solver -> driver  slm_rank_info[nranks]   first message after spawn;
- *                                                       header.nsteps = protocol version,
- *                                                       header.t0 = the solver's own time step
- *                                                       (DEM: its timestep), header.flags = role
- *  ADVANCE    driver -> solver  none                    advance from t0 to t1; for DEM
- *                                                       header.nsteps = DEM steps to run
- *  PARTICLES  dem -> driver,    slm_particle[count]     particle states after an advance
- *             driver -> cfd
+ *   X(kind, NAME,     record,             records)   direction, meaning
+ */
+#define SLM_MESSAGES(X)                                                                   \
+    X(1, HELLO,     slm_hello,          ONE)  /* solver -> driver: first message      */ \
+    X(2, ADVANCE,   slm_none,           NONE) /* driver -> solver: step t0 -> t1      */ \
+    X(3, PARTICLES, slm_particle,       MANY) /* dem -> driver -> cfd                 */ \
+    X(4, FORCES,    slm_particle_force, MANY) /* cfd -> driver -> dem                 */ \
+    X(5, MELT,      slm_melt_event,     MANY) /* cfd -> driver -> dem                 */ \
+    X(6, DONE,      slm_step_report,    ONE)  /* solver -> driver: end of its part    */ \
+    X(7, STOP,      slm_none,           NONE) /* driver -> solver: finish and exit    */ \
+    X(8, ERROR,     char,               MANY) /* solver -> driver: fatal error text   */ \
+    X(9, RANKS,     slm_rank_info,      MANY) /* solver -> driver: right after HELLO  */
+
+/*
+ * What the kinds mean:
+ *
+ *  HELLO      solver -> driver  slm_hello             protocol version, role, time step;
+ *                                                     header.step = -1
+ *  RANKS      solver -> driver  slm_rank_info[nranks] right after HELLO: where each rank runs
+ *  ADVANCE    driver -> solver  none                  advance from header.t0 to header.t1;
+ *                                                     for DEM header.nsteps = DEM steps to run
+ *  PARTICLES  dem -> driver,    slm_particle[count]   particle states after an advance
+ *             driver -> cfd                           (from DEM: header.t0/t1 = DEM time
+ *                                                     before/after, header.nsteps as asked)
  *  FORCES     cfd -> driver,    slm_particle_force[count]  hydrodynamic load per particle;
- *             driver -> dem                             DEM applies it at every step until
- *                                                       replaced
- *  MELT       cfd -> driver,    slm_melt_event[count]   particles that met the melt criterion;
- *             driver -> dem                             DEM deletes them by id
- *  DONE       solver -> driver  slm_step_report[1]      end of the solver's part of one step
- *  STOP       driver -> solver  none                    write final state, disconnect, exit 0
- *  ERROR      solver -> driver  char[count]             a fatal error text; the solver then exits
+ *             driver -> dem                           DEM applies it at every step until
+ *                                                     replaced
+ *  MELT       cfd -> driver,    slm_melt_event[count] particles that met the melt criterion;
+ *             driver -> dem                           DEM deletes them by id
+ *  DONE       solver -> driver  slm_step_report       end of the solver's part of one step
+ *  STOP       driver -> solver  none                  write final state, disconnect, exit 0
+ *  ERROR      solver -> driver  char[count]           a fatal error text (any rank may send
+ *                                                     it); the solver then exits
  *
+ * Start: each solver sends HELLO, RANKS.
  * One coupling step k (t0 -> t1), the paper's solution procedure:
  *   driver -> dem  ADVANCE(k, nsteps)      dem -> driver  PARTICLES, DONE
  *   driver -> cfd  ADVANCE(k, t0, t1), PARTICLES
@@ -63,14 +89,20 @@ extern "C" {
  * A scene without particles has no DEM program; the CFD still gets ADVANCE and an empty
  * PARTICLES message each step.
  */
-#define SLM_MSG_HELLO 1
-#define SLM_MSG_ADVANCE 2
-#define SLM_MSG_PARTICLES 3
-#define SLM_MSG_FORCES 4
-#define SLM_MSG_MELT 5
-#define SLM_MSG_DONE 6
-#define SLM_MSG_STOP 7
-#define SLM_MSG_ERROR 8
+
+/* The payload "record" of the kinds without one; never sent. */
+typedef struct slm_none {
+    char unused;
+} slm_none;
+
+#define SLM_X_KIND_(kind, name, record, records) SLM_MSG_##name = kind,
+enum slm_msg_kind { SLM_MESSAGES(SLM_X_KIND_) };
+#undef SLM_X_KIND_
+
+/* How many records a kind carries (the last column of the table). */
+#define SLM_RECORDS_NONE 0
+#define SLM_RECORDS_ONE 1
+#define SLM_RECORDS_MANY 2
 
 typedef struct slm_msg_header {
     int32_t kind;   /* SLM_MSG_* */
@@ -81,6 +113,15 @@ typedef struct slm_msg_header {
     double t0;      /* start time of the step, s */
     double t1;      /* end time of the step, s */
 } slm_msg_header;
+
+typedef struct slm_hello {
+    int32_t version;   /* SLM_PROTOCOL_VERSION the solver was built with */
+    int32_t role;      /* SLM_ROLE_CFD or SLM_ROLE_DEM */
+    int64_t nranks;    /* ranks of the solver's own world (the records of RANKS) */
+    double time_step;  /* the solver's own time step, s (CFD: deltaT at start, DEM: its
+                          LIGGGHTS timestep, which the driver checks against the case) */
+    double start_time; /* the solver's time at start, s */
+} slm_hello;
 
 typedef struct slm_rank_info {
     int32_t rank; /* rank in the solver's own MPI_COMM_WORLD */
@@ -122,8 +163,47 @@ typedef struct slm_step_report {
     int64_t sub_steps;       /* CFD time steps (or DEM steps) taken */
     int64_t n_particles;     /* particles this solver holds now */
     int64_t n_cells_painted; /* CFD: cells with eps < 1 */
-    double value[4];         /* solver-specific figures (CFD: absorbed power, ...), 0 if unused */
+    /* CFD with the energy equation (0 otherwise, and from DEM): */
+    double laser_absorbed_w;    /* laser power absorbed in the step's last sub-step, W */
+    double laser_transmitted_w; /* laser power leaving through the substrate bottom, W */
+    double ledger_error;        /* cumulative energy-ledger error (absorbed - losses - dH,
+                                   relative to the energy absorbed) */
+    double losses_w;            /* surface losses (convection, radiation, evaporation), W */
 } slm_step_report;
+
+/* The kind's name ("HELLO"), or "unknown". */
+static inline const char* slm_msg_name(int32_t kind)
+{
+    switch (kind) {
+#define SLM_X_NAME_(kind, name, record, records) case kind: return #name;
+        SLM_MESSAGES(SLM_X_NAME_)
+#undef SLM_X_NAME_
+    }
+    return "unknown";
+}
+
+/* SLM_RECORDS_* of a kind, or -1 for a kind not in the table. */
+static inline int slm_msg_arity(int32_t kind)
+{
+    switch (kind) {
+#define SLM_X_ARITY_(kind, name, record, records) case kind: return SLM_RECORDS_##records;
+        SLM_MESSAGES(SLM_X_ARITY_)
+#undef SLM_X_ARITY_
+    }
+    return -1;
+}
+
+/* Bytes of one payload record of a kind (0: no payload, or a kind not in the table). */
+static inline int64_t slm_msg_record_size(int32_t kind)
+{
+    switch (kind) {
+#define SLM_X_SIZE_(kind, name, record, records) \
+        case kind: return SLM_RECORDS_##records == SLM_RECORDS_NONE ? 0 : (int64_t)sizeof(record);
+        SLM_MESSAGES(SLM_X_SIZE_)
+#undef SLM_X_SIZE_
+    }
+    return 0;
+}
 
 #ifdef __cplusplus
 }
@@ -131,6 +211,7 @@ typedef struct slm_step_report {
 
 #if defined(__cplusplus) && __cplusplus >= 201103L
 static_assert(sizeof(slm_msg_header) == 48, "slm_msg_header layout");
+static_assert(sizeof(slm_hello) == 32, "slm_hello layout");
 static_assert(sizeof(slm_rank_info) == 64, "slm_rank_info layout");
 static_assert(sizeof(slm_particle) == 104, "slm_particle layout");
 static_assert(sizeof(slm_particle_force) == 80, "slm_particle_force layout");

@@ -58,12 +58,28 @@ double Foam::couplingInterface::cpuNow()
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::couplingInterface::bcast(void* buf, long bytes) const
+slm::Message Foam::couplingInterface::receive() const
 {
-    if (nRanks_ > 1 && bytes > 0)
+    slm::Message m;
+    if (rank_ == 0)
     {
-        slm::bcastNoSpin(buf, bytes, 0, world_);
+        try
+        {
+            m = driver_.recv();
+        }
+        catch (const std::exception& e)
+        {
+            m = slm::Message::failure(e.what());
+        }
     }
+    slm::bcast(m, 0, world_);
+    if (m.kind() == SLM_MSG_ERROR)
+    {
+        // The driver sends no ERROR: this is rank 0's failure to read
+        FatalErrorInFunction
+            << m.text().c_str() << exit(FatalError);
+    }
+    return m;
 }
 
 
@@ -85,12 +101,15 @@ void Foam::couplingInterface::hello()
 
     if (rank_ == 0)
     {
-        slm_msg_header h = slm::makeHeader(SLM_MSG_HELLO, 0, nRanks_);
-        h.flags = SLM_ROLE_CFD;
-        h.nsteps = SLM_PROTOCOL_VERSION;
-        h.t0 = runTime_.deltaTValue();
-        h.t1 = runTime_.value();
-        slm::sendMsg(parent_, 0, h, all.data(), sizeof(slm_rank_info));
+        slm_hello h;
+        std::memset(&h, 0, sizeof(h));
+        h.version = SLM_PROTOCOL_VERSION;
+        h.role = SLM_ROLE_CFD;
+        h.nranks = nRanks_;
+        h.time_step = runTime_.deltaTValue();
+        h.start_time = runTime_.value();
+        driver_.send<SLM_MSG_HELLO>(slm::Stamp(), h);
+        driver_.send<SLM_MSG_RANKS>(slm::Stamp(), all);
     }
 }
 
@@ -103,17 +122,20 @@ Foam::couplingInterface::couplingInterface(Time& runTime)
     ownMpi_(false),
     active_(false),
     parent_(MPI_COMM_NULL),
+    driver_(),
     world_(MPI_COMM_NULL),
     rank_(0),
     nRanks_(1),
-    advance_(slm::makeHeader(0, -1, 0)),
+    advance_(),
     particles_(),
     stepWallStart_(0),
     stepCpuStart_(0),
     couplingSeconds_(0),
-    reportValues_{0, 0, 0, 0},
+    report_(),
     subSteps_(0)
 {
+    std::memset(&report_, 0, sizeof(report_));
+
     int initialised = 0;
     MPI_Initialized(&initialised);
 
@@ -148,6 +170,8 @@ Foam::couplingInterface::couplingInterface(Time& runTime)
         Info<< "Coupling: stand-alone (no MPI parent)" << nl << endl;
         return;
     }
+
+    driver_ = slm::Channel(parent_, 0);
 
     hello();
 
@@ -198,57 +222,37 @@ bool Foam::couplingInterface::receiveStep()
         return false;
     }
 
-    slm_msg_header h = slm::makeHeader(0, -1, 0);
-    if (rank_ == 0)
-    {
-        h = slm::recvHeader(parent_, 0);
-    }
-    bcast(&h, sizeof(h));
+    const slm::Message h = receive();
 
     const double t0 = wallNow();
 
-    if (h.kind == SLM_MSG_STOP)
+    if (h.kind() == SLM_MSG_STOP)
     {
         Info<< "Coupling: STOP at time " << runTime_.timeName() << nl << endl;
         return false;
     }
-    if (h.kind != SLM_MSG_ADVANCE)
+    if (h.kind() != SLM_MSG_ADVANCE)
     {
         FatalErrorInFunction
-            << "slm_couple protocol: expected ADVANCE or STOP, got message kind "
-            << h.kind << exit(FatalError);
+            << "slm_couple protocol: expected ADVANCE or STOP, got "
+            << h.name() << " (kind " << h.kind() << ")" << exit(FatalError);
     }
 
-    advance_ = h;
+    advance_ = h.stamp();
     stepWallStart_ = t0;
     stepCpuStart_ = cpuNow();
     couplingSeconds_ = 0;
     subSteps_ = 0;
 
     // PARTICLES follows every ADVANCE (possibly with count 0)
-    slm_msg_header ph = slm::makeHeader(0, -1, 0);
-    if (rank_ == 0)
-    {
-        ph = slm::recvHeader(parent_, 0);
-    }
-    bcast(&ph, sizeof(ph));
-
-    if (ph.kind != SLM_MSG_PARTICLES)
+    const slm::Message ph = receive();
+    if (ph.kind() != SLM_MSG_PARTICLES)
     {
         FatalErrorInFunction
-            << "slm_couple protocol: expected PARTICLES after ADVANCE, got"
-            << " message kind " << ph.kind << exit(FatalError);
+            << "slm_couple protocol: expected PARTICLES after ADVANCE, got "
+            << ph.name() << " (kind " << ph.kind() << ")" << exit(FatalError);
     }
-
-    if (rank_ == 0)
-    {
-        particles_ = slm::recvPayload<slm_particle>(parent_, 0, ph);
-    }
-    else
-    {
-        particles_.resize(size_t(ph.count > 0 ? ph.count : 0));
-    }
-    bcast(particles_.data(), long(particles_.size()*sizeof(slm_particle)));
+    particles_ = ph.records<SLM_MSG_PARTICLES>();
 
     const scalar t = runTime_.value();
     const scalar tol = 1e-6*runTime_.deltaTValue();
@@ -324,22 +328,11 @@ void Foam::couplingInterface::sendResults
     const double t0 = wallNow();
     const label step = advance_.step;
 
-    slm_msg_header fh = slm::makeHeader(SLM_MSG_FORCES, step, long(forces.size()));
-    fh.t0 = advance_.t0;
-    fh.t1 = runTime_.value();
-    slm::sendMsg(parent_, 0, fh, forces.data(), sizeof(slm_particle_force));
+    slm::Stamp st(step, advance_.t0, runTime_.value());
+    driver_.send<SLM_MSG_FORCES>(st, forces);
+    driver_.send<SLM_MSG_MELT>(st, melts);
 
-    slm_msg_header mh = slm::makeHeader(SLM_MSG_MELT, step, long(melts.size()));
-    mh.t0 = advance_.t0;
-    mh.t1 = runTime_.value();
-    slm::sendMsg
-    (
-        parent_, 0, mh, melts.empty() ? nullptr : melts.data(),
-        sizeof(slm_melt_event)
-    );
-
-    slm_step_report rep;
-    std::memset(&rep, 0, sizeof(rep));
+    slm_step_report rep = report_;
     const double now = wallNow();
     rep.wall_seconds = now - stepWallStart_;
     rep.cpu_seconds = cpuNow() - stepCpuStart_;
@@ -347,15 +340,7 @@ void Foam::couplingInterface::sendResults
     rep.sub_steps = subSteps_;
     rep.n_particles = long(particles_.size() - melts.size());
     rep.n_cells_painted = nCellsPainted;
-    for (int i = 0; i < 4; ++i)
-    {
-        rep.value[i] = reportValues_[i];
-    }
-
-    slm_msg_header dh = slm::makeHeader(SLM_MSG_DONE, step, 1);
-    dh.t0 = advance_.t0;
-    dh.t1 = runTime_.value();
-    slm::sendMsg(parent_, 0, dh, &rep, sizeof(slm_step_report));
+    driver_.send<SLM_MSG_DONE>(st, rep);
 }
 
 
@@ -363,7 +348,7 @@ void Foam::couplingInterface::sendError(const std::string& text) const
 {
     if (active_ && parent_ != MPI_COMM_NULL)
     {
-        slm::sendError(parent_, 0, text);
+        driver_.sendError(text);
     }
 }
 

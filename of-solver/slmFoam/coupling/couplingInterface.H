@@ -9,7 +9,7 @@ Description
 
     When slmFoam was started by the slm-couple driver with MPI_Comm_spawn,
     MPI_Comm_get_parent gives the intercommunicator to the driver and the
-    interface is active: rank 0 sends HELLO, then for every coupling step
+    interface is active: rank 0 sends HELLO and RANKS, then for every coupling step
     receives ADVANCE(step, t0, t1) and PARTICLES, broadcasts them to all ranks
     without spinning, and after the flow has reached t1 sends FORCES, MELT and
     DONE. STOP ends the run.
@@ -35,7 +35,7 @@ SourceFiles
 #include <string>
 #include <vector>
 
-#include "slm_couple.h"
+#include "slm_couple_mpi.hpp"
 
 #include "Time.H"
 
@@ -64,6 +64,9 @@ class couplingInterface
         //- Intercommunicator to the driver (MPI_COMM_NULL when inactive)
         MPI_Comm parent_;
 
+        //- Messages to and from the driver (rank 0 of parent_)
+        slm::Channel driver_;
+
         //- Our own duplicate of MPI_COMM_WORLD for broadcasts and gathers
         MPI_Comm world_;
 
@@ -71,8 +74,8 @@ class couplingInterface
         int rank_;
         int nRanks_;
 
-        //- Header of the current ADVANCE
-        slm_msg_header advance_;
+        //- Step, t0 and t1 of the current ADVANCE
+        slm::Stamp advance_;
 
         //- Particle states of the current step (same on all ranks)
         std::vector<slm_particle> particles_;
@@ -82,9 +85,9 @@ class couplingInterface
         double stepCpuStart_;
         double couplingSeconds_;
 
-        //- Solver figures of the DONE report (value[]): absorbed W,
-        //  transmitted W, cumulative energy-ledger error, losses W
-        double reportValues_[4];
+        //- The energy figures of the next DONE report (the other fields are
+        //  filled when it is sent)
+        slm_step_report report_;
         label subSteps_;
 
 
@@ -96,10 +99,12 @@ class couplingInterface
         //- User CPU seconds of this process
         static double cpuNow();
 
-        //- Broadcast bytes from rank 0 of world_ without spinning
-        void bcast(void* buf, long bytes) const;
+        //- Rank 0 receives the next message from the driver; every rank
+        //  returns it. A message rank 0 could not read is a fatal error on
+        //  all ranks.
+        slm::Message receive() const;
 
-        //- Send HELLO with all ranks' slm_rank_info
+        //- Send HELLO and RANKS (all ranks' slm_rank_info)
         void hello();
 
 
@@ -171,13 +176,21 @@ public:
             couplingSeconds_ += seconds;
         }
 
-        //- Set the figures of the next DONE report (slm_step_report value[])
-        void setReportValues(double v0, double v1, double v2, double v3)
+        //- Set the energy figures of the next DONE report: laser power
+        //  absorbed and transmitted (W), cumulative energy-ledger error,
+        //  surface losses (W)
+        void setReportValues
+        (
+            double absorbedW,
+            double transmittedW,
+            double ledgerError,
+            double lossesW
+        )
         {
-            reportValues_[0] = v0;
-            reportValues_[1] = v1;
-            reportValues_[2] = v2;
-            reportValues_[3] = v3;
+            report_.laser_absorbed_w = absorbedW;
+            report_.laser_transmitted_w = transmittedW;
+            report_.ledger_error = ledgerError;
+            report_.losses_w = lossesW;
         }
 
         //- Send FORCES (forces in particle order), MELT (the events) and
