@@ -8,8 +8,8 @@ use crate::results;
 use crate::solver::{local_host, SpawnSpec, Solver};
 use crate::summary::{Exchange, ProgramCost, StepRecord, Summary};
 use mpi::ffi;
-use slm_ffi::transport::{self, TransportError};
-use slm_ffi::wire::*;
+use slm_ffi::wire::{slm_hello, slm_particle, slm_rank_info, SLM_PROTOCOL_VERSION, SLM_ROLE_CFD, SLM_ROLE_DEM};
+use slm_ffi::{Channel, Message, Stamp, TransportError};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -85,6 +85,11 @@ impl<'a> Link<'a> {
             }
             TransportError::Aborted(WaitError::Incoming) => (self.solver.name, "sent a message out of turn".to_string(), self.solver.log.clone()),
             TransportError::TooLarge(n) => (self.solver.name, format!("sent a message of {n} bytes"), self.solver.log.clone()),
+            TransportError::Protocol(t) => (
+                self.solver.name,
+                format!("sent a message that does not fit the protocol: {t}; rebuild both (scripts/setup.sh)"),
+                self.solver.log.clone(),
+            ),
         };
         format!(
             "{program} {how} while the driver waited for {what} from {}.\n  log: {}\n  last lines of the log:\n{}",
@@ -94,51 +99,55 @@ impl<'a> Link<'a> {
         )
     }
 
-    /// Receive a header of `kind` from rank 0; an ERROR message from any rank becomes the
-    /// solver's own error text.
-    fn expect(&self, kind: u32, what: &str) -> Result<slm_msg_header, String> {
+    fn channel(&self) -> Channel {
+        Channel::new(self.solver.comm, 0)
+    }
+
+    /// Receive the next message from rank 0 and take its payload with `take` (one of the
+    /// `Message::into_*`); an ERROR message from any rank becomes the solver's own error text.
+    fn expect<T>(&self, what: &str, take: impl FnOnce(Message) -> Result<T, Message>) -> Result<(Stamp, T), String> {
         let mut check = self.check();
-        let (h, src) = transport::recv_header_any(self.solver.comm, &mut check).map_err(|e| self.fail(what, e))?;
-        if h.kind == SLM_MSG_ERROR as i32 {
-            let text: Vec<u8> = transport::recv_payload(self.solver.comm, src, &h, &mut check).map_err(|e| self.fail(what, e))?;
+        let r = self.channel().recv_any(&mut check).map_err(|e| self.fail(what, e))?;
+        if let Message::Error(text) = &r.message {
             return Err(format!(
-                "{} (rank {src}) reported an error: {}\n  log: {}",
+                "{} (rank {}) reported an error: {}\n  log: {}",
                 self.solver.name,
-                String::from_utf8_lossy(&text).trim(),
+                r.from,
+                text.trim(),
                 self.solver.log.display()
             ));
         }
-        if src != 0 {
-            return Err(format!("{}: protocol error: message kind {} from rank {src}; only rank 0 talks to the driver", self.solver.name, h.kind));
+        if r.from != 0 {
+            return Err(format!(
+                "{}: protocol error: {} from rank {}; only rank 0 talks to the driver",
+                self.solver.name,
+                r.message.name(),
+                r.from
+            ));
         }
-        if h.kind != kind as i32 {
-            return Err(format!("{}: protocol error: expected message kind {kind} ({what}), got {}", self.solver.name, h.kind));
-        }
-        Ok(h)
-    }
-
-    fn payload<T: transport::Record>(&self, h: &slm_msg_header, what: &str) -> Result<Vec<T>, String> {
-        let mut check = self.check();
-        transport::recv_payload(self.solver.comm, 0, h, &mut check).map_err(|e| self.fail(what, e))
+        let name = r.message.name();
+        take(r.message)
+            .map(|t| (r.stamp, t))
+            .map_err(|_| format!("{}: protocol error: expected {what}, got {name}", self.solver.name))
     }
 
     /// Send to rank 0 without blocking for good: while the send waits for the solver to
-    /// take it, the solver's processes are watched and a header coming the other way (a
+    /// take it, the solver's processes are watched and a message coming the other way (a
     /// solver that stopped to report an error) ends the wait and is read as `expect` reads it.
-    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T], what: &str) -> Result<(), String> {
-        let comm = self.solver.comm;
+    fn send(&self, stamp: Stamp, m: &Message, what: &str) -> Result<(), String> {
+        let ch = self.channel();
         let mut watch = self.check();
         let mut check = move || {
-            if transport::header_waiting(comm) {
+            if ch.message_waiting() {
                 return Err(WaitError::Incoming);
             }
             watch()
         };
-        match transport::send_msg_checked(comm, 0, h, payload, &mut check) {
+        match ch.send_checked(&stamp, m, &mut check) {
             Ok(()) => Ok(()),
             Err(TransportError::Aborted(WaitError::Incoming)) => {
-                let got = self.expect(u32::MAX, what)?;
-                Err(format!("{}: protocol error: message kind {} while the driver sent {what}", self.solver.name, got.kind))
+                let (_, got) = self.expect(what, Ok::<Message, Message>)?;
+                Err(format!("{}: protocol error: {} while the driver sent {what}", self.solver.name, got.name()))
             }
             Err(e) => Err(self.fail(&format!("it to take {what}"), e)),
         }
@@ -346,18 +355,19 @@ pub fn own_user_cpu() -> f64 {
     ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
 }
 
-fn hello(link: &Link, role: u32) -> Result<(slm_msg_header, Vec<slm_rank_info>), String> {
-    let h = link.expect(SLM_MSG_HELLO, "its HELLO")?;
-    if h.nsteps != SLM_PROTOCOL_VERSION as i64 {
+fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), String> {
+    let (_, h) = link.expect("its HELLO", Message::into_hello)?;
+    if h.version != SLM_PROTOCOL_VERSION as i32 {
         return Err(format!(
             "{} speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
-            link.solver.name, h.nsteps, SLM_PROTOCOL_VERSION
+            link.solver.name, h.version, SLM_PROTOCOL_VERSION
         ));
     }
-    if h.flags != role as i32 {
-        return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.flags));
+    if h.role != role as i32 {
+        return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.role));
     }
-    Ok((h, link.payload::<slm_rank_info>(&h, "its rank list")?))
+    let (_, ranks) = link.expect("its rank list", Message::into_ranks)?;
+    Ok((h, ranks))
 }
 
 type Links<'a> = (Link<'a>, Option<Link<'a>>);
@@ -377,10 +387,10 @@ fn couple<'a>(
         d.solver.ranks = ranks;
         // The driver checked couplingInterval against the script's timestep; LIGGGHTS
         // must run with that same step, or the DEM would drift from the CFD.
-        if (h.t0 - case.dem_timestep).abs() > 1e-9 * case.dem_timestep {
+        if (h.time_step - case.dem_timestep).abs() > 1e-9 * case.dem_timestep {
             return Err(format!(
                 "slm-dem runs with timestep {} s, but {} sets {} s",
-                h.t0,
+                h.time_step,
                 case.dem_script.display(),
                 case.dem_timestep
             ));
@@ -406,19 +416,12 @@ fn couple<'a>(
         // 1. DEM advances couplingInterval with the last forces and torques.
         let phase = Instant::now();
         if let Some(d) = &dem {
-            let mut h = transport::header(SLM_MSG_ADVANCE, k);
-            h.nsteps = case.dem_steps_per_coupling;
-            h.t0 = t0;
-            h.t1 = t1;
-            d.send::<u8>(h, &[], "ADVANCE")?;
-            let ph = d.expect(SLM_MSG_PARTICLES, "particle states")?;
-            particles = d.payload(&ph, "particle states")?;
-            let dh = d.expect(SLM_MSG_DONE, "the end of the DEM step")?;
-            let rep: Vec<slm_step_report> = d.payload(&dh, "the DEM step report")?;
-            if let Some(r) = rep.first() {
-                rec.dem_wall = r.wall_seconds;
-                rec.dem_cpu = r.cpu_seconds;
-            }
+            let advance = Stamp { step: k, nsteps: case.dem_steps_per_coupling, t0, t1, flags: 0 };
+            d.send(advance, &Message::Advance, "ADVANCE")?;
+            particles = d.expect("particle states", Message::into_particles)?.1;
+            let (_, r) = d.expect("the end of the DEM step", Message::into_done)?;
+            rec.dem_wall = r.wall_seconds;
+            rec.dem_cpu = r.cpu_seconds;
         }
         rec.n_particles = particles.len() as i64;
         rec.dem_phase = phase.elapsed().as_secs_f64();
@@ -426,38 +429,30 @@ fn couple<'a>(
 
         // 2-6. CFD paints the particles, checks melting, solves heat, interface and flow
         // up to t1 and integrates the hydrodynamic load on each particle.
-        let mut h = transport::header(SLM_MSG_ADVANCE, k);
-        h.t0 = t0;
-        h.t1 = t1;
-        cfd.send::<u8>(h, &[], "ADVANCE")?;
-        cfd.send(transport::header(SLM_MSG_PARTICLES, k), &particles, "the particles")?;
-        let fh = cfd.expect(SLM_MSG_FORCES, "particle forces")?;
-        let forces: Vec<slm_particle_force> = cfd.payload(&fh, "particle forces")?;
+        cfd.send(Stamp { step: k, t0, t1, ..Default::default() }, &Message::Advance, "ADVANCE")?;
+        cfd.send(Stamp::step(k), &Message::Particles(particles.clone()), "the particles")?;
+        let (_, forces) = cfd.expect("particle forces", Message::into_forces)?;
         if forces.len() != particles.len() {
             return Err(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len()));
         }
-        let mh = cfd.expect(SLM_MSG_MELT, "melt events")?;
-        let melts: Vec<slm_melt_event> = cfd.payload(&mh, "melt events")?;
-        let ch = cfd.expect(SLM_MSG_DONE, "the end of the CFD step")?;
-        let rep: Vec<slm_step_report> = cfd.payload(&ch, "the CFD step report")?;
-        if let Some(r) = rep.first() {
-            rec.cfd_wall = r.wall_seconds;
-            rec.cfd_cpu = r.cpu_seconds;
-            rec.cfd_coupling = r.coupling_seconds;
-            rec.cfd_sub_steps = r.sub_steps;
-            rec.cells_painted = r.n_cells_painted;
-            rec.laser_absorbed_w = r.value[0];
-            rec.laser_transmitted_w = r.value[1];
-            rec.ledger_error = r.value[2];
-            rec.losses_w = r.value[3];
-        }
+        let (_, melts) = cfd.expect("melt events", Message::into_melt)?;
+        let (_, r) = cfd.expect("the end of the CFD step", Message::into_done)?;
+        rec.cfd_wall = r.wall_seconds;
+        rec.cfd_cpu = r.cpu_seconds;
+        rec.cfd_coupling = r.coupling_seconds;
+        rec.cfd_sub_steps = r.sub_steps;
+        rec.cells_painted = r.n_cells_painted;
+        rec.laser_absorbed_w = r.laser_absorbed_w;
+        rec.laser_transmitted_w = r.laser_transmitted_w;
+        rec.ledger_error = r.ledger_error;
+        rec.losses_w = r.losses_w;
 
         rec.cfd_phase = phase.elapsed().as_secs_f64();
         // Melted particles leave DEM; the new loads apply from the next DEM step on.
         let phase = Instant::now();
         if let Some(d) = &dem {
-            d.send(transport::header(SLM_MSG_FORCES, k), &forces, "the particle forces")?;
-            d.send(transport::header(SLM_MSG_MELT, k), &melts, "the melt events")?;
+            d.send(Stamp::step(k), &Message::Forces(forces.clone()), "the particle forces")?;
+            d.send(Stamp::step(k), &Message::Melt(melts.clone()), "the melt events")?;
         }
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
@@ -497,9 +492,9 @@ fn couple<'a>(
     if let Some(d) = &dem {
         summary.programs.insert("slm-dem".into(), cost_of(d, summary, false));
     }
-    cfd.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[], "STOP")?;
+    cfd.send(Stamp::step(case.n_coupling_steps), &Message::Stop, "STOP")?;
     if let Some(d) = &dem {
-        d.send::<u8>(transport::header(SLM_MSG_STOP, case.n_coupling_steps), &[], "STOP")?;
+        d.send(Stamp::step(case.n_coupling_steps), &Message::Stop, "STOP")?;
     }
     Ok((cfd, dem))
 }

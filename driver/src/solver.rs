@@ -3,8 +3,7 @@
 
 use mpi::ffi;
 use slm_ffi::wire::slm_rank_info;
-use std::ffi::CString;
-use std::os::raw::{c_char, c_int};
+use std::os::raw::c_char;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -74,52 +73,23 @@ impl Solver {
             pid = sh_quote(&pidf),
             log = sh_quote(&log)
         ));
-        let mut argv_s: Vec<CString> = vec![CString::new("-c").unwrap(), CString::new(script).unwrap()];
-        argv_s.push(CString::new(spec.program.to_string_lossy().as_bytes()).unwrap());
-        for a in &spec.args {
-            argv_s.push(CString::new(a.as_bytes()).map_err(|_| "argument with NUL".to_string())?);
-        }
-        let mut argv: Vec<*mut c_char> = argv_s.iter().map(|s| s.as_ptr() as *mut c_char).collect();
-        argv.push(std::ptr::null_mut());
-        let cmd = CString::new("/bin/sh").unwrap();
-
-        let mut info: ffi::MPI_Info = unsafe { ffi::RSMPI_INFO_NULL };
-        let mut inter: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
-        let mut errcodes: Vec<c_int> = vec![0; spec.nprocs as usize];
-        let rc = unsafe {
-            ffi::MPI_Info_create(&mut info);
-            let set = |k: &str, v: &str| {
-                let k = CString::new(k).unwrap();
-                let v = CString::new(v).unwrap();
-                ffi::MPI_Info_set(info, k.as_ptr(), v.as_ptr());
-            };
-            if let Some(m) = &spec.map_by {
-                set("map_by", m);
-            }
-            if let Some(h) = &spec.hostfile {
-                set("hostfile", &h.to_string_lossy());
-            }
-            ffi::MPI_Comm_set_errhandler(ffi::RSMPI_COMM_SELF, ffi::RSMPI_ERRORS_RETURN);
-            let rc = ffi::MPI_Comm_spawn(
-                cmd.as_ptr(),
-                argv.as_mut_ptr(),
-                spec.nprocs,
-                info,
-                0,
-                ffi::RSMPI_COMM_SELF,
-                &mut inter,
-                errcodes.as_mut_ptr(),
-            );
-            ffi::MPI_Info_free(&mut info);
-            rc
+        let mut args = vec!["-c".to_string(), script, spec.program.to_string_lossy().to_string()];
+        args.extend(spec.args.iter().cloned());
+        let req = slm_ffi::SpawnRequest {
+            program: "/bin/sh".into(),
+            args,
+            nprocs: spec.nprocs,
+            map_by: spec.map_by.clone(),
+            hostfile: spec.hostfile.clone(),
+            wdir: None, // the script changes directory, so a missing one fails with exit 97
         };
-        let failed = errcodes.iter().filter(|&&c| c != 0).count();
-        if rc != 0 || failed > 0 {
-            return Err(format!(
+        let inter = slm_ffi::spawn(&req).map_err(|e| match e.bad_text {
+            Some(_) => format!("cannot start {}: {e}", spec.name),
+            None => format!(
                 "MPI_Comm_spawn could not start {} ({} of {} ranks failed; see {})",
-                spec.name, failed, spec.nprocs, spec.log.display()
-            ));
-        }
+                spec.name, e.failed, spec.nprocs, spec.log.display()
+            ),
+        })?;
         Ok(Solver {
             name: spec.name,
             comm: inter,

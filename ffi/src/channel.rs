@@ -164,6 +164,15 @@ impl Channel {
     }
 }
 
+/// The bytes the channel sends for a message: the header, then the payload. For tests that
+/// compare what crossed the wire; programs send with a Channel.
+pub fn to_wire(stamp: &Stamp, m: &Message) -> Vec<u8> {
+    let f = Frame::of(stamp, m);
+    let mut out = transport::bytes_of(std::slice::from_ref(&f.header)).to_vec();
+    out.extend_from_slice(&f.payload);
+    out
+}
+
 /// Broadcast a message from `root` of `world` (an intracommunicator: a program's own ranks)
 /// to all its ranks, with sleeping waits. `root` passes `Some`; the others get its message.
 pub fn bcast<E>(world: ffi::MPI_Comm, root: i32, msg: Option<(Stamp, Message)>) -> Result<(Stamp, Message), TransportError<E>> {

@@ -30,7 +30,7 @@ pub mod channel;
 pub mod spawn;
 pub mod transport;
 
-pub use channel::{bcast, Channel, Received, Stamp};
+pub use channel::{bcast, to_wire, Channel, Received, Stamp};
 pub use messages::{Arity, Kind, Message};
 pub use spawn::{spawn, SpawnError, SpawnRequest};
 pub use transport::TransportError;

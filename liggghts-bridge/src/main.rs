@@ -15,8 +15,9 @@ mod shim {
 
 use mpi::ffi;
 use mpi::traits::*;
-use slm_ffi::transport::{bcast_nospin, header, recv_header, recv_payload, send_msg};
-use slm_ffi::wire::*;
+use slm_ffi::transport::bcast_nospin;
+use slm_ffi::wire::{slm_hello, slm_particle, slm_particle_force, slm_rank_info, SLM_PROTOCOL_VERSION, SLM_ROLE_DEM};
+use slm_ffi::{Channel, Message, Stamp};
 use std::ffi::{CStr, CString};
 use std::os::raw::c_int;
 use std::path::PathBuf;
@@ -206,84 +207,31 @@ fn no_check() -> Result<(), NoErr> {
     Ok(())
 }
 
-/// Rank 0 receives the next request from the driver; every rank returns it (header + payload
-/// bytes) after a sleeping broadcast.
-fn next_request(world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32) -> (slm_msg_header, Vec<u8>) {
-    let mut hdr = slm_msg_header::default();
-    let mut payload: Vec<u8> = Vec::new();
-    if me == 0 {
-        hdr = match recv_header::<NoErr>(parent, 0, &mut no_check) {
-            Ok(h) => h,
-            Err(_) => too_large_request(),
-        };
-        let size = record_size(hdr.kind);
-        if hdr.count > 0 && size > 0 {
-            // Receive as bytes: count * record size.
-            let mut h2 = hdr;
-            h2.count = hdr.count * size as i64;
-            match recv_payload::<u8, NoErr>(parent, 0, &h2, &mut no_check) {
-                Ok(p) => payload = p,
-                Err(_) => hdr = too_large_request(),
-            }
-        }
-    }
-    bcast_nospin(world, 0, std::slice::from_mut(&mut hdr));
-    let size = record_size(hdr.kind);
-    if hdr.count > 0 && size > 0 {
-        payload.resize(hdr.count as usize * size, 0);
-        bcast_nospin(world, 0, &mut payload);
-    }
-    (hdr, payload)
-}
-
-/// Marks a request rank 0 could not receive (payload over 2 GiB); every rank then fails.
-const KIND_TOO_LARGE: i32 = -2;
-
-fn too_large_request() -> slm_msg_header {
-    slm_msg_header { kind: KIND_TOO_LARGE, ..Default::default() }
-}
-
-fn record_size(kind: i32) -> usize {
-    match kind as u32 {
-        SLM_MSG_FORCES => std::mem::size_of::<slm_particle_force>(),
-        SLM_MSG_MELT => std::mem::size_of::<slm_melt_event>(),
-        SLM_MSG_PARTICLES => std::mem::size_of::<slm_particle>(),
-        _ => 0,
-    }
-}
-
-fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
-    let n = bytes.len() / std::mem::size_of::<T>();
-    let mut v = vec![T::default(); n];
-    unsafe {
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>());
-    }
-    v
-}
-
-fn kind_name(kind: i32) -> &'static str {
-    match kind as u32 {
-        SLM_MSG_HELLO => "HELLO",
-        SLM_MSG_ADVANCE => "ADVANCE",
-        SLM_MSG_PARTICLES => "PARTICLES",
-        SLM_MSG_FORCES => "FORCES",
-        SLM_MSG_MELT => "MELT",
-        SLM_MSG_DONE => "DONE",
-        SLM_MSG_STOP => "STOP",
-        SLM_MSG_ERROR => "ERROR",
-        _ => "unknown",
-    }
+/// Rank 0 receives the next request from the driver; every rank returns it after a sleeping
+/// broadcast. A request rank 0 could not read becomes an ERROR here, so that every rank
+/// fails alike (the driver itself sends no ERROR).
+fn next_request(world: ffi::MPI_Comm, driver: &Channel, me: i32) -> (Stamp, Message) {
+    let held = (me == 0).then(|| {
+        driver.recv::<NoErr>(&mut no_check).unwrap_or_else(|e| {
+            (Stamp::step(-1), Message::Error(format!("a message from the driver could not be read: {e}")))
+        })
+    });
+    slm_ffi::bcast::<NoErr>(world, 0, held).unwrap_or_else(|e| (Stamp::step(-1), Message::Error(e.to_string())))
 }
 
 /// Serve the driver until STOP. Returns Ok after STOP (restart written).
-fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks: i32) -> Result<(), Failure> {
+fn serve(dem: &Dem, world: ffi::MPI_Comm, driver: &Channel, me: i32, nranks: i32) -> Result<(), Failure> {
     let infos = gather_rank_info(world, me, nranks);
     if me == 0 {
-        let mut h = header(SLM_MSG_HELLO, -1);
-        h.flags = SLM_ROLE_DEM as i32;
-        h.nsteps = SLM_PROTOCOL_VERSION as i64;
-        h.t0 = dem.timestep();
-        let _ = send_msg::<_, NoErr>(parent, 0, h, &infos);
+        let hello = slm_hello {
+            version: SLM_PROTOCOL_VERSION as i32,
+            role: SLM_ROLE_DEM as i32,
+            nranks: nranks as i64,
+            time_step: dem.timestep(),
+            start_time: dem.time(),
+        };
+        let _ = driver.send::<NoErr>(&Stamp::step(-1), &Message::Hello(hello));
+        let _ = driver.send::<NoErr>(&Stamp::step(-1), &Message::Ranks(infos));
     }
     // DEM time not integrated by LIGGGHTS because no particle was left: LIGGGHTS 3.8 refuses
     // to run with no atoms ("Atom types must start from 1 for granular simulations"), but
@@ -291,9 +239,9 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
     let mut idle_time = 0.0;
     let mut idle_noted = false;
     loop {
-        let (hdr, payload) = next_request(world, parent, me);
-        match hdr.kind as u32 {
-            SLM_MSG_ADVANCE => {
+        let (hdr, request) = next_request(world, driver, me);
+        match request {
+            Message::Advance => {
                 if hdr.nsteps < 0 {
                     return Err(Failure::bridge(format!(
                         "ADVANCE of step {} asks for {} DEM steps",
@@ -318,35 +266,27 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
                 let t_run = wall.elapsed().as_secs_f64();
                 let parts = dem.gather(me == 0)?;
                 if me == 0 {
-                    let mut h = header(SLM_MSG_PARTICLES, hdr.step);
-                    h.t0 = t0;
-                    h.t1 = dem.time() + idle_time;
-                    h.nsteps = hdr.nsteps;
-                    let _ = send_msg::<_, NoErr>(parent, 0, h, &parts);
-                    let report = slm_step_report {
+                    let n_particles = parts.len() as i64;
+                    let t1 = dem.time() + idle_time;
+                    let st = Stamp { step: hdr.step, nsteps: hdr.nsteps, t0, t1, flags: 0 };
+                    let _ = driver.send::<NoErr>(&st, &Message::Particles(parts));
+                    let report = slm_ffi::wire::slm_step_report {
                         wall_seconds: wall.elapsed().as_secs_f64(),
                         cpu_seconds: user_cpu_seconds() - cpu,
                         coupling_seconds: wall.elapsed().as_secs_f64() - t_run,
                         sub_steps: hdr.nsteps,
-                        n_particles: parts.len() as i64,
+                        n_particles,
                         ..Default::default()
                     };
-                    let mut d = header(SLM_MSG_DONE, hdr.step);
-                    d.t0 = t0;
-                    d.t1 = dem.time() + idle_time;
-                    let _ = send_msg::<_, NoErr>(parent, 0, d, std::slice::from_ref(&report));
+                    let _ = driver.send::<NoErr>(&Stamp { nsteps: 0, ..st }, &Message::Done(report));
                 }
             }
-            SLM_MSG_FORCES => {
-                let f: Vec<slm_particle_force> = records(&payload);
-                dem.set_forces(&f)?;
-            }
-            SLM_MSG_MELT => {
-                let m: Vec<slm_melt_event> = records(&payload);
+            Message::Forces(f) => dem.set_forces(&f)?,
+            Message::Melt(m) => {
                 let ids: Vec<i64> = m.iter().map(|e| e.id).collect();
                 dem.delete(&ids)?;
             }
-            SLM_MSG_STOP => {
+            Message::Stop => {
                 if !dem.has_restart_output() {
                     if me == 0 {
                         std::fs::create_dir_all("post").map_err(|e| {
@@ -366,14 +306,12 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, parent: ffi::MPI_Comm, me: i32, nranks
                 }
                 return Ok(());
             }
-            _ if hdr.kind == KIND_TOO_LARGE => {
-                return Err(Failure::bridge("a message from the driver is larger than 2 GiB"))
-            }
+            Message::Error(text) => return Err(Failure::bridge(text)),
             other => {
                 return Err(Failure::bridge(format!(
                     "slm-dem got message kind {} ({}) from the driver; it expects ADVANCE, FORCES, MELT or STOP",
-                    other,
-                    kind_name(hdr.kind)
+                    other.kind() as i32,
+                    other.name()
                 )))
             }
         }
@@ -429,9 +367,7 @@ fn dem_world(_dem: &Dem) -> ffi::MPI_Comm {
 }
 
 fn send_error(parent: ffi::MPI_Comm, text: &str) {
-    let mut h = header(SLM_MSG_ERROR, -1);
-    h.flags = SLM_ROLE_DEM as i32;
-    let _ = send_msg::<_, NoErr>(parent, 0, h, text.as_bytes());
+    let _ = Channel::new(parent, 0).send::<NoErr>(&Stamp::step(-1), &Message::Error(text.to_string()));
 }
 
 fn main() -> ExitCode {
@@ -508,7 +444,7 @@ fn main() -> ExitCode {
             }
         }
         if spawned {
-            if let Err(f) = serve(&dem, world, parent, me, nranks) {
+            if let Err(f) = serve(&dem, world, &Channel::new(parent, 0), me, nranks) {
                 return Err((f, Some(dem)));
             }
         }

@@ -7,10 +7,8 @@
 //! `harness = false`: MPI is initialised once, on the main thread.
 
 use mpi::ffi;
-use slm_ffi::transport::{header, recv_header, recv_payload, send_msg};
 use slm_ffi::wire::*;
-use std::ffi::CString;
-use std::os::raw::{c_char, c_int};
+use slm_ffi::{Channel, Message, SpawnRequest, Stamp};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -36,39 +34,20 @@ fn mass(p: &slm_particle) -> f64 {
 }
 
 struct Child {
-    comm: ffi::MPI_Comm,
+    ch: Channel,
     pids: Vec<i32>,
 }
 
 fn spawn(case: &Path, script: &str, np: i32) -> Child {
-    let exe = CString::new(env!("CARGO_BIN_EXE_slm-dem")).unwrap();
-    let args: Vec<CString> = ["--case", case.to_str().unwrap(), "--script", script, "--log", "log.test"]
-        .iter()
-        .map(|s| CString::new(*s).unwrap())
-        .collect();
-    let mut argv: Vec<*mut c_char> = args.iter().map(|a| a.as_ptr() as *mut c_char).collect();
-    argv.push(std::ptr::null_mut());
-    let mut comm: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
-    let mut errcodes = vec![0 as c_int; np as usize];
-    let rc = unsafe {
-        ffi::MPI_Comm_spawn(
-            exe.as_ptr(),
-            argv.as_mut_ptr(),
-            np,
-            ffi::RSMPI_INFO_NULL,
-            0,
-            ffi::RSMPI_COMM_SELF,
-            &mut comm,
-            errcodes.as_mut_ptr(),
-        )
-    };
-    assert_eq!(rc, 0, "MPI_Comm_spawn failed");
-    Child { comm, pids: Vec::new() }
+    let args = ["--case", case.to_str().unwrap(), "--script", script, "--log", "log.test"].map(String::from).to_vec();
+    let req = SpawnRequest { program: env!("CARGO_BIN_EXE_slm-dem").into(), args, nprocs: np, ..Default::default() };
+    let comm = slm_ffi::spawn(&req).expect("MPI_Comm_spawn failed");
+    Child { ch: Channel::new(comm, 0), pids: Vec::new() }
 }
 
 impl Child {
     /// The next message (from any DEM rank: an Error::one may come from a non-root rank).
-    fn recv(&self) -> (slm_msg_header, Vec<u8>) {
+    fn recv(&self) -> (Stamp, Message) {
         let deadline = Instant::now() + Duration::from_secs(120);
         let mut check = || {
             if Instant::now() > deadline {
@@ -77,62 +56,49 @@ impl Child {
                 Ok(())
             }
         };
-        let src = unsafe { ffi::RSMPI_ANY_SOURCE };
-        let hdr = recv_header(self.comm, src, &mut check).unwrap();
-        let size = match hdr.kind as u32 {
-            SLM_MSG_HELLO => std::mem::size_of::<slm_rank_info>(),
-            SLM_MSG_PARTICLES => std::mem::size_of::<slm_particle>(),
-            SLM_MSG_DONE => std::mem::size_of::<slm_step_report>(),
-            _ => 1,
-        };
-        let mut h2 = hdr;
-        h2.count = hdr.count * size as i64;
-        let bytes = recv_payload::<u8, _>(self.comm, src, &h2, &mut check).unwrap();
-        (hdr, bytes)
+        let r = self.ch.recv_any(&mut check).unwrap_or_else(|e| panic!("{e}"));
+        (r.stamp, r.message)
     }
 
-    fn expect(&self, kind: u32) -> (slm_msg_header, Vec<u8>) {
-        let (h, b) = self.recv();
-        if h.kind as u32 == SLM_MSG_ERROR {
-            panic!("slm-dem sent ERROR: {}", String::from_utf8_lossy(&b));
+    fn expect<T>(&self, take: impl FnOnce(Message) -> Result<T, Message>) -> (Stamp, T) {
+        let (st, m) = self.recv();
+        if let Message::Error(text) = &m {
+            panic!("slm-dem sent ERROR: {text}");
         }
-        assert_eq!(h.kind as u32, kind, "unexpected message kind");
-        (h, b)
+        let name = m.name();
+        (st, take(m).unwrap_or_else(|_| panic!("unexpected message {name}")))
     }
 
     fn expect_error(&self) -> String {
-        let (h, b) = self.recv();
-        assert_eq!(h.kind as u32, SLM_MSG_ERROR, "expected ERROR, got kind {}", h.kind);
-        String::from_utf8_lossy(&b).into_owned()
+        match self.recv() {
+            (_, Message::Error(text)) => text,
+            (_, m) => panic!("expected ERROR, got {}", m.name()),
+        }
     }
 
-    fn send<T: slm_ffi::transport::Record>(&self, h: slm_msg_header, payload: &[T]) {
-        send_msg::<T, ()>(self.comm, 0, h, payload).unwrap();
+    fn send(&self, st: Stamp, m: Message) {
+        self.ch.send::<()>(&st, &m).unwrap();
     }
 
     fn advance(&self, step: i64, nsteps: i64) -> (Vec<slm_particle>, slm_step_report) {
-        let mut h = header(SLM_MSG_ADVANCE, step);
-        h.nsteps = nsteps;
-        self.send::<u8>(h, &[]);
-        let (ph, pb) = self.expect(SLM_MSG_PARTICLES);
+        self.send(Stamp { nsteps, ..Stamp::step(step) }, Message::Advance);
+        let (ph, parts) = self.expect(Message::into_particles);
         assert_eq!(ph.step, step);
-        let parts: Vec<slm_particle> = records(&pb);
-        assert_eq!(parts.len() as i64, ph.count);
-        let (_, db) = self.expect(SLM_MSG_DONE);
-        let rep: Vec<slm_step_report> = records(&db);
-        (parts, rep[0])
+        let (_, rep) = self.expect(Message::into_done);
+        (parts, rep)
     }
 
-    fn hello(&mut self) -> (slm_msg_header, Vec<slm_rank_info>) {
-        let (h, b) = self.expect(SLM_MSG_HELLO);
-        let ranks: Vec<slm_rank_info> = records(&b);
+    fn hello(&mut self) -> (slm_hello, Vec<slm_rank_info>) {
+        let (_, h) = self.expect(Message::into_hello);
+        let (_, ranks) = self.expect(Message::into_ranks);
         self.pids = ranks.iter().map(|r| r.pid).collect();
         (h, ranks)
     }
 
     /// Disconnect, then wait until the DEM processes are gone (their slots are free again).
-    fn disconnect(mut self) {
-        unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
+    fn disconnect(self) {
+        let mut comm = self.ch.comm();
+        unsafe { ffi::MPI_Comm_disconnect(&mut comm) };
         let deadline = Instant::now() + Duration::from_secs(30);
         for &pid in &self.pids {
             while unsafe { libc::kill(pid, 0) } == 0 {
@@ -141,15 +107,6 @@ impl Child {
             }
         }
     }
-}
-
-fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
-    let n = bytes.len() / std::mem::size_of::<T>();
-    let mut v = vec![T::default(); n];
-    unsafe {
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>())
-    };
-    v
 }
 
 fn close(a: f64, b: f64, tol: f64, what: &str) {
@@ -174,10 +131,11 @@ fn coupled_run(tmp: &Path, np: i32) {
     let mut child = spawn(&case, "in.liggghts_run", np);
 
     let (h, ranks) = child.hello();
-    assert_eq!(h.flags, SLM_ROLE_DEM as i32);
-    assert_eq!(h.nsteps, SLM_PROTOCOL_VERSION as i64);
-    assert_eq!(h.count, np as i64);
-    close(h.t0, DT, 1e-12, "DEM timestep");
+    assert_eq!(h.role, SLM_ROLE_DEM as i32);
+    assert_eq!(h.version, SLM_PROTOCOL_VERSION as i32);
+    assert_eq!(h.nranks, np as i64);
+    assert_eq!(ranks.len(), np as usize);
+    close(h.time_step, DT, 1e-12, "DEM timestep");
     assert_eq!(ranks.iter().map(|r| r.rank).collect::<Vec<_>>(), (0..np).collect::<Vec<_>>());
 
     // 0. While the driver keeps it waiting, no DEM rank spins.
@@ -227,7 +185,7 @@ fn coupled_run(tmp: &Path, np: i32) {
         slm_particle_force { id: 5, force: [m5 * 1.0, 0.0, 2.0 * m5 * G], ..Default::default() },
         slm_particle_force { id: 6, torque: [0.0, 0.0, i6 * alpha], ..Default::default() },
     ];
-    child.send(header(SLM_MSG_FORCES, 0), &forces);
+    child.send(Stamp::step(0), Message::Forces(forces.to_vec()));
     let (p, _) = child.advance(1, 1000);
     let q5 = by_id(&p, 5);
     close(q5.x[0] - p5.x[0], 0.5 * 1.0 * t * t, 1e-6, "x drift under Fx");
@@ -241,9 +199,9 @@ fn coupled_run(tmp: &Path, np: i32) {
     close(by_id(&p, 6).omega[2], alpha * 2.0 * t, 1e-6, "torque persists");
 
     // 4. Replace the loads by an empty set (all zero), then melt particle 3.
-    child.send::<slm_particle_force>(header(SLM_MSG_FORCES, 2), &[]);
-    let melt = [slm_melt_event { id: 3, ..Default::default() }];
-    child.send(header(SLM_MSG_MELT, 2), &melt);
+    child.send(Stamp::step(2), Message::Forces(Vec::new()));
+    let melt = vec![slm_melt_event { id: 3, ..Default::default() }];
+    child.send(Stamp::step(2), Message::Melt(melt));
     let before = p.clone();
     let (p, rep) = child.advance(3, 10);
     assert_eq!(rep.n_particles, 7);
@@ -261,27 +219,23 @@ fn coupled_run(tmp: &Path, np: i32) {
     // 5. Melt the last seven. LIGGGHTS 3.8 refuses to run with no atoms; slm-dem stops running
     // it and keeps the DEM clock: two more steps, each 10 DEM steps long, with no particle.
     let rest: Vec<slm_melt_event> = p.iter().map(|q| slm_melt_event { id: q.id, ..Default::default() }).collect();
-    child.send(header(SLM_MSG_MELT, 3), &rest);
+    child.send(Stamp::step(3), Message::Melt(rest));
     for k in 0..2 {
-        let mut h = header(SLM_MSG_ADVANCE, 4 + k);
-        h.nsteps = 10;
-        child.send::<u8>(h, &[]);
-        let (ph, pb) = child.expect(SLM_MSG_PARTICLES);
+        child.send(Stamp { nsteps: 10, ..Stamp::step(4 + k) }, Message::Advance);
+        let (ph, pb) = child.expect(Message::into_particles);
         assert_eq!(ph.step, 4 + k);
-        assert_eq!(ph.count, 0, "particles left after the last melt");
-        assert!(records::<slm_particle>(&pb).is_empty());
+        assert!(pb.is_empty(), "particles left after the last melt");
         let t_k = t4 + (k as f64) * 10.0 * DT;
         close(ph.t0, t_k, 1e-9, "DEM clock at the start of an empty step");
         close(ph.t1, t_k + 10.0 * DT, 1e-9, "DEM clock at the end of an empty step");
-        let (_, db) = child.expect(SLM_MSG_DONE);
-        let rep: Vec<slm_step_report> = records(&db);
-        assert_eq!(rep[0].n_particles, 0);
-        assert_eq!(rep[0].sub_steps, 10);
+        let (_, rep) = child.expect(Message::into_done);
+        assert_eq!(rep.n_particles, 0);
+        assert_eq!(rep.sub_steps, 10);
     }
     println!("np={np}: no particle left: the DEM clock goes on");
 
     // 6. STOP: restart written, clean exit.
-    child.send::<u8>(header(SLM_MSG_STOP, 6), &[]);
+    child.send(Stamp::step(6), Message::Stop);
     child.disconnect();
     let restart = case.join("DEM/post/restart.final");
     let deadline = Instant::now() + Duration::from_secs(30);
@@ -308,8 +262,8 @@ fn bad_force_id(tmp: &Path, np: i32) {
     let case = case_dir(tmp, &format!("badid{np}"), |s| s);
     let mut child = spawn(&case, "in.liggghts_run", np);
     child.hello();
-    let f = [slm_particle_force { id: 99, force: [1e-9, 0.0, 0.0], ..Default::default() }];
-    child.send(header(SLM_MSG_FORCES, 0), &f);
+    let f = vec![slm_particle_force { id: 99, force: [1e-9, 0.0, 0.0], ..Default::default() }];
+    child.send(Stamp::step(0), Message::Forces(f));
     let e = child.expect_error();
     assert!(e.contains("99"), "error text: {e}");
     println!("np={np}: ERROR for an unknown id: {}", e.lines().next().unwrap_or(""));
@@ -322,8 +276,8 @@ fn missing_fix(tmp: &Path, np: i32) {
     });
     let mut child = spawn(&case, "in.liggghts_run", np);
     child.hello();
-    let f = [slm_particle_force { id: 1, force: [1e-9, 0.0, 0.0], ..Default::default() }];
-    child.send(header(SLM_MSG_FORCES, 0), &f);
+    let f = vec![slm_particle_force { id: 1, force: [1e-9, 0.0, 0.0], ..Default::default() }];
+    child.send(Stamp::step(0), Message::Forces(f));
     let e = child.expect_error();
     assert!(e.contains("fix cfd all couple/cfd couple_every 0 mpi"), "error text: {e}");
     println!("np={np}: ERROR without the coupling fixes: {}", e.lines().next().unwrap_or(""));

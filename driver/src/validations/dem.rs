@@ -11,10 +11,8 @@ use crate::harness::{Figure, Scratch};
 use crate::validate::Validation;
 use mpi::ffi;
 use serde_json::{json, Value};
-use slm_ffi::transport::{header, recv_header, recv_payload, send_msg, Record};
-use slm_ffi::wire::*;
-use std::ffi::CString;
-use std::os::raw::{c_char, c_int};
+use slm_ffi::wire::{slm_melt_event, slm_particle, slm_particle_force};
+use slm_ffi::{Channel, Message, SpawnRequest, Stamp};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -178,93 +176,58 @@ fn bed(_quick: bool) -> Result<Vec<Figure>, Failure> {
 // ------------------------------------------------------------------ the probe (child process)
 
 struct Child {
-    comm: ffi::MPI_Comm,
-}
-
-fn records<T: Copy + Default>(bytes: &[u8]) -> Vec<T> {
-    let n = bytes.len() / std::mem::size_of::<T>();
-    let mut v = vec![T::default(); n];
-    unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), v.as_mut_ptr() as *mut u8, n * std::mem::size_of::<T>()) };
-    v
+    ch: Channel,
 }
 
 impl Child {
     fn spawn(case: &Path, np: i32, vars: &[(&str, String)]) -> Result<Child, String> {
         let env = crate::env::Environment::discover();
         let exe = env.slm_dem.ok_or("slm-dem is not built")?;
-        let exe = CString::new(exe.to_string_lossy().as_bytes()).unwrap();
-        let mut a: Vec<String> = ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")]
+        let mut args: Vec<String> = ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")]
             .iter()
             .map(|s| s.to_string())
             .collect();
         for (k, v) in vars {
-            a.extend(["--var".to_string(), k.to_string(), v.clone()]);
+            args.extend(["--var".to_string(), k.to_string(), v.clone()]);
         }
-        let args: Vec<CString> = a.iter().map(|s| CString::new(s.as_str()).unwrap()).collect();
-        let mut argv: Vec<*mut c_char> = args.iter().map(|a| a.as_ptr() as *mut c_char).collect();
-        argv.push(std::ptr::null_mut());
-        let mut comm: ffi::MPI_Comm = unsafe { ffi::RSMPI_COMM_NULL };
-        let mut errcodes = vec![0 as c_int; np as usize];
-        let rc = unsafe {
-            let mut info: ffi::MPI_Info = ffi::RSMPI_INFO_NULL;
-            ffi::MPI_Info_create(&mut info);
-            let (k, v) = (CString::new("map_by").unwrap(), CString::new("slot:OVERSUBSCRIBE").unwrap());
-            ffi::MPI_Info_set(info, k.as_ptr(), v.as_ptr());
-            let rc = ffi::MPI_Comm_spawn(exe.as_ptr(), argv.as_mut_ptr(), np, info, 0, ffi::RSMPI_COMM_SELF, &mut comm, errcodes.as_mut_ptr());
-            ffi::MPI_Info_free(&mut info);
-            rc
-        };
-        if rc != 0 || errcodes.iter().any(|&c| c != 0) {
-            return Err("MPI_Comm_spawn of slm-dem failed".into());
-        }
-        Ok(Child { comm })
+        let req = SpawnRequest { program: exe, args, nprocs: np, map_by: Some("slot:OVERSUBSCRIBE".into()), ..Default::default() };
+        let comm = slm_ffi::spawn(&req).map_err(|e| format!("MPI_Comm_spawn of slm-dem failed: {e}"))?;
+        Ok(Child { ch: Channel::new(comm, 0) })
     }
 
-    fn recv(&self) -> Result<(slm_msg_header, Vec<u8>), String> {
+    /// The next message, from any DEM rank (an ERROR may come from any of them).
+    fn recv(&self) -> Result<(Stamp, Message), String> {
         let deadline = Instant::now() + Duration::from_secs(120);
         let mut check = || if Instant::now() > deadline { Err("no message from slm-dem within 120 s") } else { Ok(()) };
-        let src = unsafe { ffi::RSMPI_ANY_SOURCE };
-        let hdr = recv_header(self.comm, src, &mut check).map_err(|e| format!("{e:?}"))?;
-        let size = match hdr.kind as u32 {
-            SLM_MSG_HELLO => std::mem::size_of::<slm_rank_info>(),
-            SLM_MSG_PARTICLES => std::mem::size_of::<slm_particle>(),
-            SLM_MSG_DONE => std::mem::size_of::<slm_step_report>(),
-            _ => 1,
-        };
-        let mut h2 = hdr;
-        h2.count = hdr.count * size as i64;
-        let bytes = recv_payload::<u8, _>(self.comm, src, &h2, &mut check).map_err(|e| format!("{e:?}"))?;
-        if hdr.kind as u32 == SLM_MSG_ERROR {
-            return Err(format!("slm-dem sent ERROR: {}", String::from_utf8_lossy(&bytes)));
+        let r = self.ch.recv_any(&mut check).map_err(|e| e.to_string())?;
+        if let Message::Error(text) = &r.message {
+            return Err(format!("slm-dem sent ERROR: {text}"));
         }
-        Ok((hdr, bytes))
+        Ok((r.stamp, r.message))
     }
 
-    fn expect(&self, kind: u32) -> Result<(slm_msg_header, Vec<u8>), String> {
-        let (h, b) = self.recv()?;
-        if h.kind as u32 != kind {
-            return Err(format!("expected message kind {kind}, got {}", h.kind));
-        }
-        Ok((h, b))
+    fn expect<T>(&self, what: &str, take: impl FnOnce(Message) -> Result<T, Message>) -> Result<(Stamp, T), String> {
+        let (st, m) = self.recv()?;
+        let name = m.name();
+        take(m).map(|t| (st, t)).map_err(|_| format!("expected {what}, got {name}"))
     }
 
-    fn send<T: Record>(&self, h: slm_msg_header, p: &[T]) {
-        let _ = send_msg::<T, ()>(self.comm, 0, h, p);
+    fn send(&self, st: Stamp, m: &Message) {
+        let _ = self.ch.send::<()>(&st, m);
     }
 
     /// ADVANCE n steps: (particles, time after).
     fn advance(&self, step: i64, n: i64) -> Result<(Vec<slm_particle>, f64), String> {
-        let mut h = header(SLM_MSG_ADVANCE, step);
-        h.nsteps = n;
-        self.send::<u8>(h, &[]);
-        let (ph, pb) = self.expect(SLM_MSG_PARTICLES)?;
-        self.expect(SLM_MSG_DONE)?;
-        Ok((records(&pb), ph.t1))
+        self.send(Stamp { nsteps: n, ..Stamp::step(step) }, &Message::Advance);
+        let (ph, p) = self.expect("PARTICLES", Message::into_particles)?;
+        self.expect("DONE", Message::into_done)?;
+        Ok((p, ph.t1))
     }
 
-    fn stop(mut self) -> Result<(), String> {
-        self.send::<u8>(header(SLM_MSG_STOP, -1), &[]);
-        unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
+    fn stop(self) -> Result<(), String> {
+        self.send(Stamp::step(-1), &Message::Stop);
+        let mut comm = self.ch.comm();
+        unsafe { ffi::MPI_Comm_disconnect(&mut comm) };
         Ok(())
     }
 }
@@ -283,7 +246,7 @@ fn probe_motion(c: &Child) -> Result<Value, String> {
     let m = mass(&a3);
     let mut f = slm_particle_force { id: 3, ..Default::default() };
     f.force = [m * 1.0, 0.0, 2.0 * m * G];
-    c.send(header(SLM_MSG_FORCES, 0), &[f]);
+    c.send(Stamp::step(0), &Message::Forces(vec![f]));
     let (p1, t) = c.advance(1, 2000)?;
     let (b1, b2, b3) = (by_id(&p1, 1)?, by_id(&p1, 2)?, by_id(&p1, 3)?);
     // Bounce: speed at contact from the start (energy, gravity included), speed after the
@@ -311,7 +274,7 @@ fn probe_delete(c: &Child) -> Result<Value, String> {
     del.extend(p1.iter().filter(|p| p.x[0] > 5e-4).map(|p| p.id).step_by(4).take(3));
     let k_high = p1.iter().filter(|p| del.contains(&p.id) && p.x[0] > 5e-4).count();
     let events: Vec<slm_melt_event> = del.iter().map(|&id| slm_melt_event { id, ..Default::default() }).collect();
-    c.send(header(SLM_MSG_MELT, 1), &events);
+    c.send(Stamp::step(1), &Message::Melt(events));
     let (p2, _) = c.advance(2, 0)?;
     let survivors: Vec<&slm_particle> = p1.iter().filter(|p| !del.contains(&p.id)).collect();
     let mism = survivors.iter().zip(&p2).filter(|(a, b)| a.id != b.id).count() + survivors.len().abs_diff(p2.len());
@@ -350,15 +313,17 @@ fn probe_bench(c: &Child, rounds: usize) -> Result<Value, String> {
     let (p, _) = c.advance(0, 0)?;
     let forces: Vec<slm_particle_force> =
         p.iter().map(|q| slm_particle_force { id: q.id, force: [1e-12, 0.0, 0.0], ..Default::default() }).collect();
-    c.send(header(SLM_MSG_FORCES, 0), &forces);
+    let n_forces = forces.len();
+    let forces = Message::Forces(forces);
+    c.send(Stamp::step(0), &forces);
     c.advance(0, 0)?; // warm-up round
     let t0 = Instant::now();
     for k in 0..rounds {
         let (p, _) = c.advance(k as i64 + 1, 0)?;
-        if p.len() != forces.len() {
-            return Err(format!("{} particles, expected {}", p.len(), forces.len()));
+        if p.len() != n_forces {
+            return Err(format!("{} particles, expected {}", p.len(), n_forces));
         }
-        c.send(header(SLM_MSG_FORCES, k as i64 + 1), &forces);
+        c.send(Stamp::step(k as i64 + 1), &forces);
     }
     c.advance(rounds as i64 + 1, 0)?; // the last scatter is done when this answers
     let per = t0.elapsed().as_secs_f64() / rounds as f64;
@@ -377,7 +342,8 @@ pub fn probe_main(kind: &str, case: &Path, np: i32, n: Option<i64>) -> i32 {
             _ => vec![],
         };
         let c = Child::spawn(case, np, &vars)?;
-        let (_h, _) = c.expect(SLM_MSG_HELLO)?;
+        c.expect("HELLO", Message::into_hello)?;
+        c.expect("RANKS", Message::into_ranks)?;
         let v = match kind {
             "motion" => probe_motion(&c)?,
             "delete" => probe_delete(&c)?,
