@@ -1,8 +1,9 @@
 /*
  * slm_couple.h -- the one definition of what crosses between the slm-couple programs.
  *
- * The driver (Rust, bindgen makes its types from this file), slmFoam (C++) and slm-dem
- * (Rust main over a C++ shim) all include this header. Nothing else defines the wire layout.
+ * The driver (Rust: bindgen makes its structs from this file, ffi/build.rs its Kind and
+ * Message enums from the table SLM_MESSAGES), slmFoam (C++) and slm-dem (Rust main over a
+ * C++ shim) all include this header. Nothing else defines the wire layout.
  *
  * Transport: MPI over the intercommunicators made by MPI_Comm_spawn. The driver talks only
  * to rank 0 of each solver; a solver's rank 0 gathers/scatters inside its own world.
@@ -106,10 +107,10 @@ enum slm_msg_kind { SLM_MESSAGES(SLM_X_KIND_) };
 
 typedef struct slm_msg_header {
     int32_t kind;   /* SLM_MSG_* */
-    int32_t flags;  /* kind-specific; 0 unless stated */
-    int64_t step;   /* coupling step index, 0-based */
-    int64_t count;  /* number of payload records */
-    int64_t nsteps; /* kind-specific (see above) */
+    int32_t flags;  /* reserved, 0 */
+    int64_t step;   /* coupling step index, 0-based (-1 outside the steps) */
+    int64_t count;  /* number of payload records (1 for a ONE kind, 0 for NONE) */
+    int64_t nsteps; /* ADVANCE to the DEM and its PARTICLES: DEM steps; 0 otherwise */
     double t0;      /* start time of the step, s */
     double t1;      /* end time of the step, s */
 } slm_msg_header;

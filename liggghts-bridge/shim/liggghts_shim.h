@@ -53,9 +53,10 @@ int slm_lig_run(slm_lig *h, int64_t nsteps);
 double slm_lig_timestep(slm_lig *h);  /* DEM time step, s */
 double slm_lig_time(slm_lig *h);      /* simulation time, s */
 int64_t slm_lig_ntimestep(slm_lig *h);
+/* Global number of particles (atom->natoms, the same on every rank; collective-free). */
 int64_t slm_lig_natoms(slm_lig *h);
 /* The simulation box (domain->boxlo/boxhi) and which directions are periodic (collective-free). */
-void slm_lig_box(slm_lig *h, double lo[3], double hi[3], int periodic[3]);   /* global number of particles (collective-free) */
+void slm_lig_box(slm_lig *h, double lo[3], double hi[3], int periodic[3]);
 
 /* Gather all particles on rank 0, sorted by id. On rank 0, out must hold cap records
  * (cap >= slm_lig_natoms); *n receives the number written. Other ranks: out may be NULL. */

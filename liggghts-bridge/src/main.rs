@@ -4,7 +4,8 @@
 //!
 //! Stand-alone (not spawned): runs the script like `liggghts -in <script>` and exits.
 //! Spawned by the driver (MPI_Comm_get_parent is not null): runs the script (set-up), sends
-//! HELLO, then serves ADVANCE / FORCES / MELT / STOP as described in `ffi/include/slm_couple.h`.
+//! HELLO and RANKS, then serves ADVANCE / FORCES / MELT / STOP as described in
+//! `ffi/include/slm_couple.h`, through `slm_ffi::Channel`.
 //! Only rank 0 talks to the driver; it broadcasts every request to the other ranks with a
 //! sleeping broadcast, so no rank spins while the CFD works.
 

@@ -112,7 +112,7 @@ public:
 
     // Constructors
 
-        //- Connect to the driver if spawned by it; sends HELLO
+        //- Connect to the driver if spawned by it; sends HELLO and RANKS
         explicit couplingInterface(Time& runTime);
 
         //- No copy construct
