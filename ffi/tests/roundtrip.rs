@@ -28,7 +28,7 @@ impl Values {
     fn f(&mut self) -> f64 {
         self.0 += 1;
         // a fraction with bits in the low mantissa too, and a sign that alternates
-        let s = if self.0 % 2 == 0 { 1.0 } else { -1.0 };
+        let s = if self.0.is_multiple_of(2) { 1.0 } else { -1.0 };
         s * (self.0 as f64 + 1.0 / 3.0) * 1e-3
     }
     fn i(&mut self) -> i64 {
