@@ -2,15 +2,12 @@
 //! The driver: reads a case, spawns slmFoam (OpenFOAM) and slm-dem (LIGGGHTS) with
 //! MPI_Comm_spawn, and runs the coupling loop between them.
 
-mod bench;
-mod benches;
 mod case;
 mod doctor;
 mod env;
 mod error;
 mod fields;
 mod foamdict;
-mod harness;
 mod liggghts_script;
 mod powder;
 mod pictures;
@@ -21,8 +18,7 @@ mod run;
 mod solver;
 mod summary;
 mod tracks;
-mod validate;
-mod validations;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use error::{exit, Failure};
@@ -167,10 +163,10 @@ fn main() {
         }
         Cmd::Validate { names, quick, list } => {
             if list {
-                validate::list();
+                verify::validations::list();
                 exit::OK
             } else {
-                report(validate::run(&names, quick))
+                report(verify::validations::run(&names, quick))
             }
         }
         Cmd::Powder { case, layer, procs, seed, vars, script, overwrite, quiet } => {
@@ -186,13 +182,13 @@ fn main() {
                 }
             }
         }
-        Cmd::DemProbe { kind, case, np, n } => validations::dem::probe_main(&kind, &case, np, n),
+        Cmd::DemProbe { kind, case, np, n } => verify::validations::dem::probe_main(&kind, &case, np, n),
         Cmd::Bench { names, list } => {
             if list {
-                bench::list();
+                verify::benches::list();
                 exit::OK
             } else {
-                report(bench::run(&names))
+                report(verify::benches::run(&names))
             }
         }
     };

@@ -1,4 +1,4 @@
-//! DEM (issue 5): the DEM validations as a user runs them, the powder-bed command, and bad
+//! DEM: the DEM validations as a user runs them, the powder-bed command, and bad
 //! DEM input: a LIGGGHTS script error surfaces with LIGGGHTS's own message and the line
 //! (never a hang), particles outside the domain or with a non-positive radius are refused
 //! with their ids.

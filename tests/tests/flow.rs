@@ -1,4 +1,4 @@
-//! slmFoam melt flow (issue 4): the flow validations (--quick): surface tension, Marangoni,
+//! slmFoam melt flow: the flow validations (--quick): surface tension, Marangoni,
 //! Darcy, and the hard cases' stability. Each runs 2D cases on small meshes (about 1 min in
 //! all on 2 cores).
 
@@ -20,7 +20,7 @@ fn validate_static_drop() {
     validate("static-drop");
 }
 
-/// Issue 4 a in 3D: one octant of a sphere, R/dx 8 (4,096 cells, about 10 s).
+/// The static drop in 3D: one octant of a sphere, R/dx 8 (4,096 cells, about 10 s).
 #[test]
 fn validate_static_drop_3d() {
     validate("static-drop-3d");
@@ -31,7 +31,7 @@ fn validate_oscillating_drop() {
     validate("oscillating-drop");
 }
 
-/// Issue 4 b in 3D: Lamb's mode 2 of an octant drop, R/dx 12 (13,824 cells, about 50 s).
+/// The oscillating drop in 3D: Lamb's mode 2 of an octant drop, R/dx 12 (13,824 cells, about 50 s).
 #[test]
 fn validate_oscillating_drop_3d() {
     validate("oscillating-drop-3d");
@@ -52,7 +52,7 @@ fn validate_flow_hard() {
     validate("flow-hard");
 }
 
-/// Issue 4 e, the bare-plate single track (--quick: 20 um cells, nine runs, about 1 min):
+/// The bare-plate single track (--quick: 20 um cells, nine runs, about 1 min):
 /// with the flow off the pool equals the conduction-only run (0.5 %); with the flow on the
 /// enthalpy is conserved and the pool is wider and shallower below the deformed surface
 /// than with the flow off (outward surface flow of dsigma/dT < 0); widths and depths are
@@ -83,7 +83,7 @@ fn validate_bare_plate() {
 /// boundaries): a decomposed run with it stops with an error naming the entry.
 #[test]
 fn height_function_curvature_in_parallel_is_refused() {
-    let (_d, c) = scratch_case("validation/static-drop");
+    let (_d, c) = scratch_case("validation/staticDrop");
     let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
     assert!(o.status.success(), "{}", text(&o));
     copy_tree(&c.join("0.orig"), &c.join("0"));

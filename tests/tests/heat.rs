@@ -1,4 +1,4 @@
-//! slmFoam heat (issue 3): the heat validations (--quick) and bad input of slmProperties
+//! slmFoam heat: the heat validations (--quick) and bad input of slmProperties
 //! and materialProperties: a clear error naming the dictionary and the entry.
 
 use slm_tests::*;
@@ -64,28 +64,28 @@ fn dump(case: &Path) -> std::process::Output {
 
 #[test]
 fn property_table_with_a_gap() {
-    let (_d, c) = case("ti64-properties");
+    let (_d, c) = case("ti64Properties");
     edit(&c.join("constant/materialProperties"), "(1268 1923 (411.5 0.2 5e-7))", "(1300 1923 (411.5 0.2 5e-7))");
     expect_fail(dump(&c), &["materialProperties", "'C'", "gap between intervals 0 and 1"]);
 }
 
 #[test]
 fn property_table_with_an_overlap() {
-    let (_d, c) = case("ti64-properties");
+    let (_d, c) = case("ti64Properties");
     edit(&c.join("constant/materialProperties"), "(1268 1923 (4465.892 -0.154))", "(1200 1923 (4465.892 -0.154))");
     expect_fail(dump(&c), &["materialProperties", "'rho'", "overlap"]);
 }
 
 #[test]
 fn property_table_with_a_negative_value() {
-    let (_d, c) = case("ti64-properties");
+    let (_d, c) = case("ti64Properties");
     edit(&c.join("constant/materialProperties"), "(1973 5000 (34.6))", "(1973 5000 (-34.6))");
     expect_fail(dump(&c), &["materialProperties", "'k'", "<= 0"]);
 }
 
 #[test]
 fn missing_material() {
-    let (_d, c) = case("ti64-properties");
+    let (_d, c) = case("ti64Properties");
     edit(&c.join("constant/slmProperties"), "metal   Ti6Al4V;", "metal   IN625;");
     expect_fail(dump(&c), &["missing material 'IN625'", "materialProperties"]);
 }

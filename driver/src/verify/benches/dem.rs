@@ -3,9 +3,9 @@
 //! and 1e5 particles on 1 and 2 DEM ranks, driven by the stand-in driver of the DEM
 //! validations (`slm-couple dem-probe bench`), on the tutorials/bench/dem lattice.
 
-use crate::bench::Bench;
+use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::harness::Scratch;
+use crate::verify::harness::Scratch;
 
 pub const BENCHES: &[Bench] = &[Bench {
     name: "dem-exchange",
@@ -18,7 +18,7 @@ fn dem_exchange() -> Result<Vec<(String, f64, String)>, Failure> {
     for n in [1_000i64, 10_000, 100_000] {
         for np in [1, 2] {
             let s = Scratch::of("bench/dem")?;
-            let v = crate::validations::dem::probe_n("bench", &s.case, np, Some(n))?;
+            let v = crate::verify::harness::slm_dem::probe_n("bench", &s.case, np, Some(n))?;
             let got = v["n"].as_u64().unwrap_or(0);
             let per = v["seconds_per_round"].as_f64().unwrap_or(f64::NAN);
             out.push((format!("particles={got} ranks={np} gather_plus_scatter_per_round"), per, "s".into()));

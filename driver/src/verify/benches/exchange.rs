@@ -1,9 +1,9 @@
 //! The cost of one coupling exchange round (particles DEM -> driver -> CFD, forces
 //! CFD -> driver -> DEM) against the particle count, and the CPU the waiting programs use.
 
-use crate::bench::Bench;
+use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::harness::{self, Scratch};
+use crate::verify::harness::{self, Scratch};
 
 pub const BENCHES: &[Bench] = &[Bench {
     name: "exchange",
@@ -21,11 +21,11 @@ fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
         std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
         // 10 DEM steps and one CFD step per coupling step, 8 coupling steps.
         let ci = 1e-6;
-        crate::harness::set_entry(&s.case.join("CFD/constant/couplingProperties"), "couplingInterval", &format!("{ci:e}"))?;
+        crate::verify::harness::foam::set_entry(&s.case.join("CFD/constant/couplingProperties"), "couplingInterval", &format!("{ci:e}"))?;
         let control = s.case.join("CFD/system/controlDict");
-        crate::harness::set_entry(&control, "deltaT", &format!("{ci:e}"))?;
-        crate::harness::set_entry(&control, "endTime", &format!("{:e}", 8.0 * ci))?;
-        crate::harness::set_entry(&control, "writeInterval", &format!("{:e}", 8.0 * ci))?;
+        crate::verify::harness::foam::set_entry(&control, "deltaT", &format!("{ci:e}"))?;
+        crate::verify::harness::foam::set_entry(&control, "endTime", &format!("{:e}", 8.0 * ci))?;
+        crate::verify::harness::foam::set_entry(&control, "writeInterval", &format!("{:e}", 8.0 * ci))?;
         let (summary, _) = harness::run_case(&s.case, &[])?;
         let steps = summary["steps"].as_array().cloned().unwrap_or_default();
         let n = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());

@@ -1,13 +1,14 @@
-//! The cost of slmFoam's melt flow (issue 4): slmFoam with every new term off against
+//! The cost of slmFoam's melt flow: slmFoam with every new term off against
 //! Debian's own interIsoFoam on the same case and settings, side by side in one run; every
 //! term on; the hard cases against the plain ones. Time per step from the solvers' own
 //! ExecutionTime over a fixed number of fixed-size steps (2D drop, 64 x 64 cells).
 
-use crate::bench::Bench;
+use crate::verify::benches::Bench;
 use crate::env::Environment;
 use crate::error::Failure;
-use crate::validations::flow::{drop_case, flow_lines, layer_case, Grid};
-use crate::validations::heat::set;
+use crate::verify::harness::cases::grid2d::{drop_case, layer_case, Grid};
+use crate::verify::harness::logs::flow_lines;
+use crate::verify::harness::foam::set;
 use std::path::Path;
 
 pub const BENCHES: &[Bench] = &[Bench {
@@ -59,27 +60,27 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
     let (mut t_iso, mut t_off, mut t_on) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     let (mut t_smooth, mut t_heights) = (f64::INFINITY, f64::INFINITY);
     for _round in 0..2 {
-        let a = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+        let a = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&a.case, 1e-6)?;
         set(&a.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
         set(&a.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
         set(&a.case, "constant/slmProperties", "flow.curvature", "smoothedAlpha")?;
         t_iso = t_iso.min(per_step(iso, &a.case)?.0);
-        let b = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+        let b = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&b.case, 1e-6)?;
         set(&b.case, "constant/slmProperties", "flow.curvatureSmoothing", "0")?;
         set(&b.case, "constant/slmProperties", "flow.curvatureWeighting", "off")?;
         set(&b.case, "constant/slmProperties", "flow.curvature", "smoothedAlpha")?;
         t_off = t_off.min(per_step(&slm, &b.case)?.0);
         // every term on: T imposed 1850 .. 2150 K across the drop region
-        let c = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+        let c = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&c.case, 1e-6)?;
         std::fs::write(
             c.case.join("0/T"),
-            std::fs::read_to_string(crate::harness::tutorials()?.join("validation/marangoni-layer/0.orig/T"))?,
+            std::fs::read_to_string(crate::verify::harness::tutorials()?.join("validation/marangoniLayer/0.orig/T"))?,
         )?;
         let tv: Vec<f64> = (0..grid.nx * grid.ny).map(|i| 1850.0 + 300.0 * ((i % grid.nx) as f64 / grid.nx as f64)).collect();
-        crate::validations::flow::write_field_pub(&c.case, "T", &tv)?;
+        crate::verify::harness::fields::write_field(&c.case, "T", &tv)?;
         for (e, v) in [
             ("physics.buoyancy", "on"), ("physics.marangoni", "on"), ("physics.recoil", "on"), ("physics.darcy", "on"),
             ("flow.curvature", "smoothedAlpha"), ("flow.curvatureSmoothing", "2"), ("flow.dSigmadT", "-2.6e-4"), ("flow.Tsolidus", "1878"), ("flow.Tliquidus", "1923"),
@@ -93,7 +94,7 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
         // what the convergent curvature costs per step (the whole run also takes about
         // twice the steps: its capillary step is 0.5 x Brackbill's, docs/flow.md)
         for (curvature, t) in [("smoothedAlpha", &mut t_smooth), ("heightFunction", &mut t_heights)] {
-            let d = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+            let d = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
             fixed_steps(&d.case, 1e-6)?;
             set(&d.case, "constant/slmProperties", "flow.curvature", curvature)?;
             *t = t.min(per_step(&slm, &d.case)?.0);
@@ -111,7 +112,7 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
     // Hard cases against plain, whole-run cost with the adaptive time step (as in flow-hard)
     let layer = |ratio: f64| -> Result<(f64, usize, f64), Failure> {
         let g = Grid { nx: 100, ny: 15, d: 20e-6 };
-        let s = layer_case("marangoni-layer", g, 0.2e-3, 1850.0, 1e5)?;
+        let s = layer_case("marangoniLayer", g, 0.2e-3, 1850.0, 1e5)?;
         set(&s.case, "constant/transportProperties", "metal.nu", &format!("{:e}", 0.005 / 4000.0))?;
         set(&s.case, "constant/slmProperties", "flow.muSolidus", &format!("{:e}", 0.005 * ratio))?;
         set(&s.case, "constant/slmProperties", "flow.muLiquidus", "0.005")?;
@@ -130,7 +131,7 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
     out.push(("mu_ratio_1e4_run(0.5 ms layer)".into(), w1e4, format!("s CPU, {n1e4} steps, {i1e4:.0} p+U iterations")));
     out.push(("mu_ratio_1e4_over_282".into(), w1e4 / w282, "ratio (CPU of the run)".into()));
     let rho = |r: &str| -> Result<f64, Failure> {
-        let s = drop_case("oscillating-drop", grid, 0.3e-3, 0.05)?;
+        let s = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&s.case, 1e-6)?;
         set(&s.case, "constant/transportProperties", "metal.rho", r)?;
         Ok(per_step(&slm, &s.case)?.0)

@@ -1,4 +1,4 @@
-//! Immersed-boundary benchmarks (issue 6):
+//! Immersed-boundary benchmarks:
 //!
 //! * `ib-settling`: the settling sphere of ten Cate et al. (2002) in the full 100 x 100 x
 //!   160 mm box, u_max against the experiment for E1 and E2 (E4 on request) at several
@@ -24,10 +24,10 @@
 //!   per coupling step, default 1), SLM_IB_BED_CFD_PROCS (slmFoam ranks, default 1).
 //!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (slmFoam peaks at 3.3 GB).
 
-use crate::bench::Bench;
+use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::harness;
-use crate::validations::ib::{check_mesh, set_index_variable, track, Column, Sphere, D};
+use crate::verify::harness;
+use crate::verify::harness::cases::settling_sphere::{check_mesh, set_index_variable, track, Column, Sphere, D};
 use std::time::Instant;
 
 pub const BENCHES: &[Bench] = &[
@@ -89,7 +89,7 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
                     box_m: [0.1, 0.1, 0.16],
                     cells: [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64],
                     centre: [0.05, 0.05, 0.1275],
-                    rho_p: crate::validations::ib::RHO_P,
+                    rho_p: crate::verify::harness::cases::settling_sphere::RHO_P,
                     rho_f,
                     mu_f,
                     coupling_interval: dt,
@@ -140,7 +140,7 @@ fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
         let script = harness::tutorials()?.join("bench/exchange/DEM/in.liggghts_run");
         let text = std::fs::read_to_string(script)?.replace("variable        nside index 10", &format!("variable        nside index {nside}"));
         std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
-        let set = crate::harness::set_entry;
+        let set = crate::verify::harness::foam::set_entry;
         let ci = 1e-6;
         let cp = s.case.join("CFD/constant/couplingProperties");
         set(&cp, "couplingInterval", &format!("{ci:e}"))?;
@@ -232,7 +232,7 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let s = harness::Scratch::of("bench/ibBed")?;
         let cfd = s.case.join("CFD");
         // By text: foamDictionary -set would expand and freeze the $macros of blockMeshDict
-        let set_macro = |k: &str, v: &str| crate::validations::heat::set_macro(&cfd, "system/blockMeshDict", k, v);
+        let set_macro = |k: &str, v: &str| crate::verify::harness::foam::set_macro(&cfd, "system/blockMeshDict", k, v);
         set_macro("L", &format!("{l:e}"))?;
         set_macro("n", &n.to_string())?;
         let script = s.case.join("DEM/in.liggghts_run");
@@ -242,7 +242,7 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
                 .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
         }
         std::fs::write(&script, text)?;
-        let set = crate::harness::set_entry;
+        let set = crate::verify::harness::foam::set_entry;
         let ci = BED_COUPLING_INTERVAL;
         let dt = ci / cfd_steps;
         let cp = cfd.join("constant/couplingProperties");

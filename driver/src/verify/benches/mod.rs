@@ -1,5 +1,12 @@
 //! `slm-couple bench`: benchmarks that print `NAME FIGURE value unit`, with ratios
-//! measured side by side in one run where two things are compared.
+//! measured side by side in one run where two things are compared. Each file imports only
+//! the harness (crate::verify::harness) and exports `BENCHES`.
+
+pub mod dem;
+pub mod exchange;
+pub mod flow;
+pub mod heat;
+pub mod ib;
 
 use crate::error::Failure;
 
@@ -10,14 +17,14 @@ pub struct Bench {
     pub run: fn() -> Result<Vec<(String, f64, String)>, Failure>,
 }
 
-/// Every benchmark; each concern's benchmarks live in their own file under benches/.
+/// Every benchmark, in the order `bench` runs and lists them.
 pub fn all() -> Vec<Bench> {
     let mut v = Vec::new();
-    v.extend_from_slice(crate::benches::exchange::BENCHES);
-    v.extend_from_slice(crate::benches::dem::BENCHES);
-    v.extend_from_slice(crate::benches::heat::BENCHES);
-    v.extend_from_slice(crate::benches::flow::BENCHES);
-    v.extend_from_slice(crate::benches::ib::BENCHES);
+    v.extend_from_slice(exchange::BENCHES);
+    v.extend_from_slice(dem::BENCHES);
+    v.extend_from_slice(heat::BENCHES);
+    v.extend_from_slice(flow::BENCHES);
+    v.extend_from_slice(ib::BENCHES);
     v
 }
 

@@ -1,5 +1,16 @@
-//! What validations and benchmarks share: a scratch copy of a tutorial case, a run of
-//! `slm-couple run` on it as a separate process (the user's own code path), its summary.
+//! What validations and benchmarks share, and all they import besides the driver's own
+//! modules: a scratch copy of a tutorial case, a run of `slm-couple run` on it as a separate
+//! process (the user's own code path) and its summary, the `Figure` a validation prints;
+//! in the submodules, case edits and slmFoam runs (`foam`), fields (`fields`), log lines
+//! (`logs`), special functions (`math`), slm-dem probes (`slm_dem`), and the case builders
+//! more than one validation or benchmark uses (`cases`).
+
+pub mod cases;
+pub mod fields;
+pub mod foam;
+pub mod logs;
+pub mod math;
+pub mod slm_dem;
 
 use crate::error::Failure;
 use serde_json::Value;
@@ -63,7 +74,7 @@ pub fn run_case(case: &Path, args: &[&str]) -> Result<(Value, f64), Failure> {
     Ok((v, wall))
 }
 
-/// One validation figure, printed as the line architecture.md defines.
+/// One validation figure, printed as the line README.md's "Validation and benchmarks" shows.
 pub struct Figure {
     pub name: String,
     pub metric: String,
@@ -99,83 +110,5 @@ impl Figure {
             self.wall,
             if self.pass() { "PASS" } else { "FAIL" }
         )
-    }
-}
-
-pub use crate::fields::cell_centres;
-
-/// Whether dictionary text refers to a `$macro` outside comments.
-fn uses_macros(text: &str) -> bool {
-    // drop the /* ... */ comments, then each line's // tail
-    let mut code = String::new();
-    let mut rest = text;
-    while let Some(i) = rest.find("/*") {
-        code.push_str(&rest[..i]);
-        rest = rest[i + 2..].find("*/").map_or("", |j| &rest[i + 2 + j + 2..]);
-    }
-    code.push_str(rest);
-    code.lines().any(|l| {
-        let b = l.split("//").next().unwrap_or("").as_bytes();
-        b.windows(2).any(|w| w[0] == b'$' && (w[1].is_ascii_alphabetic() || w[1] == b'_' || w[1] == b'{'))
-    })
-}
-
-/// Set a dictionary entry with OpenFOAM's own foamDictionary (`a/b` or `a.b` for
-/// sub-dictionary entries).
-///
-/// foamDictionary writes the whole file back with its `$macro` references expanded. In a
-/// blockMeshDict that freezes the geometry (a later edit of `L` or `n` changes nothing: the
-/// settling-sphere mesh stayed at D/dx 8 for a session that way), so a blockMeshDict that
-/// uses macros is refused here: set its macros by text (validations::heat::set_macro). In
-/// other files (fvSolution's `$p_rgh`) the expansion leaves the same values, but a later
-/// edit of the referenced entry no longer reaches the copies.
-pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
-    if file.file_name().is_some_and(|n| n == "blockMeshDict") && uses_macros(&std::fs::read_to_string(file)?) {
-        return Err(Failure::Run(format!(
-            "{}: not setting {entry} with foamDictionary: it would expand the file's $macros and freeze the mesh; set the macro by text instead",
-            file.display()
-        )));
-    }
-    let env = crate::env::Environment::discover();
-    let out = env
-        .foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/")))
-        .args(["-entry", entry, "-set", value])
-        .arg(file)
-        .output()?;
-    if !out.status.success() {
-        return Err(Failure::Run(format!(
-            "foamDictionary -entry {entry} -set {value} failed on {}: {}",
-            file.display(),
-            String::from_utf8_lossy(&out.stderr)
-        )));
-    }
-    Ok(())
-}
-
-#[cfg(test)]
-mod macro_tests {
-    use super::uses_macros;
-
-    #[test]
-    fn macros_are_found_outside_comments_only() {
-        assert!(uses_macros("vertices ( (0 0 0) ($L 0 0) );"));
-        assert!(uses_macros("p_rghFinal { $p_rgh; relTol 0; }"));
-        assert!(!uses_macros("// ($L 0 0)\nconvertToMeters 1;"));
-        assert!(!uses_macros("/* $L\n $n */ scale 1e-3;"));
-        assert!(uses_macros("/* note */ n $n;"));
-        assert!(!uses_macros("cost 5 $ per cell;"));
-    }
-
-    #[test]
-    fn a_blockmeshdict_with_macros_is_refused() {
-        let d = std::env::temp_dir().join(format!("slm-macro-test-{}", std::process::id()));
-        std::fs::create_dir_all(&d).unwrap();
-        let f = d.join("blockMeshDict");
-        let text = "L 1;\nvertices ( (0 0 0) ($L 0 0) );\n";
-        std::fs::write(&f, text).unwrap();
-        let e = super::set_entry(&f, "L", "2").unwrap_err().to_string();
-        assert!(e.contains("blockMeshDict") && e.contains("$macros"), "{e}");
-        assert_eq!(std::fs::read_to_string(&f).unwrap(), text, "the file must be left as it was");
-        std::fs::remove_dir_all(&d).unwrap();
     }
 }

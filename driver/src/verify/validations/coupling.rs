@@ -1,8 +1,11 @@
-//! Validations of the coupling (issue: foundation, resolved coupling).
+//! Validations of the coupling between slmFoam and slm-dem: the painting of particles into
+//! the mesh here; the immersed boundary (forces, heating, melting) in coupling/ib.rs.
+
+pub mod ib;
 
 use crate::error::Failure;
-use crate::harness::{self, Figure, Scratch};
-use crate::validate::Validation;
+use crate::verify::harness::{self, Figure, Scratch};
+use crate::verify::validations::Validation;
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[Validation {
@@ -19,7 +22,7 @@ fn particle_cells(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let s = Scratch::of("fallingParticles")?;
     let (summary, _) = harness::run_case(&s.case, &[])?;
-    let centres = harness::cell_centres(&s.case.join("CFD"))?;
+    let centres = harness::fields::cell_centres(&s.case.join("CFD"))?;
     let parts = summary["last_exchange"]["particles"]
         .as_array()
         .ok_or_else(|| Failure::Run("summary.json has no last_exchange".into()))?;

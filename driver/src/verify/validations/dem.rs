@@ -1,14 +1,14 @@
-//! Validations of the DEM side (issue 5): single-particle motion, deletion by id, the gather
+//! Validations of the DEM side: single-particle motion, deletion by id, the gather
 //! across ranks, and a settled powder bed.
 //!
 //! (a)-(c) drive the real slm-dem through the real protocol from a stand-in driver: the
-//! hidden subcommand `slm-couple dem-probe KIND CASE NP`, run as a child process so each
-//! probe is a fresh MPI singleton (a process may MPI_Init only once, and `validate` runs
-//! several validations in one process). The probe prints one `PROBE {json}` line.
+//! hidden subcommand `slm-couple dem-probe KIND CASE NP` (below), which harness::slm_dem
+//! runs as a child process.
 
 use crate::error::Failure;
-use crate::harness::{Figure, Scratch};
-use crate::validate::Validation;
+use crate::verify::harness::slm_dem::probe;
+use crate::verify::harness::{Figure, Scratch};
+use crate::verify::validations::Validation;
 use mpi::ffi;
 use serde_json::{json, Value};
 use slm_ffi::transport::{header, recv_header, recv_payload, send_msg, Record};
@@ -45,36 +45,6 @@ const G: f64 = 9.81;
 
 fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f64, wall: f64) -> Figure {
     Figure { name: name.into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall }
-}
-
-/// Run `slm-couple dem-probe kind case np [n]` and return its PROBE json.
-pub fn probe(kind: &str, case: &Path, np: i32) -> Result<Value, Failure> {
-    probe_n(kind, case, np, None)
-}
-
-pub fn probe_n(kind: &str, case: &Path, np: i32, n: Option<i64>) -> Result<Value, Failure> {
-    let exe = std::env::current_exe()?;
-    let mut c = std::process::Command::new(exe);
-    c.arg("dem-probe").arg(kind).arg(case).arg(np.to_string());
-    if let Some(n) = n {
-        c.arg(n.to_string());
-    }
-    if unsafe { libc::geteuid() } == 0 {
-        c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
-    }
-    let out = c.output()?;
-    let so = String::from_utf8_lossy(&out.stdout);
-    let line = so.lines().rev().find_map(|l| l.strip_prefix("PROBE "));
-    match (out.status.success(), line) {
-        (true, Some(l)) => serde_json::from_str(l).map_err(|e| Failure::Run(format!("dem-probe {kind}: {e}"))),
-        _ => Err(Failure::Run(format!(
-            "dem-probe {kind} on {} ({np} rank(s)) failed ({}):\n{}{}",
-            case.display(),
-            out.status,
-            so,
-            String::from_utf8_lossy(&out.stderr)
-        ))),
-    }
 }
 
 fn f(v: &Value, k: &str) -> f64 {

@@ -1,13 +1,22 @@
-//! Validations of the melt flow in slmFoam (issue 4): surface tension, Marangoni, Darcy,
-//! and the numerical stability of the hard cases. The cases are 2D (one cell across z)
-//! under tutorials/validation/<name>/; the initial alpha.metal (and T) are written cell by
-//! cell from the analytic shapes here, then slmFoam runs stand-alone.
+//! Validations of the melt flow in slmFoam: surface tension, Marangoni, Darcy, and the
+//! numerical stability of the hard cases. The cases here are 2D (one cell across z) under
+//! tutorials/validation/<folder>/ (harness::cases::grid2d writes the initial alpha.metal and
+//! T from the analytic shapes), then slmFoam runs stand-alone. The 3D drops and the
+//! bare-plate track are in flow/.
+
+pub mod bare_plate;
+pub mod drop3d;
 
 use crate::error::Failure;
-use crate::harness::{Figure, Scratch};
-use crate::validate::Validation;
-use crate::validations::heat::{prepare, run_slm_foam, set};
-use std::collections::HashMap;
+use crate::verify::harness::cases::bare_plate::{run_with, Kind, Size};
+use crate::verify::harness::cases::grid2d::{self, drop_case, layer_case, Grid};
+use crate::verify::harness::fields::write_field;
+use crate::verify::harness::fields::{read_list, times};
+use crate::verify::harness::foam::{run_slm_foam, set};
+use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
+use crate::verify::harness::math::{crossings, damped_period};
+use crate::verify::harness::Figure;
+use crate::verify::validations::Validation;
 use std::path::Path;
 use std::time::Instant;
 
@@ -42,165 +51,8 @@ pub const VALIDATIONS: &[Validation] = &[
 // ------------------------------------------------------------------------------------------
 // Case set-up
 
-/// A 2D block mesh: nx x ny cells of size d (cell i + nx j has its centre at ((i+.5)d, (j+.5)d)).
-#[derive(Clone, Copy)]
-pub(crate) struct Grid {
-    pub nx: usize,
-    pub ny: usize,
-    pub d: f64,
-}
-
-impl Grid {
-    fn centre(&self, c: usize) -> (f64, f64) {
-        ((((c % self.nx) as f64) + 0.5) * self.d, (((c / self.nx) as f64) + 0.5) * self.d)
-    }
-    fn n(&self) -> usize {
-        self.nx * self.ny
-    }
-    /// Volume fraction of each cell inside `inside(x, y)`, on 8 x 8 samples.
-    fn fraction(&self, inside: impl Fn(f64, f64) -> bool) -> Vec<f64> {
-        let m = 8;
-        (0..self.n())
-            .map(|c| {
-                let (i, j) = ((c % self.nx) as f64, (c / self.nx) as f64);
-                let mut k = 0;
-                for a in 0..m {
-                    for b in 0..m {
-                        let x = (i + (a as f64 + 0.5) / m as f64) * self.d;
-                        let y = (j + (b as f64 + 0.5) / m as f64) * self.d;
-                        k += inside(x, y) as usize;
-                    }
-                }
-                k as f64 / (m * m) as f64
-            })
-            .collect()
-    }
-}
-
-/// Scratch copy of tutorials/validation/<name>, with the mesh set to `grid` and the domain
-/// to nx d x ny d.
-fn case(name: &str, grid: Grid) -> Result<Scratch, Failure> {
-    let s = Scratch::of(&format!("validation/{name}"))?;
-    let bm = s.case.join("system/blockMeshDict");
-    let text = std::fs::read_to_string(&bm)?;
-    let (lx, ly) = (grid.nx as f64 * grid.d, grid.ny as f64 * grid.d);
-    let mut out = String::new();
-    for l in text.lines() {
-        let t = l.trim_start();
-        if t.starts_with("(0 0 0) (") {
-            out += &format!("    (0 0 0) ({lx:e} 0 0) ({lx:e} {ly:e} 0) (0 {ly:e} 0)\n");
-        } else if t.starts_with("(0 0 ") {
-            let dz = grid.d;
-            out += &format!("    (0 0 {dz:e}) ({lx:e} 0 {dz:e}) ({lx:e} {ly:e} {dz:e}) (0 {ly:e} {dz:e})\n");
-        } else if t.starts_with("blocks") {
-            out += &format!("blocks ( hex (0 1 2 3 4 5 6 7) ({} {} 1) simpleGrading (1 1 1) );\n", grid.nx, grid.ny);
-        } else {
-            out += l;
-            out += "\n";
-        }
-    }
-    std::fs::write(&bm, out)?;
-    prepare(&s.case, 1)?;
-    Ok(s)
-}
-
-/// write_field for the benchmarks.
-pub(crate) fn write_field_pub(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
-    write_field(case, field, v)
-}
-
-/// Replace `internalField uniform ...;` of 0/<field> by the list.
-pub(crate) fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
-    let f = case.join("0").join(field);
-    let text = std::fs::read_to_string(&f)?;
-    let i = text.find("internalField").ok_or_else(|| Failure::Run(format!("{}: no internalField", f.display())))?;
-    let j = i + text[i..].find(';').unwrap();
-    let list: Vec<String> = v.iter().map(|x| format!("{x:.12e}")).collect();
-    let new = format!("{}internalField nonuniform List<scalar> {}\n(\n{}\n){}", &text[..i], v.len(), list.join("\n"), &text[j..]);
-    std::fs::write(&f, new)?;
-    Ok(())
-}
-
-pub(crate) fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
-    let s = std::fs::read_to_string(path)?;
-    let bad = || Failure::Run(format!("{}: cannot read internalField", path.display()));
-    let i = s.find("internalField").ok_or_else(bad)?;
-    let rest = &s[i..];
-    if let Some(u) = rest.strip_prefix("internalField").map(str::trim_start).filter(|r| r.starts_with("uniform")) {
-        let v = u["uniform".len()..].trim_start().trim_start_matches('(');
-        return Ok(vec![v.split(|c: char| c.is_whitespace() || c == ')' || c == ';').next().unwrap_or("0").parse().map_err(|_| bad())?]);
-    }
-    let open = rest.find('(').ok_or_else(bad)?;
-    let close = rest.find(")\n;").or_else(|| rest.find(")\r\n;")).ok_or_else(bad)?;
-    Ok(rest[open + 1..close]
-        .split(|c: char| c.is_whitespace() || c == '(' || c == ')')
-        .filter(|t| !t.is_empty())
-        .filter_map(|t| t.parse().ok())
-        .collect())
-}
-
-/// Time folders of a serial case, sorted, with their times.
-pub(crate) fn times(case: &Path) -> Result<Vec<(f64, std::path::PathBuf)>, Failure> {
-    let mut v: Vec<(f64, std::path::PathBuf)> = std::fs::read_dir(case)?
-        .flatten()
-        .filter_map(|e| e.file_name().to_string_lossy().parse::<f64>().ok().map(|t| (t, e.path())))
-        .filter(|(t, _)| *t > 0.0)
-        .collect();
-    v.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
-    Ok(v)
-}
-
 // ------------------------------------------------------------------------------------------
 // The per-step diagnostics line of slmFoam
-
-/// Every `slmFlow:` line of a log as key -> value (NaN for a value that does not parse,
-/// e.g. "nan" or "inf": the caller's finiteness check catches it).
-pub fn flow_lines(log: &str) -> Vec<HashMap<String, f64>> {
-    log.lines()
-        .filter_map(|l| l.strip_prefix("slmFlow: "))
-        .map(|l| {
-            l.split_whitespace()
-                .filter_map(|kv| kv.split_once('='))
-                .map(|(k, v)| (k.to_string(), v.parse::<f64>().unwrap_or(f64::NAN)))
-                .collect()
-        })
-        .collect()
-}
-
-pub(crate) fn series(lines: &[HashMap<String, f64>], key: &str) -> Vec<f64> {
-    lines.iter().map(|l| l.get(key).copied().unwrap_or(f64::NAN)).collect()
-}
-
-/// Bounds a hard case must keep.
-pub(crate) struct Bounds {
-    pub t_max: f64,
-    pub dt_floor: f64,
-}
-
-/// The stability figures of one run: finite, alpha bounds, metal volume, max T, dt floor.
-pub(crate) fn stability(name: &str, label: &str, log: &str, b: &Bounds, wall: f64) -> Vec<Figure> {
-    let l = flow_lines(log);
-    let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: name.into(), metric, value, reference, tolerance_pct: tol, wall };
-    let all_finite = !l.is_empty() && l.iter().all(|m| m.values().all(|v| v.is_finite()));
-    let amin = series(&l, "alphaMin").into_iter().fold(f64::INFINITY, f64::min);
-    let amax = series(&l, "alphaMax").into_iter().fold(f64::NEG_INFINITY, f64::max);
-    let dv = series(&l, "metalVolumeChange").into_iter().map(f64::abs).fold(0.0, f64::max);
-    let tmax = series(&l, "maxT").into_iter().fold(0.0, f64::max);
-    let dtmin = series(&l, "dt").into_iter().fold(f64::INFINITY, f64::min);
-    let floored = l.last().and_then(|m| m.get("dtFloored").copied()).unwrap_or(f64::NAN);
-    vec![
-        // 0 non-finite values; reference 0, absolute tolerance 0
-        fig(format!("{label} non_finite_steps(of {})", l.len()), if all_finite { 0.0 } else { 1.0 }, 0.0, 0.0),
-        // alpha below -1e-6 or above 1 + 1e-6: the excess (absolute, tolerance 1e-6)
-        fig(format!("{label} alpha_excess(min {amin:.3e} max {amax:.3e})"), (-amin).max(amax - 1.0).max(0.0), 0.0, 1e-6),
-        // |metal volume change| / metal volume, absolute tolerance 1e-3 (0.1 %)
-        fig(format!("{label} metal_volume_change"), dv, 0.0, 1e-3),
-        // max T under the documented bound: value = max(0, maxT - bound) in K
-        fig(format!("{label} max_T_over_bound({tmax:.1} K, bound {} K)", b.t_max), (tmax - b.t_max).max(0.0), 0.0, 0.0),
-        // smallest dt above the floor: value = steps held at the floor
-        fig(format!("{label} steps_at_dt_floor(min dt {dtmin:.3e} s, floor {:.1e} s)", b.dt_floor), if dtmin >= b.dt_floor { floored } else { f64::max(floored, 1.0) }, 0.0, 0.0),
-    ]
-}
 
 // ------------------------------------------------------------------------------------------
 // Physical constants of the cases (the case files hold the same numbers)
@@ -209,31 +61,6 @@ const SIGMA: f64 = 1.5; // N/m, Table 1
 const RHO_GAS: f64 = 1.0; // Table 1
 const DSIGMA_DT: f64 = -2.6e-4; // N/(m K), Table 1
 
-pub(crate) fn drop_case(name: &str, grid: Grid, r: f64, eps: f64) -> Result<Scratch, Failure> {
-    let s = case(name, grid)?;
-    let (xc, yc) = (0.5 * grid.nx as f64 * grid.d, 0.5 * grid.ny as f64 * grid.d);
-    let alpha = grid.fraction(|x, y| {
-        let (dx, dy) = (x - xc, y - yc);
-        let th = dy.atan2(dx);
-        (dx * dx + dy * dy).sqrt() < r * (1.0 + eps * (2.0 * th).cos())
-    });
-    write_field(&s.case, "alpha.metal", &alpha)?;
-    if let Some(c) = curvature_override()? {
-        set(&s.case, "constant/slmProperties", "flow.curvature", &c)?;
-    }
-    Ok(s)
-}
-
-/// SLM_DROP_CURVATURE (smoothedAlpha or heightFunction) replaces the drop cases' curvature
-/// (heightFunction), to compare the two on the same case.
-pub(crate) fn curvature_override() -> Result<Option<String>, Failure> {
-    match std::env::var("SLM_DROP_CURVATURE") {
-        Err(_) => Ok(None),
-        Ok(c) if c == "smoothedAlpha" || c == "heightFunction" => Ok(Some(c)),
-        Ok(c) => Err(Failure::Run(format!("SLM_DROP_CURVATURE={c}: expected smoothedAlpha or heightFunction"))),
-    }
-}
-
 // ------------------------------------------------------------------------------------------
 // a. Static drop
 
@@ -241,7 +68,7 @@ fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let grid = Grid { nx: 40, ny: 40, d: 25e-6 };
     let r = 0.3e-3;
-    let s = drop_case("static-drop", grid, r, 0.0)?;
+    let s = drop_case("staticDrop", grid, r, 0.0)?;
     let end = if quick { 1e-3 } else { 3e-3 };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", end / 2.0))?;
@@ -285,17 +112,6 @@ fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
 // ------------------------------------------------------------------------------------------
 // b. Oscillating drop
 
-/// Zero crossings of a sampled signal, by linear interpolation.
-pub(crate) fn crossings(t: &[f64], y: &[f64]) -> Vec<f64> {
-    let mut out = Vec::new();
-    for i in 1..y.len() {
-        if (y[i - 1] > 0.0) != (y[i] > 0.0) {
-            out.push(t[i - 1] + (t[i] - t[i - 1]) * y[i - 1] / (y[i - 1] - y[i]));
-        }
-    }
-    out
-}
-
 /// Period of mode 2 from the second moment sum alpha ((x - xc)^2 - (y - yc)^2) of the
 /// written alpha fields.
 fn drop_period(case: &Path, grid: Grid) -> Result<(f64, usize), Failure> {
@@ -335,12 +151,6 @@ fn decay_2d(n: f64, nu: f64, r: f64) -> f64 {
     2.0 * n * (n - 1.0) * nu / (r * r)
 }
 
-/// Period of the damped oscillation 2 pi / sqrt(omega0^2 - gamma^2).
-pub(crate) fn damped_period(period0: f64, gamma: f64) -> f64 {
-    let w0 = 2.0 * std::f64::consts::PI / period0;
-    2.0 * std::f64::consts::PI / (w0 * w0 - gamma * gamma).sqrt()
-}
-
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     // R/dx 19 (quick) or 38; the box 1 mm (the gas, 4000 times lighter, does not feel it)
@@ -352,7 +162,7 @@ fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     // see docs/flow.md. The viscous shift of the period at nu 1e-5 is 0.1 % and is taken
     // into the reference (damped frequency).
     let (r, rho, nu, eps) = (0.3e-3, 4000.0, 1e-5, 0.05);
-    let s = drop_case("oscillating-drop", grid, r, eps)?;
+    let s = drop_case("oscillatingDrop", grid, r, eps)?;
     set(&s.case, "constant/transportProperties", "metal.nu", &format!("{nu:e}"))?;
     let period0 = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
     let gamma = decay_2d(2.0, nu, r);
@@ -380,16 +190,6 @@ fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
 
 // ------------------------------------------------------------------------------------------
 // c. Marangoni layer, d. Darcy
-
-/// A melt layer of depth h (cells below h are metal) with T = t0 + g x imposed.
-pub(crate) fn layer_case(name: &str, grid: Grid, h: f64, t0: f64, g: f64) -> Result<Scratch, Failure> {
-    let s = case(name, grid)?;
-    let alpha = grid.fraction(|_, y| y < h);
-    write_field(&s.case, "alpha.metal", &alpha)?;
-    let t: Vec<f64> = (0..grid.n()).map(|c| t0 + g * grid.centre(c).0).collect();
-    write_field(&s.case, "T", &t)?;
-    Ok(s)
-}
 
 /// Least-squares u = a z^2 + b z through (z, u): the value at z = h.
 fn fit_surface(z: &[f64], u: &[f64], h: f64) -> f64 {
@@ -419,7 +219,7 @@ fn marangoni_layer(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let grid = Grid { nx: 100, ny: 15, d: 20e-6 };
     let (h, grad_t, mu) = (0.2e-3, 1e5, 4000.0 * 2.5e-5);
-    let s = layer_case("marangoni-layer", grid, h, 2000.0, grad_t)?;
+    let s = layer_case("marangoniLayer", grid, h, 2000.0, grad_t)?;
     let end = if quick { 4e-3 } else { 8e-3 };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
@@ -457,7 +257,7 @@ fn darcy_still(quick: bool) -> Result<Vec<Figure>, Failure> {
     let grid = Grid { nx: 100, ny: 15, d: 20e-6 };
     let h = 0.2e-3;
     // 1000 K .. 1200 K, all below the solidus 1878 K; the Marangoni stress is still there
-    let s = layer_case("darcy-still", grid, h, 1000.0, 1e5)?;
+    let s = layer_case("darcyStill", grid, h, 1000.0, 1e5)?;
     let end = if quick { 1e-3 } else { 2e-3 };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
@@ -501,7 +301,7 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
     {
         let t0 = Instant::now();
         let grid = Grid { nx: 40, ny: 40, d: 25e-6 };
-        let s = drop_case("oscillating-drop", grid, 0.25e-3, 0.05)?;
+        let s = drop_case("oscillatingDrop", grid, 0.25e-3, 0.05)?;
         set(&s.case, "constant/transportProperties", "metal.rho", "4420")?;
         set(&s.case, "system/controlDict", "maxDeltaT", "1")?;
         set(&s.case, "system/controlDict", "maxCo", "5")?;
@@ -537,7 +337,7 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
             let t0 = Instant::now();
             let grid = Grid { nx: 100, ny: 15, d: 20e-6 };
             // 1850 K .. 2050 K: solid, mushy and liquid along the layer
-            let s = layer_case("marangoni-layer", grid, 0.2e-3, 1850.0, 1e5)?;
+            let s = layer_case("marangoniLayer", grid, 0.2e-3, 1850.0, 1e5)?;
             set(&s.case, "constant/transportProperties", "metal.nu", &format!("{:e}", 0.005 / 4000.0))?;
             set(&s.case, "constant/slmProperties", "flow.muSolidus", &format!("{:e}", 0.005 * ratio))?;
             set(&s.case, "constant/slmProperties", "flow.muLiquidus", "0.005")?;
@@ -574,7 +374,7 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
         let t0 = Instant::now();
         let grid = Grid { nx: 60, ny: 30, d: 20e-6 };
         let h = 0.3e-3;
-        let s = case("marangoni-layer", grid)?;
+        let s = grid2d::case("marangoniLayer", grid)?;
         let alpha = grid.fraction(|_, y| y < h);
         write_field(&s.case, "alpha.metal", &alpha)?;
         let xc = 0.5 * grid.nx as f64 * grid.d;
@@ -613,8 +413,63 @@ fn flow_hard(quick: bool) -> Result<Vec<Figure>, Failure> {
         v.extend(stability("flow-hard", "far_above_boiling_6000K_recoil", &log, &Bounds { t_max: 6000.0, dt_floor: floor }, wall));
     }
 
-    // The 300 W keyhole: the bare plate under the laser with recoil past boiling (issue 4 f)
-    v.extend(crate::validations::bare_plate::keyhole(quick, floor)?);
+    // The 300 W keyhole: the bare plate under the laser with recoil past boiling
+    v.extend(keyhole(quick, floor)?);
+    Ok(v)
+}
+
+/// The 300 W keyhole (part of flow-hard): the bare plate under 300 W with
+/// recoil pressure and evaporation cooling (Table 1: p0, L_v, M 0.0446 kg/mol, T_LV 3133 K)
+/// on top of the flow-on set; the surface passes boiling under the beam. Stability lines
+/// as the other hard cases; the temperature bound 2 T_LV (documented in docs/flow.md).
+fn keyhole(quick: bool, floor: f64) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let sz = if quick {
+        Size { dx: 20e-6, xlen: 0.4e-3, ylen: 0.2e-3, zmetal: 0.16e-3, zgas: 0.08e-3, track: (0.1e-3, 0.25e-3) }
+    } else {
+        Size { dx: 10e-6, xlen: 0.6e-3, ylen: 0.2e-3, zmetal: 0.2e-3, zgas: 0.08e-3, track: (0.1e-3, 0.45e-3) }
+    };
+    let floor_s = format!("{floor:e}");
+    // the keyhole keeps the constant-property scene it was measured with (docs/flow.md):
+    // Ti64const, no latent heat, evaporation the only loss
+    let extra: Vec<(&str, &str)> = vec![
+        ("metal", "Ti64const"),
+        ("energySolution/transport", "temperature"),
+        ("physics/latentHeat", "off"),
+        ("physics/convection", "off"),
+        ("physics/radiation", "off"),
+        ("physics/recoil", "on"),
+        ("physics/evaporation", "on"),
+        ("surfaceLosses", "{ referenceTemperature 298; ambientPressure 101325; }"),
+        ("flow/p0", "101325"),
+        ("flow/Lv", "4.7e6"),
+        ("flow/molarMass", "0.0446"),
+        ("flow/Tboil", "3133"),
+        ("flow/minDeltaT", &floor_s),
+    ];
+    let (r, log) = run_with(Kind::FlowOn, 300.0, sz, &extra)?;
+    let wall = t0.elapsed().as_secs_f64();
+    let l = flow_lines(&log);
+    let above = l.iter().filter(|m| m.get("maxT").copied().unwrap_or(0.0) > 3133.0).count();
+    println!(
+        "flow-hard keyhole_300W dx={:.0}um: {} steps, {above} with max T above boiling (3133 K), max T {:.0} K, max |u| {:.2} m/s, pool width {:.1} um depth {:.1} um, wall {wall:.1} s",
+        sz.dx * 1e6,
+        l.len(),
+        r.max_t,
+        r.max_u,
+        r.width * 1e6,
+        r.depth * 1e6
+    );
+    let mut v = stability("flow-hard", &format!("keyhole_300W_recoil(dx {:.0} um)", sz.dx * 1e6), &log, &Bounds { t_max: 2.0 * 3133.0, dt_floor: floor }, wall);
+    // the case must really pass boiling (else it tests nothing): share of steps above it
+    v.push(Figure {
+        name: "flow-hard".into(),
+        metric: format!("keyhole_300W_recoil_past_boiling(steps with max T > 3133 K: {above} of {}; 1 = some)", l.len()),
+        value: if above > 0 { 1.0 } else { 0.0 },
+        reference: 1.0,
+        tolerance_pct: 0.0,
+        wall,
+    });
     Ok(v)
 }
 

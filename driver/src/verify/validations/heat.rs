@@ -1,4 +1,4 @@
-//! Validations of slmFoam's heat (issue 3): laser source and energy ledger, Eagar-Tsai
+//! Validations of slmFoam's heat: laser source and energy ledger, Eagar-Tsai
 //! moving Gaussian, one-phase Stefan problem, Ti-6Al-4V property tables.
 //!
 //! The cases (tutorials/validation/<name>/) are stand-alone OpenFOAM cases (no DEM); each
@@ -8,11 +8,12 @@
 //! from its formula (Eagar-Tsai by numerical integration, the Stefan root, Eq. 10 typed
 //! from the paper), never pasted from a run.
 
-use crate::env::Environment;
 use crate::error::Failure;
-use crate::harness::{Figure, Scratch};
-use crate::validate::Validation;
-use std::path::{Path, PathBuf};
+use crate::verify::harness::fields::read_field;
+use crate::verify::harness::foam::{material_library, prepare, run_slm_foam, set, set_macro};
+use crate::verify::harness::math::erf;
+use crate::verify::harness::{Figure, Scratch};
+use crate::verify::validations::Validation;
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -41,159 +42,14 @@ pub const VALIDATIONS: &[Validation] = &[
 // ------------------------------------------------------------------------------------------
 // Running slmFoam stand-alone
 
-/// The shipped material library.
-fn material_library() -> Result<PathBuf, Failure> {
-    let t = crate::harness::tutorials()?;
-    Ok(t.parent().unwrap().join("of-solver/materials/materialProperties"))
-}
-
-fn slm_foam_exe(env: &Environment) -> Result<PathBuf, Failure> {
-    env.slm_foam
-        .clone()
-        .ok_or_else(|| Failure::Environment("slmFoam not found (build it: scripts/setup-openfoam.sh)".into()))
-}
-
-/// Set an entry of a case file with foamDictionary.
-pub fn set(case: &Path, file: &str, entry: &str, value: &str) -> Result<(), Failure> {
-    crate::harness::set_entry(&case.join(file), entry, value)
-}
-
-/// Set a top-level `name value;` line of a case file by text (blockMeshDict macros:
-/// foamDictionary would write the file back with its $macros expanded).
-pub fn set_macro(case: &Path, file: &str, name: &str, value: &str) -> Result<(), Failure> {
-    let path = case.join(file);
-    let text = std::fs::read_to_string(&path)?;
-    let mut found = false;
-    let out: Vec<String> = text
-        .lines()
-        .map(|l| {
-            let mut w = l.split_whitespace();
-            if w.next() == Some(name) && l.trim_end().ends_with(';') && !found {
-                found = true;
-                format!("{name} {value};")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect();
-    if !found {
-        return Err(Failure::Run(format!("{}: no line '{name} ...;'", path.display())));
-    }
-    std::fs::write(&path, out.join("\n") + "\n")?;
-    Ok(())
-}
-
-fn tool(case: &Path, name: &str, args: &[&str]) -> Result<(), Failure> {
-    let env = Environment::discover();
-    let out = env.foam_command(&env.foam_tool(name), case).args(args).output()?;
-    if !out.status.success() {
-        return Err(Failure::Run(format!("{name} in {} failed:\n{}", case.display(), String::from_utf8_lossy(&out.stdout))));
-    }
-    Ok(())
-}
-
-/// blockMesh, 0.orig -> 0, setFields (if the case has a setFieldsDict), the material
-/// library when the case has none, decomposePar for np > 1.
-pub fn prepare(case: &Path, np: usize) -> Result<(), Failure> {
-    if !case.join("constant/materialProperties").is_file() {
-        std::fs::copy(material_library()?, case.join("constant/materialProperties"))?;
-    }
-    tool(case, "blockMesh", &[])?;
-    let zero = case.join("0");
-    if zero.exists() {
-        std::fs::remove_dir_all(&zero)?;
-    }
-    crate::preprocess::copy_dir(&case.join("0.orig"), &zero)?;
-    if case.join("system/setFieldsDict").is_file() {
-        tool(case, "setFields", &[])?;
-    }
-    if np > 1 {
-        set(case, "system/decomposeParDict", "numberOfSubdomains", &np.to_string())?;
-        tool(case, "decomposePar", &["-force"])?;
-    }
-    Ok(())
-}
-
-/// Run slmFoam in the case (np ranks: mpirun -parallel); returns (log, wall seconds).
-pub fn run_slm_foam(case: &Path, np: usize, extra: &[&str]) -> Result<(String, f64), Failure> {
-    let env = Environment::discover();
-    let exe = slm_foam_exe(&env)?;
-    let t0 = Instant::now();
-    let out = if np > 1 {
-        let mut c = env.foam_command(Path::new("mpirun"), case);
-        c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
-        c.args(["-np", &np.to_string(), "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(&exe).arg("-parallel").args(extra).output()?
-    } else {
-        env.foam_command(&exe, case).args(extra).output()?
-    };
-    let wall = t0.elapsed().as_secs_f64();
-    let log = String::from_utf8_lossy(&out.stdout).to_string();
-    std::fs::write(case.join("log.slmFoam"), &log)?;
-    if !out.status.success() {
-        let tail: Vec<&str> = log.lines().rev().take(30).collect();
-        return Err(Failure::Run(format!(
-            "slmFoam in {} failed ({}):\n{}\n{}",
-            case.display(),
-            out.status,
-            tail.into_iter().rev().collect::<Vec<_>>().join("\n"),
-            String::from_utf8_lossy(&out.stderr)
-        )));
-    }
-    Ok((log, wall))
-}
-
 /// The number after `key` in a log line.
 fn after(line: &str, key: &str) -> Option<f64> {
     let i = line.find(key)? + key.len();
     line[i..].split_whitespace().next()?.trim_end_matches(')').parse().ok()
 }
 
-/// Newest time folder of a serial case.
-fn latest_time(case: &Path) -> Result<PathBuf, Failure> {
-    let mut best: Option<(f64, PathBuf)> = None;
-    for e in std::fs::read_dir(case)?.flatten() {
-        if let Ok(t) = e.file_name().to_string_lossy().parse::<f64>() {
-            if best.as_ref().map_or(true, |(b, _)| t > *b) {
-                best = Some((t, e.path()));
-            }
-        }
-    }
-    Ok(best.ok_or_else(|| Failure::Run(format!("no time folder in {}", case.display())))?.1)
-}
-
-fn read_field(case: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
-    let f = latest_time(case)?.join(name);
-    crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::Run(format!("cannot read {} ({n} cells)", f.display())))
-}
-
 // ------------------------------------------------------------------------------------------
 // Special functions
-
-/// erf by its Taylor series (|x| < 3) or the continued fraction of erfc (|x| >= 3).
-pub fn erf(x: f64) -> f64 {
-    if x < 0.0 {
-        return -erf(-x);
-    }
-    if x < 3.0 {
-        let (mut term, mut sum, x2) = (x, x, x * x);
-        for n in 1..200 {
-            term *= -x2 / n as f64;
-            let t = term / (2 * n + 1) as f64;
-            sum += t;
-            if t.abs() < 1e-17 * sum.abs() {
-                break;
-            }
-        }
-        2.0 / std::f64::consts::PI.sqrt() * sum
-    } else {
-        // erfc(x) = exp(-x^2)/sqrt(pi) * 1/(x + 1/2/(x + 1/(x + 3/2/(x + ...))))
-        let mut f = x;
-        for k in (1..60).rev() {
-            f = x + (k as f64 / 2.0) / f;
-        }
-        1.0 - (-x * x).exp() / std::f64::consts::PI.sqrt() / f
-    }
-}
 
 // ------------------------------------------------------------------------------------------
 // a. energy
@@ -408,7 +264,7 @@ struct PoolRun {
 /// One mesh of the Eagar-Tsai case: cell size dx (cubes), the laser from x = 0.1 mm to the
 /// end of its track; the pool is measured when the laser is at its end (quasi-steady).
 fn eagar_tsai_run(dx: f64, xlen: f64, ylen: f64, zlen: f64, track: (f64, f64), speed: f64) -> Result<PoolRun, Failure> {
-    let s = Scratch::of("validation/eagar-tsai")?;
+    let s = Scratch::of("validation/eagarTsai")?;
     let c = &s.case;
     let (nx, ny, nz) = ((xlen / dx).round() as usize, (ylen / dx).round() as usize, (zlen / dx).round() as usize);
     for (e, v) in [("nx", nx), ("ny", ny), ("nz", nz)] {
@@ -638,7 +494,7 @@ pub fn eq10(t: f64) -> (f64, f64, f64) {
 
 fn ti64_properties(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let s = Scratch::of("validation/ti64-properties")?;
+    let s = Scratch::of("validation/ti64Properties")?;
     std::fs::copy(material_library()?, s.case.join("constant/materialProperties"))?;
     // at the breakpoints (upper branch), just below them, between them, and in the liquid
     let temps = [300.0, 800.0, 1267.999, 1268.0, 1500.0, 1700.0, 1922.999, 1923.0, 1950.0, 1972.999, 1973.0, 2500.0, 3000.0];
@@ -678,13 +534,6 @@ fn ti64_properties(_quick: bool) -> Result<Vec<Figure>, Failure> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn erf_values() {
-        assert!((erf(0.5) - 0.5204998778130465).abs() < 1e-14);
-        assert!((erf(2.0) - 0.9953222650189527).abs() < 1e-14);
-        assert!((erf(3.5) - 0.9999992569016276).abs() < 1e-14);
-    }
 
     #[test]
     fn stefan_lambda_of_the_target_set() {

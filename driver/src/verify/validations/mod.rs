@@ -1,8 +1,15 @@
 //! `slm-couple validate`: validation cases with references from outside the code
-//! (analytic solutions, experiments), one line per figure.
+//! (analytic solutions, experiments), one line per figure. Grouped by subject; each file
+//! imports only the harness (crate::verify::harness) and exports `VALIDATIONS`.
+
+pub mod coupling;
+pub mod dem;
+pub mod experiment;
+pub mod flow;
+pub mod heat;
 
 use crate::error::Failure;
-use crate::harness::Figure;
+use crate::verify::harness::Figure;
 
 #[derive(Clone, Copy)]
 pub struct Validation {
@@ -11,16 +18,17 @@ pub struct Validation {
     pub run: fn(quick: bool) -> Result<Vec<Figure>, Failure>,
 }
 
-/// Every validation; each issue's validations live in their own file under validations/.
+/// Every validation, in the order `validate` runs and lists them.
 pub fn all() -> Vec<Validation> {
     let mut v = Vec::new();
-    v.extend_from_slice(crate::validations::coupling::VALIDATIONS);
-    v.extend_from_slice(crate::validations::dem::VALIDATIONS);
-    v.extend_from_slice(crate::validations::heat::VALIDATIONS);
-    v.extend_from_slice(crate::validations::flow::VALIDATIONS);
-    v.extend_from_slice(crate::validations::drop3d::VALIDATIONS);
-    v.extend_from_slice(crate::validations::bare_plate::VALIDATIONS);
-    v.extend_from_slice(crate::validations::ib::VALIDATIONS);
+    v.extend_from_slice(coupling::VALIDATIONS);
+    v.extend_from_slice(dem::VALIDATIONS);
+    v.extend_from_slice(heat::VALIDATIONS);
+    v.extend_from_slice(flow::VALIDATIONS);
+    v.extend_from_slice(flow::drop3d::VALIDATIONS);
+    v.extend_from_slice(flow::bare_plate::VALIDATIONS);
+    v.extend_from_slice(coupling::ib::VALIDATIONS);
+    v.extend_from_slice(experiment::VALIDATIONS);
     v
 }
 

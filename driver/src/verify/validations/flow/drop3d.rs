@@ -1,4 +1,4 @@
-//! Issue 4 a in three dimensions: a static spherical drop of melt in gas, one octant
+//! The static drop in three dimensions: a static spherical drop of melt in gas, one octant
 //! (symmetry planes x = 0, y = 0, z = 0, the centre in the corner). The pressure jump
 //! against Laplace's 2 sigma / R, the largest spurious velocity and its growth, at one mesh
 //! (--quick) or three (the full run prints error and wall time per mesh: what accuracy costs).
@@ -6,10 +6,13 @@
 //! with the smoothed one for comparison (docs/flow.md).
 
 use crate::error::Failure;
-use crate::harness::{Figure, Scratch};
-use crate::validate::Validation;
-use crate::validations::flow::{crossings, curvature_override, damped_period, flow_lines, read_list, series, stability, times, write_field, Bounds};
-use crate::validations::heat::{prepare, run_slm_foam, set, set_macro};
+use crate::verify::harness::{Figure, Scratch};
+use crate::verify::validations::Validation;
+use crate::verify::harness::cases::grid2d::curvature_override;
+use crate::verify::harness::fields::{read_list, times, write_field};
+use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
+use crate::verify::harness::math::{crossings, damped_period};
+use crate::verify::harness::foam::{prepare, run_slm_foam, set, set_macro};
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -25,7 +28,7 @@ pub const VALIDATIONS: &[Validation] = &[
     },
 ];
 
-/// The case's numbers (tutorials/validation/static-drop-3d holds the same).
+/// The case's numbers (tutorials/validation/staticDrop3D holds the same).
 const SIGMA: f64 = 1.5; // N/m, Table 1 of the paper, at the liquidus
 const MU_METAL: f64 = 4000.0 * 1e-6; // rho nu of the case's metal, Pa s
 const R: f64 = 0.3e-3; // drop radius, m
@@ -62,7 +65,7 @@ fn drop_fraction(n: usize, eps: f64) -> Vec<f64> {
     out
 }
 
-/// curvatureSmoothing of the case (tutorials/validation/static-drop-3d) at 16 cells per edge.
+/// curvatureSmoothing of the case (tutorials/validation/staticDrop3D) at 16 cells per edge.
 const SMOOTH_PASSES_AT_16: f64 = 2.0;
 
 /// Writes over a run (the jump is averaged over those of the second half).
@@ -97,7 +100,7 @@ fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
 /// The octant case on n^3 cells with the drop r < R (1 + eps P2(cos theta)), run to `end`,
 /// written every `write`.
 fn octant_case(n: usize, eps: f64, end: f64, write: f64) -> Result<Scratch, Failure> {
-    let s = Scratch::of("validation/static-drop-3d")?;
+    let s = Scratch::of("validation/staticDrop3D")?;
     set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
     set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
     prepare(&s.case, 1)?;

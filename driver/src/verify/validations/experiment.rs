@@ -1,0 +1,6 @@
+//! Validations against experiments (measured melt pools, tracks and powder beds). None yet:
+//! the settling sphere against ten Cate's measurements is a benchmark (`bench ib-settling`).
+
+use crate::verify::validations::Validation;
+
+pub const VALIDATIONS: &[Validation] = &[];
