@@ -65,10 +65,14 @@ pub fn whole_ratio(span: f64, step: f64) -> Option<i64> {
     }
 }
 
-/// Overrides from the command line.
-#[derive(Debug, Default, Clone)]
+/// Overrides from the command line (options of `slm-couple run`).
+#[derive(Debug, Default, Clone, clap::Args)]
 pub struct Overrides {
+    /// slmFoam ranks (overrides cfdProcs)
+    #[arg(long)]
     pub cfd_procs: Option<i64>,
+    /// slm-dem ranks (overrides demProcs)
+    #[arg(long)]
     pub dem_procs: Option<i64>,
 }
 

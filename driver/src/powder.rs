@@ -20,18 +20,38 @@ use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
+/// The options of `slm-couple powder`, parsed by clap straight into this struct (the doc
+/// comments are the `--help` text).
+#[derive(Debug, Clone, clap::Args)]
 pub struct PowderOptions {
+    /// Case directory with DEM/in.liggghts_init
     pub case: PathBuf,
-    /// Layer thickness, m (default: the script's `variable layer index ...`).
+    /// Layer thickness, m (default: the script's `variable layer index ...`)
+    #[arg(long)]
     pub layer: Option<f64>,
-    /// slm-dem ranks (mpirun -np) ; 1 runs a singleton.
+    /// slm-dem ranks (mpirun -np N; 1 runs a singleton)
+    #[arg(long, default_value_t = 1)]
     pub procs: i64,
+    /// Insertion seed (a prime)
+    #[arg(long)]
     pub seed: Option<i64>,
-    /// More `--var NAME VALUE` for the script.
+    /// More script variables, NAME=VALUE (passed as `slm-dem --var NAME VALUE`)
+    #[arg(long = "var", value_name = "NAME=VALUE", value_parser = name_value)]
     pub vars: Vec<(String, String)>,
+    /// The script in DEM/
+    #[arg(long, default_value = "in.liggghts_init")]
     pub script: String,
+    /// Replace a bed an earlier `slm-couple powder` wrote
+    #[arg(long)]
     pub overwrite: bool,
+    /// No progress lines
+    #[arg(long, short)]
     pub quiet: bool,
+}
+
+/// `--var NAME=VALUE`.
+fn name_value(s: &str) -> Result<(String, String), String> {
+    s.split_once('=').map(|(a, b)| (a.to_string(), b.to_string())).ok_or_else(|| "--var wants NAME=VALUE".to_string())
 }
 
 /// What the written bed holds.

@@ -13,16 +13,49 @@ use slm_ffi::wire::*;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+/// The options of `slm-couple run`, parsed by clap straight into this struct (the doc
+/// comments are the `--help` text).
+#[derive(Debug, Clone, clap::Args)]
 pub struct RunOptions {
+    /// Case directory with CFD/ and DEM/
     pub case: PathBuf,
+    #[command(flatten)]
     pub overrides: Overrides,
+    /// Replace the results of an earlier slm-couple run of this case
+    #[arg(long)]
     pub overwrite: bool,
+    /// No progress lines
+    #[arg(long, short)]
     pub quiet: bool,
-    pub map_by: Option<String>,
+    /// Open MPI mapping of the spawned ranks (MPI_Comm_spawn info map_by); the default
+    /// lets the solvers share cores with the waiting driver; an empty value sets none
+    // (spelled out so that clap takes the parser's Option as the value, not as "optional")
+    #[arg(long, default_value = "slot:OVERSUBSCRIBE", value_parser = non_empty)]
+    pub map_by: ::std::option::Option<String>,
+    /// Hostfile for the spawned ranks (MPI_Comm_spawn info hostfile)
+    #[arg(long)]
     pub hostfile: Option<PathBuf>,
-    /// Give up when a solver sends nothing for this long (0: wait as long as it lives).
+    /// End the run if a solver sends nothing for this many seconds (0: no limit;
+    /// processes on this host are watched regardless)
+    #[arg(long, default_value = "0", value_parser = seconds)]
     pub stall_timeout: Duration,
+    /// Seconds to wait for a solver's first message
+    #[arg(long, default_value = "120", value_parser = seconds)]
     pub startup_timeout: Duration,
+}
+
+/// `--map-by ""` means no map_by at all (Open MPI's own placement).
+fn non_empty(s: &str) -> Result<Option<String>, String> {
+    Ok((!s.is_empty()).then(|| s.to_string()))
+}
+
+/// A number of seconds; negative counts as 0.
+fn seconds(s: &str) -> Result<Duration, String> {
+    let v: f64 = s.parse().map_err(|e| format!("{e}: expected seconds"))?;
+    if v.is_nan() {
+        return Err("expected seconds, not NaN".into());
+    }
+    Ok(Duration::from_secs_f64(v.max(0.0)))
 }
 
 /// Why waiting for a solver ended.
