@@ -113,7 +113,7 @@ pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, crate::error::Failure> 
         .arg(cfd)
         .output()?;
     if !out.status.success() {
-        return Err(crate::error::Failure::Run(format!("postProcess writeCellCentres failed: {}", String::from_utf8_lossy(&out.stdout))));
+        return Err(crate::error::Failure::program("postProcess -func writeCellCentres", cfd, out.status, String::from_utf8_lossy(&out.stdout)));
     }
     // The newest time directory holds C.
     let mut best: Option<(f64, PathBuf)> = None;
@@ -124,9 +124,9 @@ pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, crate::error::Failure> 
             }
         }
     }
-    let file = best.ok_or_else(|| crate::error::Failure::Run("writeCellCentres wrote no C field".into()))?.1;
+    let file = best.ok_or_else(|| crate::error::Failure::field(cfd, "writeCellCentres wrote no C field"))?.1;
     parse_vector_internal_field(&std::fs::read_to_string(&file)?)
-        .ok_or_else(|| crate::error::Failure::Run(format!("{}: cannot read internalField", file.display())))
+        .ok_or_else(|| crate::error::Failure::field(&file, "cannot read internalField"))
 }
 
 fn parse_vector_internal_field(s: &str) -> Option<Vec<[f64; 3]>> {

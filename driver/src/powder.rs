@@ -329,11 +329,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     let status = child.wait()?;
     let err = err_thread.join().unwrap_or_default();
     if !status.success() {
-        return Err(Failure::Run(format!(
-            "slm-dem failed on {} ({status}):\n{}",
-            script_path.display(),
-            err.trim_end()
-        )));
+        return Err(Failure::program(format!("slm-dem {}", script_path.display()), &o.case, status, err.trim_end()));
     }
     // Every "settled" line: "... ke <E> J (stop <S> J)"; settled if the last has E < S.
     let is_settled = settled.last().is_some_and(|l| {
@@ -344,16 +340,19 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     let data_file = bed_dir.join("bed.data");
     for f in ["restart.bed", "bed.data"] {
         if !bed_dir.join(f).is_file() {
-            return Err(Failure::Run(format!(
-                "{} did not write DEM/bed/{f} (it must end with `write_restart ${{bed_dir}}/restart.bed` and `write_data ${{bed_dir}}/bed.data`)",
-                script_path.display()
-            )));
+            return Err(Failure::output(
+                &bed_dir.join(f),
+                format!(
+                    "{} did not write it (the script must end with `write_restart ${{bed_dir}}/restart.bed` and `write_data ${{bed_dir}}/bed.data`)",
+                    script_path.display()
+                ),
+            ));
         }
     }
     let (lo, hi, grains) = read_data(&std::fs::read_to_string(&data_file)?)
-        .ok_or_else(|| Failure::Run(format!("{}: cannot read its Atoms section", data_file.display())))?;
+        .ok_or_else(|| Failure::output(&data_file, "cannot read its Atoms section"))?;
     if grains.is_empty() {
-        return Err(Failure::Run(format!("{}: the bed has no particles", data_file.display())));
+        return Err(Failure::output(&data_file, "the bed has no particles"));
     }
     let area = [hi[0] - lo[0], hi[1] - lo[1]];
     let a = area[0] * area[1];

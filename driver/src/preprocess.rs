@@ -26,12 +26,7 @@ fn run_tool(env: &Environment, case: &Case, m: &mut Manifest, tool: &str, args: 
         .status()
         .map_err(|e| Failure::Environment(format!("cannot run {tool}: {e} (is OpenFOAM installed? see slm-couple doctor)")))?;
     if !status.success() {
-        return Err(Failure::Run(format!(
-            "{tool} failed on {} (log: {}):\n{}",
-            case.cfd.display(),
-            log.display(),
-            crate::solver::tail(&log, 12)
-        )));
+        return Err(Failure::program(tool, &case.cfd, status, format!("log: {}\n{}", log.display(), crate::solver::tail(&log, 12))));
     }
     Ok(())
 }

@@ -108,49 +108,58 @@ impl<'a> Link<'a> {
         }
     }
 
-    fn fail(&self, what: &str, e: TransportError<WaitError>) -> String {
-        let (program, how, log) = match &e {
+    fn fail(&self, what: &str, e: TransportError<WaitError>) -> Failure {
+        let (program, rank, how, log) = match &e {
             TransportError::Aborted(WaitError::Died { program, rank, pid, log }) => {
-                (*program, format!("rank {rank} (pid {pid}) died"), log.clone())
+                (*program, Some(*rank), format!("rank {rank} (pid {pid}) died"), log.clone())
             }
             TransportError::Aborted(WaitError::Stalled(d)) => {
-                (self.solver.name, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
+                (self.solver.name, None, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
             }
-            TransportError::Aborted(WaitError::Incoming) => (self.solver.name, "sent a message out of turn".to_string(), self.solver.log.clone()),
-            TransportError::TooLarge(n) => (self.solver.name, format!("sent a message of {n} bytes"), self.solver.log.clone()),
+            TransportError::Aborted(WaitError::Incoming) => (self.solver.name, None, "sent a message out of turn".to_string(), self.solver.log.clone()),
+            TransportError::TooLarge(n) => (self.solver.name, None, format!("sent a message of {n} bytes"), self.solver.log.clone()),
         };
-        format!(
+        let message = format!(
             "{program} {how} while the driver waited for {what} from {}.\n  log: {}\n  last lines of the log:\n{}",
             self.solver.name,
             log.display(),
             indent(&crate::solver::tail(&log, 15))
-        )
+        );
+        Failure::Solver { program: program.into(), rank, message }
+    }
+
+    fn protocol(&self, message: String) -> Failure {
+        Failure::Protocol { program: self.solver.name.into(), message }
     }
 
     /// Receive a header of `kind` from rank 0; an ERROR message from any rank becomes the
     /// solver's own error text.
-    fn expect(&self, kind: u32, what: &str) -> Result<slm_msg_header, String> {
+    fn expect(&self, kind: u32, what: &str) -> Result<slm_msg_header, Failure> {
         let mut check = self.check();
         let (h, src) = transport::recv_header_any(self.solver.comm, &mut check).map_err(|e| self.fail(what, e))?;
         if h.kind == SLM_MSG_ERROR as i32 {
             let text: Vec<u8> = transport::recv_payload(self.solver.comm, src, &h, &mut check).map_err(|e| self.fail(what, e))?;
-            return Err(format!(
-                "{} (rank {src}) reported an error: {}\n  log: {}",
-                self.solver.name,
-                String::from_utf8_lossy(&text).trim(),
-                self.solver.log.display()
-            ));
+            return Err(Failure::Solver {
+                program: self.solver.name.into(),
+                rank: Some(src as usize),
+                message: format!(
+                    "{} (rank {src}) reported an error: {}\n  log: {}",
+                    self.solver.name,
+                    String::from_utf8_lossy(&text).trim(),
+                    self.solver.log.display()
+                ),
+            });
         }
         if src != 0 {
-            return Err(format!("{}: protocol error: message kind {} from rank {src}; only rank 0 talks to the driver", self.solver.name, h.kind));
+            return Err(self.protocol(format!("message kind {} from rank {src}; only rank 0 talks to the driver", h.kind)));
         }
         if h.kind != kind as i32 {
-            return Err(format!("{}: protocol error: expected message kind {kind} ({what}), got {}", self.solver.name, h.kind));
+            return Err(self.protocol(format!("expected message kind {kind} ({what}), got {}", h.kind)));
         }
         Ok(h)
     }
 
-    fn payload<T: transport::Record>(&self, h: &slm_msg_header, what: &str) -> Result<Vec<T>, String> {
+    fn payload<T: transport::Record>(&self, h: &slm_msg_header, what: &str) -> Result<Vec<T>, Failure> {
         let mut check = self.check();
         transport::recv_payload(self.solver.comm, 0, h, &mut check).map_err(|e| self.fail(what, e))
     }
@@ -158,7 +167,7 @@ impl<'a> Link<'a> {
     /// Send to rank 0 without blocking for good: while the send waits for the solver to
     /// take it, the solver's processes are watched and a header coming the other way (a
     /// solver that stopped to report an error) ends the wait and is read as `expect` reads it.
-    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T], what: &str) -> Result<(), String> {
+    fn send<T: transport::Record>(&self, h: slm_msg_header, payload: &[T], what: &str) -> Result<(), Failure> {
         let comm = self.solver.comm;
         let mut watch = self.check();
         let mut check = move || {
@@ -171,7 +180,7 @@ impl<'a> Link<'a> {
             Ok(()) => Ok(()),
             Err(TransportError::Aborted(WaitError::Incoming)) => {
                 let got = self.expect(u32::MAX, what)?;
-                Err(format!("{}: protocol error: message kind {} while the driver sent {what}", self.solver.name, got.kind))
+                Err(self.protocol(format!("message kind {} while the driver sent {what}", got.kind)))
             }
             Err(e) => Err(self.fail(&format!("it to take {what}"), e)),
         }
@@ -249,7 +258,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             map_by: opts.map_by.clone(),
             hostfile: opts.hostfile.clone(),
         };
-        let mut s = Solver::spawn(&spec).map_err(Failure::Run)?;
+        let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;
         s.read_pids(Duration::from_secs(5));
         Ok(s)
     };
@@ -315,7 +324,8 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             ));
             Ok(summary)
         }
-        Err(msg) => {
+        Err(e) => {
+            let msg = e.to_string();
             record_time_dirs(&case, &mut manifest).ok();
             summary.wall_seconds = t_start.elapsed().as_secs_f64();
             summary.error = Some(msg.clone());
@@ -379,16 +389,16 @@ pub fn own_user_cpu() -> f64 {
     ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
 }
 
-fn hello(link: &Link, role: u32) -> Result<(slm_msg_header, Vec<slm_rank_info>), String> {
+fn hello(link: &Link, role: u32) -> Result<(slm_msg_header, Vec<slm_rank_info>), Failure> {
     let h = link.expect(SLM_MSG_HELLO, "its HELLO")?;
     if h.nsteps != SLM_PROTOCOL_VERSION as i64 {
-        return Err(format!(
-            "{} speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
-            link.solver.name, h.nsteps, SLM_PROTOCOL_VERSION
-        ));
+        return Err(link.protocol(format!(
+            "it speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
+            h.nsteps, SLM_PROTOCOL_VERSION
+        )));
     }
     if h.flags != role as i32 {
-        return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.flags));
+        return Err(link.protocol(format!("it introduced itself with role {}, expected {role}", h.flags)));
     }
     Ok((h, link.payload::<slm_rank_info>(&h, "its rank list")?))
 }
@@ -402,7 +412,7 @@ fn couple<'a>(
     opts: &RunOptions,
     summary: &mut Summary,
     say: &mut dyn FnMut(&str),
-) -> Result<Links<'a>, String> {
+) -> Result<Links<'a>, Failure> {
     cfd.solver.ranks = hello(&cfd, SLM_ROLE_CFD)?.1;
     cfd.stall = opts.stall_timeout;
     if let Some(d) = dem.as_mut() {
@@ -411,12 +421,11 @@ fn couple<'a>(
         // The driver checked couplingInterval against the script's timestep; LIGGGHTS
         // must run with that same step, or the DEM would drift from the CFD.
         if (h.t0 - case.dem_timestep).abs() > 1e-9 * case.dem_timestep {
-            return Err(format!(
-                "slm-dem runs with timestep {} s, but {} sets {} s",
-                h.t0,
-                case.dem_script.display(),
-                case.dem_timestep
-            ));
+            return Err(Failure::Entry {
+                file: case.dem_script.clone(),
+                entry: "timestep".into(),
+                message: format!("slm-dem runs with timestep {} s, but the script sets {} s", h.t0, case.dem_timestep),
+            });
         }
         d.stall = opts.stall_timeout;
     }
@@ -425,7 +434,7 @@ fn couple<'a>(
     let mut tracks = match (&dem, case.track_interval) {
         (Some(_), n) if n > 0 => Some(
             crate::tracks::Tracks::create(&case.root.join("particles.csv"), n)
-                .map_err(|e| format!("cannot write {}: {e}", case.root.join("particles.csv").display()))?,
+                .map_err(|e| Failure::output(&case.root.join("particles.csv"), format!("cannot write it: {e}")))?,
         ),
         _ => None,
     };
@@ -467,7 +476,7 @@ fn couple<'a>(
         let fh = cfd.expect(SLM_MSG_FORCES, "particle forces")?;
         let forces: Vec<slm_particle_force> = cfd.payload(&fh, "particle forces")?;
         if forces.len() != particles.len() {
-            return Err(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len()));
+            return Err(cfd.protocol(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len())));
         }
         let mh = cfd.expect(SLM_MSG_MELT, "melt events")?;
         let melts: Vec<slm_melt_event> = cfd.payload(&mh, "melt events")?;
@@ -495,7 +504,7 @@ fn couple<'a>(
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
         if let Some(t) = tracks.as_mut() {
-            t.record(k, t1, &particles, &forces).map_err(|e| format!("cannot write particles.csv: {e}"))?;
+            t.record(k, t1, &particles, &forces).map_err(|e| Failure::output(&case.root.join("particles.csv"), format!("cannot write it: {e}")))?;
         }
         rec.wall = step_start.elapsed().as_secs_f64();
         if k == 0 || k + 1 == case.n_coupling_steps {

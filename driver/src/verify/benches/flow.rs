@@ -26,7 +26,7 @@ fn per_step(exe: &Path, case: &Path) -> Result<(f64, usize), Failure> {
     let log = String::from_utf8_lossy(&out.stdout).to_string();
     std::fs::write(case.join(format!("log.{}", exe.file_name().unwrap().to_string_lossy())), &log)?;
     if !out.status.success() {
-        return Err(Failure::Run(format!("{} in {} failed", exe.display(), case.display())));
+        return Err(Failure::program(exe.display().to_string(), case, out.status, log.lines().rev().take(15).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join("\n")));
     }
     let steps = log.lines().filter(|l| l.starts_with("Time = ")).count();
     let exec: f64 = log
@@ -34,7 +34,7 @@ fn per_step(exe: &Path, case: &Path) -> Result<(f64, usize), Failure> {
         .filter_map(|l| l.strip_prefix("ExecutionTime = "))
         .last()
         .and_then(|l| l.split_whitespace().next()?.parse().ok())
-        .ok_or_else(|| Failure::Run("no ExecutionTime in the log".into()))?;
+        .ok_or_else(|| Failure::output(&case.join(format!("log.{}", exe.file_name().unwrap().to_string_lossy())), "no ExecutionTime"))?;
     Ok((exec / steps.max(1) as f64, steps))
 }
 

@@ -74,16 +74,16 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
         let &(n, rho_f, mu_f, u_ref) = CASES
             .iter()
             .find(|c| c.0 == name)
-            .ok_or_else(|| Failure::Run(format!("ib-settling: unknown case {name} (E1, E2, E4)")))?;
+            .ok_or_else(|| Failure::check("ib-settling", format!("SLM_IB_SETTLING_CASES: unknown case {name} (E1, E2, E4)")))?;
         for dpd in env_list("SLM_IB_SETTLING_DPD", "4,6,8") {
-            let dpd: f64 = dpd.parse().map_err(|_| Failure::Run(format!("ib-settling: bad D/dx '{dpd}'")))?;
+            let dpd: f64 = dpd.parse().map_err(|_| Failure::check("ib-settling", format!("SLM_IB_SETTLING_DPD: bad D/dx '{dpd}'")))?;
             for mesh in &meshes {
                 let dx = D / dpd;
                 let column = match mesh.as_str() {
                     "uniform" => None,
                     // 2 D wide: the sphere's surface stays D/2 inside the uniform part
                     "graded" => Some(Column { width: 2.0 * D, dx, ratio: 3.0 }),
-                    m => return Err(Failure::Run(format!("ib-settling: mesh '{m}' (uniform, graded)"))),
+                    m => return Err(Failure::check("ib-settling", format!("SLM_IB_SETTLING_MESH: mesh '{m}' (uniform, graded)"))),
                 };
                 let sp = Sphere {
                     box_m: [0.1, 0.1, 0.16],
@@ -221,10 +221,10 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
     let cfd_steps = env_f64("SLM_IB_BED_CFD_STEPS", 1.0).round().max(1.0);
     let procs = env_f64("SLM_IB_BED_CFD_PROCS", 1.0).round().max(1.0) as i64;
     if !(dpd > 0.0 && spacing > 1.0) {
-        return Err(Failure::Run(format!("ib-coupling-cost-resolved: D/dx {dpd} must be > 0 and a/D {spacing} > 1")));
+        return Err(Failure::check("ib-coupling-cost-resolved", format!("D/dx {dpd} must be > 0 and a/D {spacing} > 1")));
     }
     for nside in env_list("SLM_IB_BED_NSIDE", "10,22") {
-        let nside: i64 = nside.parse().map_err(|_| Failure::Run(format!("ib-coupling-cost-resolved: bad nside '{nside}'")))?;
+        let nside: i64 = nside.parse().map_err(|_| Failure::check("ib-coupling-cost-resolved", format!("SLM_IB_BED_NSIDE: bad nside '{nside}'")))?;
         let a = spacing * BED_D;
         let l = nside as f64 * a;
         let n = (l / BED_D * dpd).round().max(1.0) as i64;
@@ -239,7 +239,7 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let mut text = std::fs::read_to_string(&script)?;
         for (name, value) in [("nside", nside as f64), ("d", BED_D), ("a", a)] {
             text = set_index_variable(&text, name, value)
-                .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
+                .ok_or_else(|| Failure::Entry { file: script.clone(), entry: name.into(), message: "no 'variable NAME index' line".into() })?;
         }
         std::fs::write(&script, text)?;
         let set = crate::verify::harness::foam::set_entry;
@@ -264,7 +264,7 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let cells = check_mesh(&s.case, [n, n, n])?;
         let particles = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());
         if particles as i64 != nside.pow(3) {
-            return Err(Failure::Run(format!("ib-coupling-cost-resolved: {particles} particles exchanged, the lattice has {}", nside.pow(3))));
+            return Err(Failure::check("ib-coupling-cost-resolved", format!("{particles} particles exchanged, the lattice has {}", nside.pow(3))));
         }
         let m = step_means(&summary);
         let coupling = m.through_driver + m.cfd_coupling;

@@ -37,9 +37,7 @@ pub fn list() {
 pub fn run(names: &[String]) -> Result<(), Failure> {
     for n in names {
         if !all().iter().any(|b| b.name == n) {
-            return Err(Failure::Case(crate::error::CaseError::Results(format!(
-                "unknown benchmark '{n}'; `slm-couple bench --list` names them"
-            ))));
+            return Err(Failure::Unknown { what: "benchmark", name: n.clone(), command: "bench" });
         }
     }
     for b in all().iter().filter(|b| names.is_empty() || names.iter().any(|n| n == b.name)) {

@@ -15,24 +15,24 @@ pub fn latest_time(case: &Path) -> Result<PathBuf, Failure> {
             }
         }
     }
-    Ok(best.ok_or_else(|| Failure::Run(format!("no time folder in {}", case.display())))?.1)
+    Ok(best.ok_or_else(|| Failure::field(case, "no time folder"))?.1)
 }
 
 pub fn read_field(case: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
     let f = latest_time(case)?.join(name);
-    crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::Run(format!("cannot read {} ({n} cells)", f.display())))
+    crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::field(&f, format!("cannot read {n} cell values")))
 }
 
 pub fn read_scalar_in(dir: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
     let f = dir.join(name);
-    crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::Run(format!("cannot read {} ({n} cells)", f.display())))
+    crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::field(&f, format!("cannot read {n} cell values")))
 }
 
 /// Replace `internalField uniform ...;` of 0/<field> by the list.
 pub fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
     let f = case.join("0").join(field);
     let text = std::fs::read_to_string(&f)?;
-    let i = text.find("internalField").ok_or_else(|| Failure::Run(format!("{}: no internalField", f.display())))?;
+    let i = text.find("internalField").ok_or_else(|| Failure::field(&f, "no internalField"))?;
     let j = i + text[i..].find(';').unwrap();
     let list: Vec<String> = v.iter().map(|x| format!("{x:.12e}")).collect();
     let new = format!("{}internalField nonuniform List<scalar> {}\n(\n{}\n){}", &text[..i], v.len(), list.join("\n"), &text[j..]);
@@ -42,7 +42,7 @@ pub fn write_field(case: &Path, field: &str, v: &[f64]) -> Result<(), Failure> {
 
 pub fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
     let s = std::fs::read_to_string(path)?;
-    let bad = || Failure::Run(format!("{}: cannot read internalField", path.display()));
+    let bad = || Failure::field(path, "cannot read internalField");
     let i = s.find("internalField").ok_or_else(bad)?;
     let rest = &s[i..];
     if let Some(u) = rest.strip_prefix("internalField").map(str::trim_start).filter(|r| r.starts_with("uniform")) {

@@ -43,7 +43,7 @@ pub fn set_macro(case: &Path, file: &str, name: &str, value: &str) -> Result<(),
         })
         .collect();
     if !found {
-        return Err(Failure::Run(format!("{}: no line '{name} ...;'", path.display())));
+        return Err(Failure::Entry { file: path, entry: name.into(), message: format!("no line '{name} ...;'") });
     }
     std::fs::write(&path, out.join("\n") + "\n")?;
     Ok(())
@@ -76,10 +76,11 @@ fn uses_macros(text: &str) -> bool {
 /// edit of the referenced entry no longer reaches the copies.
 pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
     if file.file_name().is_some_and(|n| n == "blockMeshDict") && uses_macros(&std::fs::read_to_string(file)?) {
-        return Err(Failure::Run(format!(
-            "{}: not setting {entry} with foamDictionary: it would expand the file's $macros and freeze the mesh; set the macro by text instead",
-            file.display()
-        )));
+        return Err(Failure::Entry {
+            file: file.to_path_buf(),
+            entry: entry.into(),
+            message: "not set with foamDictionary: it would expand the file's $macros and freeze the mesh; set the macro by text instead".into(),
+        });
     }
     let env = crate::env::Environment::discover();
     let out = env
@@ -88,11 +89,11 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
         .arg(file)
         .output()?;
     if !out.status.success() {
-        return Err(Failure::Run(format!(
-            "foamDictionary -entry {entry} -set {value} failed on {}: {}",
-            file.display(),
-            String::from_utf8_lossy(&out.stderr)
-        )));
+        return Err(Failure::Entry {
+            file: file.to_path_buf(),
+            entry: entry.into(),
+            message: format!("foamDictionary -set {value} failed: {}", String::from_utf8_lossy(&out.stderr)),
+        });
     }
     Ok(())
 }
@@ -103,7 +104,7 @@ pub fn entry(file: &Path, e: &str) -> Result<String, Failure> {
     let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", e, "-value"]).arg(file).output()?;
     let v = String::from_utf8_lossy(&out.stdout).trim().to_string();
     if !out.status.success() || v.is_empty() {
-        return Err(Failure::Run(format!("foamDictionary -entry {e} -value failed on {}", file.display())));
+        return Err(Failure::Entry { file: file.to_path_buf(), entry: e.into(), message: "foamDictionary -value failed".into() });
     }
     Ok(v.split_whitespace().collect::<Vec<_>>().join(" "))
 }
@@ -112,7 +113,7 @@ pub fn tool(case: &Path, name: &str, args: &[&str]) -> Result<(), Failure> {
     let env = Environment::discover();
     let out = env.foam_command(&env.foam_tool(name), case).args(args).output()?;
     if !out.status.success() {
-        return Err(Failure::Run(format!("{name} in {} failed:\n{}", case.display(), String::from_utf8_lossy(&out.stdout))));
+        return Err(Failure::program(name, case, out.status, String::from_utf8_lossy(&out.stdout)));
     }
     Ok(())
 }
@@ -156,13 +157,8 @@ pub fn run_slm_foam(case: &Path, np: usize, extra: &[&str]) -> Result<(String, f
     std::fs::write(case.join("log.slmFoam"), &log)?;
     if !out.status.success() {
         let tail: Vec<&str> = log.lines().rev().take(30).collect();
-        return Err(Failure::Run(format!(
-            "slmFoam in {} failed ({}):\n{}\n{}",
-            case.display(),
-            out.status,
-            tail.into_iter().rev().collect::<Vec<_>>().join("\n"),
-            String::from_utf8_lossy(&out.stderr)
-        )));
+        let output = format!("{}\n{}", tail.into_iter().rev().collect::<Vec<_>>().join("\n"), String::from_utf8_lossy(&out.stderr));
+        return Err(Failure::program("slmFoam", case, out.status, output));
     }
     Ok((log, wall))
 }

@@ -62,15 +62,10 @@ pub fn run_case(case: &Path, args: &[&str]) -> Result<(Value, f64), Failure> {
     let out = Command::new(exe).arg("run").arg(case).args(args).arg("--quiet").output()?;
     let wall = t0.elapsed().as_secs_f64();
     if !out.status.success() {
-        return Err(Failure::Run(format!(
-            "slm-couple run {} failed ({}):\n{}",
-            case.display(),
-            out.status,
-            String::from_utf8_lossy(&out.stderr)
-        )));
+        return Err(Failure::program("slm-couple run", case, out.status, String::from_utf8_lossy(&out.stderr)));
     }
-    let s = std::fs::read_to_string(case.join("summary.json"))?;
-    let v: Value = serde_json::from_str(&s).map_err(|e| Failure::Run(format!("summary.json: {e}")))?;
+    let file = case.join("summary.json");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&file)?).map_err(|e| Failure::output(&file, e.to_string()))?;
     Ok((v, wall))
 }
 

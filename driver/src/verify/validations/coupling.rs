@@ -25,7 +25,7 @@ fn particle_cells(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let centres = harness::fields::cell_centres(&s.case.join("CFD"))?;
     let parts = summary["last_exchange"]["particles"]
         .as_array()
-        .ok_or_else(|| Failure::Run("summary.json has no last_exchange".into()))?;
+        .ok_or_else(|| Failure::output(&s.case.join("summary.json"), "no last_exchange"))?;
     let (mut got, mut want, mut vol, mut vol_ref) = (0i64, 0i64, 0.0, 0.0);
     for p in parts {
         let x: Vec<f64> = p["x"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();

@@ -74,7 +74,7 @@ fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", end / 2.0))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
     let wall = t0.elapsed().as_secs_f64();
-    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::Run("no time folder".into()))?;
+    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
     let p = read_list(&last.1.join("p"))?;
     let (xc, yc) = (0.5 * grid.nx as f64 * grid.d, 0.5 * grid.ny as f64 * grid.d);
     let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0, 0.0, 0);
@@ -135,7 +135,7 @@ fn drop_period(case: &Path, grid: Grid) -> Result<(f64, usize), Failure> {
     }
     let z = crossings(&t, &m);
     if z.len() < 2 {
-        return Err(Failure::Run(format!("oscillating drop: {} zero crossings of the mode-2 moment", z.len())));
+        return Err(Failure::check("oscillating-drop", format!("{} zero crossings of the mode-2 moment", z.len())));
     }
     Ok((2.0 * (z[z.len() - 1] - z[0]) / (z.len() - 1) as f64, z.len()))
 }
@@ -210,7 +210,7 @@ fn fit_surface(z: &[f64], u: &[f64], h: f64) -> f64 {
 fn read_u(dir: &Path, n: usize) -> Result<Vec<[f64; 3]>, Failure> {
     let v = read_list(&dir.join("U"))?;
     if v.len() != 3 * n {
-        return Err(Failure::Run(format!("{}: U has {} values, expected {}", dir.display(), v.len(), 3 * n)));
+        return Err(Failure::field(&dir.join("U"), format!("{} values, expected {}", v.len(), 3 * n)));
     }
     Ok(v.chunks(3).map(|c| [c[0], c[1], c[2]]).collect())
 }
@@ -224,7 +224,7 @@ fn marangoni_layer(quick: bool) -> Result<Vec<Figure>, Failure> {
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
-    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::Run("no time folder".into()))?;
+    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
     let u = read_u(&last.1, grid.n())?;
     let a = read_list(&last.1.join("alpha.metal"))?;
     // the metal cells of the middle column
@@ -262,7 +262,7 @@ fn darcy_still(quick: bool) -> Result<Vec<Figure>, Failure> {
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
-    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::Run("no time folder".into()))?;
+    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
     let u = read_u(&last.1, grid.n())?;
     let a = read_list(&last.1.join("alpha.metal"))?;
     let umax = u

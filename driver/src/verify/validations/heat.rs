@@ -69,22 +69,24 @@ fn energy(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let absorbed_ref = eta * p * inside * (1.0 - (-gamma1 * depth).exp());
 
     let laser: Vec<&str> = log.lines().filter(|l| l.starts_with("Laser: on")).collect();
-    let first = laser.first().ok_or_else(|| Failure::Run("slmFoam log has no 'Laser: on' line".into()))?;
-    let absorbed = after(first, "absorbed").ok_or_else(|| Failure::Run(format!("cannot read absorbed power from '{first}'")))?;
+    let first = laser.first().ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no 'Laser: on' line"))?;
+    let absorbed = after(first, "absorbed").ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), format!("cannot read the absorbed power from '{first}'")))?;
     let incident = after(first, "incident").unwrap_or(f64::NAN);
 
     let last = log
         .lines()
         .filter(|l| l.starts_with("Energy ledger: cumulative"))
         .last()
-        .ok_or_else(|| Failure::Run("slmFoam log has no energy ledger".into()))?;
+        .ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no energy ledger"))?;
     let err = after(last, "error").unwrap_or(f64::NAN);
     let latent = after(last, "latent").unwrap_or(0.0);
     let losses = after(last, "losses").unwrap_or(0.0);
     if !(latent > 0.0 && losses > 0.0) {
-        return Err(Failure::Validation(format!(
-            "energy: the run must melt and lose heat (latent {latent} J, losses {losses} J): '{last}'"
-        )));
+        return Err(Failure::Validation {
+            name: "energy".into(),
+            metric: "ledger".into(),
+            message: format!("the run must melt and lose heat (latent {latent} J, losses {losses} J): '{last}'"),
+        });
     }
     let wall1 = t0.elapsed().as_secs_f64();
 
@@ -514,7 +516,7 @@ fn ti64_properties(_quick: bool) -> Result<Vec<Figure>, Failure> {
         n += 1;
     }
     if n != temps.len() {
-        return Err(Failure::Run(format!("slmFoam -dumpProperties printed {n} Ti6Al4V lines, expected {}", temps.len())));
+        return Err(Failure::check("ti64-properties", format!("slmFoam -dumpProperties printed {n} Ti6Al4V lines, expected {}", temps.len())));
     }
     let wall = t0.elapsed().as_secs_f64();
     Ok(["rho", "C", "k"]

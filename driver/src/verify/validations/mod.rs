@@ -41,9 +41,7 @@ pub fn list() {
 pub fn run(names: &[String], quick: bool) -> Result<(), Failure> {
     for n in names {
         if !all().iter().any(|v| v.name == n) {
-            return Err(Failure::Case(crate::error::CaseError::Results(format!(
-                "unknown validation '{n}'; `slm-couple validate --list` names them"
-            ))));
+            return Err(Failure::Unknown { what: "validation", name: n.clone(), command: "validate" });
         }
     }
     let mut failed = Vec::new();
@@ -51,14 +49,14 @@ pub fn run(names: &[String], quick: bool) -> Result<(), Failure> {
         for f in (v.run)(quick)? {
             println!("{}", f.line());
             if !f.pass() {
-                failed.push(format!("{} {}", f.name, f.metric));
+                failed.push((f.name.clone(), f.metric.clone()));
             }
         }
     }
     if failed.is_empty() {
         Ok(())
     } else {
-        Err(Failure::Validation(format!("outside tolerance: {}", failed.join(", "))))
+        Err(Failure::OutsideTolerance { figures: failed })
     }
 }
 

@@ -90,7 +90,7 @@ pub fn curvature_override() -> Result<Option<String>, Failure> {
     match std::env::var("SLM_DROP_CURVATURE") {
         Err(_) => Ok(None),
         Ok(c) if c == "smoothedAlpha" || c == "heightFunction" => Ok(Some(c)),
-        Ok(c) => Err(Failure::Run(format!("SLM_DROP_CURVATURE={c}: expected smoothedAlpha or heightFunction"))),
+        Ok(c) => Err(Failure::check("SLM_DROP_CURVATURE", format!("{c}: expected smoothedAlpha or heightFunction"))),
     }
 }
 

@@ -142,7 +142,7 @@ impl Sphere {
         ];
         for (name, value) in vars {
             text = set_index_variable(&text, name, value)
-                .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
+                .ok_or_else(|| Failure::Entry { file: script.clone(), entry: name.into(), message: "no 'variable NAME index' line".into() })?;
         }
         std::fs::write(&script, text)?;
         Ok(s)
@@ -178,10 +178,10 @@ pub fn check_mesh(case: &Path, cells: [i64; 3]) -> Result<i64, Failure> {
     let n = log
         .lines()
         .find_map(|l| l.trim().strip_prefix("nCells:").and_then(|v| v.trim().parse::<i64>().ok()))
-        .ok_or_else(|| Failure::Run(format!("{}: no nCells in log.blockMesh", case.display())))?;
+        .ok_or_else(|| Failure::output(&case.join("log.blockMesh"), "no nCells"))?;
     let want = cells[0] * cells[1] * cells[2];
     if n != want {
-        return Err(Failure::Run(format!("{}: blockMesh made {n} cells, the run asked for {want}", case.display())));
+        return Err(Failure::output(&case.join("log.blockMesh"), format!("blockMesh made {n} cells, the run asked for {want}")));
     }
     Ok(n)
 }
@@ -203,12 +203,12 @@ pub fn track(case: &Path) -> Result<Vec<TrackRow>, Failure> {
     for l in s.lines().skip(1) {
         let v: Vec<f64> = l.split(',').map(|x| x.trim().parse().unwrap_or(f64::NAN)).collect();
         if v.len() < 15 {
-            return Err(Failure::Run(format!("{}: short line '{l}'", p.display())));
+            return Err(Failure::output(&p, format!("short line '{l}'")));
         }
         out.push(TrackRow { t: v[1], z: v[5], v: [v[6], v[7], v[8]], solid_volume: v[11], f: [v[12], v[13], v[14]] });
     }
     if out.is_empty() {
-        return Err(Failure::Run(format!("{}: no particle rows", p.display())));
+        return Err(Failure::output(&p, "no particle rows"));
     }
     Ok(out)
 }

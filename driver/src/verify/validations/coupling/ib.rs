@@ -87,7 +87,7 @@ fn accel(quick: bool) -> Result<Vec<Figure>, Failure> {
     let rows = track(&s.case)?;
     let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.t >= 2e-3 - 1e-9).map(|r| (r.t, -r.v[2])).collect();
     if pts.len() < 3 {
-        return Err(Failure::Run(format!("ib-sphere-accel: only {} records after 2 ms", pts.len())));
+        return Err(Failure::check("ib-sphere-accel", format!("only {} records after 2 ms", pts.len())));
     }
     let a = slope(&pts);
     let a0 = (sp.rho_p - sp.rho_f) * G / (sp.rho_p + 0.5 * sp.rho_f);
@@ -137,7 +137,7 @@ fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let &(t, centre, surface) = temps
         .iter()
         .min_by(|x, y| (x.0 - t_star).abs().total_cmp(&(y.0 - t_star).abs()))
-        .ok_or_else(|| Failure::Run("ib-melt: no particleTemperature lines in log.slmFoam".into()))?;
+        .ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "ib-melt: no particleTemperature lines"))?;
     // The cold ball is what setFields made: cells of 10 um whose centre is within
     // 52 um of the particle centre (a cell centre); the reference ball has their volume.
     let dx = 1e-5;
@@ -159,7 +159,7 @@ fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let after = log.lines().find(|l| l.starts_with("metalVolume stage=afterMelt"));
     let (before, after) = match (before, after) {
         (Some(b), Some(a)) => (b, a),
-        _ => return Err(Failure::Run("ib-melt: the particle did not melt (no afterMelt line in log.slmFoam)".into())),
+        _ => return Err(Failure::output(&s.case.join("log.slmFoam"), "ib-melt: the particle did not melt (no afterMelt line)")),
     };
     let melt_time = log_value(after, "time").unwrap_or(f64::NAN);
     let before = log

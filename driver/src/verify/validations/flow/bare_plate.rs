@@ -171,7 +171,7 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         );
         let png = dir.join(format!("cross_section_{power:.0}W{}.png", if quick { "_quick" } else { "" }));
         cross_sections(&off, &on, &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6), &png)
-            .map_err(|e| Failure::Run(format!("{}: {e}", png.display())))?;
+            .map_err(|e| Failure::output(&png, e.to_string()))?;
         let wall = cond.wall + off.wall + on.wall;
         let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "bare-plate".into(), metric, value, reference, tolerance_pct: tol, wall };
         figs.push(fig(format!("{tag} flow_off_width_vs_conduction_only(m)"), off.width, cond.width, 0.5));

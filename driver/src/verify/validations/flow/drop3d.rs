@@ -75,7 +75,7 @@ const WRITES: usize = 20;
 /// (equal cells: plain means).
 fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
     if p.len() != n * n * n {
-        return Err(Failure::Run(format!("{what}/p: {} values, expected {}", p.len(), n * n * n)));
+        return Err(Failure::check(what, format!("p: {} values, expected {}", p.len(), n * n * n)));
     }
     let d = BOX / n as f64;
     let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0usize, 0.0, 0usize);
@@ -92,7 +92,7 @@ fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
         }
     }
     if nin == 0 || nout == 0 {
-        return Err(Failure::Run(format!("{what}: no cell inside r < R/2 or outside r > 3R/2")));
+        return Err(Failure::check(what, "no cell inside r < R/2 or outside r > 3R/2"));
     }
     Ok(pin / nin as f64 - pout / nout as f64)
 }
@@ -138,7 +138,7 @@ fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
     let written = times(&s.case)?;
     let second_half: Vec<_> = written.iter().filter(|(t, _)| *t > 0.5 * end * (1.0 - 1e-9)).collect();
     if second_half.is_empty() {
-        return Err(Failure::Run(format!("{}: no time folder written in the second half of the run", s.case.display())));
+        return Err(Failure::field(&s.case, "no time folder written in the second half of the run"));
     }
     let mut jumps = Vec::new();
     for (_, dir) in &second_half {
@@ -151,7 +151,7 @@ fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
     let l = flow_lines(&log);
     let u = series(&l, "maxU");
     if u.len() < 8 {
-        return Err(Failure::Run(format!("static-drop-3d: n {n}: only {} slmFlow lines in the log", u.len())));
+        return Err(Failure::check("static-drop-3d", format!("n {n}: only {} slmFlow lines in the log", u.len())));
     }
     let umax = u.iter().cloned().fold(0.0, f64::max);
     let early = u[u.len() / 4..u.len() / 2].iter().cloned().fold(0.0, f64::max);
@@ -229,7 +229,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
         for (ti, dir) in times(&s.case)? {
             let a = read_list(&dir.join("alpha.metal"))?;
             if a.len() != n * n * n {
-                return Err(Failure::Run(format!("{}/alpha.metal: {} values, expected {}", dir.display(), a.len(), n * n * n)));
+                return Err(Failure::field(&dir.join("alpha.metal"), format!("{} values, expected {}", a.len(), n * n * n)));
             }
             let mut sum = 0.0;
             for (c, ac) in a.iter().enumerate() {
@@ -242,7 +242,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
         }
         let zc = crossings(&t, &m);
         if zc.len() < 2 {
-            return Err(Failure::Run(format!("oscillating-drop-3d: n {n}: {} zero crossings of the mode-2 moment", zc.len())));
+            return Err(Failure::check("oscillating-drop-3d", format!("n {n}: {} zero crossings of the mode-2 moment", zc.len())));
         }
         let got = 2.0 * (zc[zc.len() - 1] - zc[0]) / (zc.len() - 1) as f64;
         let wall = t0.elapsed().as_secs_f64();
