@@ -18,11 +18,13 @@ pub fn latest_time(case: &Path) -> Result<PathBuf, Failure> {
     Ok(best.ok_or_else(|| Failure::field(case, "no time folder"))?.1)
 }
 
+/// A scalar field (`n` cells) of the newest time folder of a serial case.
 pub fn read_field(case: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
     let f = latest_time(case)?.join(name);
     crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::field(&f, format!("cannot read {n} cell values")))
 }
 
+/// A scalar field (`n` cells) of one time folder.
 pub fn read_scalar_in(dir: &Path, name: &str, n: usize) -> Result<Vec<f64>, Failure> {
     let f = dir.join(name);
     crate::fields::read_scalar(&f, n).ok_or_else(|| Failure::field(&f, format!("cannot read {n} cell values")))

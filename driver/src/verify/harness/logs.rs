@@ -18,6 +18,7 @@ pub fn flow_lines(log: &str) -> Vec<HashMap<String, f64>> {
         .collect()
 }
 
+/// One key of every diagnostics line (NaN where a line lacks it).
 pub fn series(lines: &[HashMap<String, f64>], key: &str) -> Vec<f64> {
     lines.iter().map(|l| l.get(key).copied().unwrap_or(f64::NAN)).collect()
 }

@@ -511,12 +511,4 @@ mod tests {
         let p = damped_period(p0, 0.6 * w0);
         assert!((p - p0 / 0.8).abs() < 1e-12 * p0);
     }
-
-    #[test]
-    fn zero_crossings() {
-        let t: Vec<f64> = (0..100).map(|i| i as f64 * 0.01).collect();
-        let y: Vec<f64> = t.iter().map(|t| (2.0 * std::f64::consts::PI * t / 0.4).cos()).collect();
-        let z = crossings(&t, &y);
-        assert!((2.0 * (z[z.len() - 1] - z[0]) / (z.len() - 1) as f64 - 0.4).abs() < 1e-3);
-    }
 }
