@@ -13,16 +13,49 @@ use slm_ffi::{Channel, Message, Stamp, TransportError};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+/// The options of `slm-couple run`, parsed by clap straight into this struct (the doc
+/// comments are the `--help` text).
+#[derive(Debug, Clone, clap::Args)]
 pub struct RunOptions {
+    /// Case directory with CFD/ and DEM/
     pub case: PathBuf,
+    #[command(flatten)]
     pub overrides: Overrides,
+    /// Replace the results of an earlier slm-couple run of this case
+    #[arg(long)]
     pub overwrite: bool,
+    /// No progress lines
+    #[arg(long, short)]
     pub quiet: bool,
-    pub map_by: Option<String>,
+    /// Open MPI mapping of the spawned ranks (MPI_Comm_spawn info map_by); the default
+    /// lets the solvers share cores with the waiting driver; an empty value sets none
+    // (spelled out so that clap takes the parser's Option as the value, not as "optional")
+    #[arg(long, default_value = "slot:OVERSUBSCRIBE", value_parser = non_empty)]
+    pub map_by: ::std::option::Option<String>,
+    /// Hostfile for the spawned ranks (MPI_Comm_spawn info hostfile)
+    #[arg(long)]
     pub hostfile: Option<PathBuf>,
-    /// Give up when a solver sends nothing for this long (0: wait as long as it lives).
+    /// End the run if a solver sends nothing for this many seconds (0: no limit;
+    /// processes on this host are watched regardless)
+    #[arg(long, default_value = "0", value_parser = seconds)]
     pub stall_timeout: Duration,
+    /// Seconds to wait for a solver's first message
+    #[arg(long, default_value = "120", value_parser = seconds)]
     pub startup_timeout: Duration,
+}
+
+/// `--map-by ""` means no map_by at all (Open MPI's own placement).
+fn non_empty(s: &str) -> Result<Option<String>, String> {
+    Ok((!s.is_empty()).then(|| s.to_string()))
+}
+
+/// A number of seconds; negative counts as 0.
+fn seconds(s: &str) -> Result<Duration, String> {
+    let v: f64 = s.parse().map_err(|e| format!("{e}: expected seconds"))?;
+    if v.is_nan() {
+        return Err("expected seconds, not NaN".into());
+    }
+    Ok(Duration::from_secs_f64(v.max(0.0)))
 }
 
 /// Why waiting for a solver ended.
@@ -75,28 +108,34 @@ impl<'a> Link<'a> {
         }
     }
 
-    fn fail(&self, what: &str, e: TransportError<WaitError>) -> String {
-        let (program, how, log) = match &e {
+    fn fail(&self, what: &str, e: TransportError<WaitError>) -> Failure {
+        let (program, rank, how, log) = match &e {
             TransportError::Aborted(WaitError::Died { program, rank, pid, log }) => {
-                (*program, format!("rank {rank} (pid {pid}) died"), log.clone())
+                (*program, Some(*rank), format!("rank {rank} (pid {pid}) died"), log.clone())
             }
             TransportError::Aborted(WaitError::Stalled(d)) => {
-                (self.solver.name, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
+                (self.solver.name, None, format!("sent nothing for {:.0} s", d.as_secs_f64()), self.solver.log.clone())
             }
-            TransportError::Aborted(WaitError::Incoming) => (self.solver.name, "sent a message out of turn".to_string(), self.solver.log.clone()),
-            TransportError::TooLarge(n) => (self.solver.name, format!("sent a message of {n} bytes"), self.solver.log.clone()),
+            TransportError::Aborted(WaitError::Incoming) => (self.solver.name, None, "sent a message out of turn".to_string(), self.solver.log.clone()),
+            TransportError::TooLarge(n) => (self.solver.name, None, format!("sent a message of {n} bytes"), self.solver.log.clone()),
             TransportError::Protocol(t) => (
                 self.solver.name,
+                None,
                 format!("sent a message that does not fit the protocol: {t}; rebuild both (scripts/setup.sh)"),
                 self.solver.log.clone(),
             ),
         };
-        format!(
+        let message = format!(
             "{program} {how} while the driver waited for {what} from {}.\n  log: {}\n  last lines of the log:\n{}",
             self.solver.name,
             log.display(),
             indent(&crate::solver::tail(&log, 15))
-        )
+        );
+        Failure::Solver { program: program.into(), rank, message }
+    }
+
+    fn protocol(&self, message: String) -> Failure {
+        Failure::Protocol { program: self.solver.name.into(), message }
     }
 
     fn channel(&self) -> Channel {
@@ -105,36 +144,39 @@ impl<'a> Link<'a> {
 
     /// Receive the next message from rank 0 and take its payload with `take` (one of the
     /// `Message::into_*`); an ERROR message from any rank becomes the solver's own error text.
-    fn expect<T>(&self, what: &str, take: impl FnOnce(Message) -> Result<T, Message>) -> Result<(Stamp, T), String> {
+    fn expect<T>(&self, what: &str, take: impl FnOnce(Message) -> Result<T, Message>) -> Result<(Stamp, T), Failure> {
         let mut check = self.check();
         let r = self.channel().recv_any(&mut check).map_err(|e| self.fail(what, e))?;
         if let Message::Error(text) = &r.message {
-            return Err(format!(
-                "{} (rank {}) reported an error: {}\n  log: {}",
-                self.solver.name,
-                r.from,
-                text.trim(),
-                self.solver.log.display()
-            ));
+            return Err(Failure::Solver {
+                program: self.solver.name.into(),
+                rank: Some(r.from as usize),
+                message: format!(
+                    "{} (rank {}) reported an error: {}\n  log: {}",
+                    self.solver.name,
+                    r.from,
+                    text.trim(),
+                    self.solver.log.display()
+                ),
+            });
         }
         if r.from != 0 {
-            return Err(format!(
-                "{}: protocol error: {} from rank {}; only rank 0 talks to the driver",
-                self.solver.name,
+            return Err(self.protocol(format!(
+                "{} from rank {}; only rank 0 talks to the driver",
                 r.message.name(),
                 r.from
-            ));
+            )));
         }
         let name = r.message.name();
         take(r.message)
             .map(|t| (r.stamp, t))
-            .map_err(|_| format!("{}: protocol error: expected {what}, got {name}", self.solver.name))
+            .map_err(|_| self.protocol(format!("expected {what}, got {name}")))
     }
 
     /// Send to rank 0 without blocking for good: while the send waits for the solver to
     /// take it, the solver's processes are watched and a message coming the other way (a
     /// solver that stopped to report an error) ends the wait and is read as `expect` reads it.
-    fn send(&self, stamp: Stamp, m: &Message, what: &str) -> Result<(), String> {
+    fn send(&self, stamp: Stamp, m: &Message, what: &str) -> Result<(), Failure> {
         let ch = self.channel();
         let mut watch = self.check();
         let mut check = move || {
@@ -147,7 +189,7 @@ impl<'a> Link<'a> {
             Ok(()) => Ok(()),
             Err(TransportError::Aborted(WaitError::Incoming)) => {
                 let (_, got) = self.expect(what, Ok::<Message, Message>)?;
-                Err(format!("{}: protocol error: {} while the driver sent {what}", self.solver.name, got.name()))
+                Err(self.protocol(format!("{} while the driver sent {what}", got.name())))
             }
             Err(e) => Err(self.fail(&format!("it to take {what}"), e)),
         }
@@ -225,7 +267,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             map_by: opts.map_by.clone(),
             hostfile: opts.hostfile.clone(),
         };
-        let mut s = Solver::spawn(&spec).map_err(Failure::Run)?;
+        let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;
         s.read_pids(Duration::from_secs(5));
         Ok(s)
     };
@@ -291,7 +333,8 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             ));
             Ok(summary)
         }
-        Err(msg) => {
+        Err(e) => {
+            let msg = e.to_string();
             record_time_dirs(&case, &mut manifest).ok();
             summary.wall_seconds = t_start.elapsed().as_secs_f64();
             summary.error = Some(msg.clone());
@@ -355,16 +398,16 @@ pub fn own_user_cpu() -> f64 {
     ru.ru_utime.tv_sec as f64 + ru.ru_utime.tv_usec as f64 * 1e-6
 }
 
-fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), String> {
+fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Failure> {
     let (_, h) = link.expect("its HELLO", Message::into_hello)?;
     if h.version != SLM_PROTOCOL_VERSION as i32 {
-        return Err(format!(
-            "{} speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
-            link.solver.name, h.version, SLM_PROTOCOL_VERSION
-        ));
+        return Err(link.protocol(format!(
+            "it speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
+            h.version, SLM_PROTOCOL_VERSION
+        )));
     }
     if h.role != role as i32 {
-        return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.role));
+        return Err(link.protocol(format!("it introduced itself with role {}, expected {role}", h.role)));
     }
     let (_, ranks) = link.expect("its rank list", Message::into_ranks)?;
     Ok((h, ranks))
@@ -379,7 +422,7 @@ fn couple<'a>(
     opts: &RunOptions,
     summary: &mut Summary,
     say: &mut dyn FnMut(&str),
-) -> Result<Links<'a>, String> {
+) -> Result<Links<'a>, Failure> {
     cfd.solver.ranks = hello(&cfd, SLM_ROLE_CFD)?.1;
     cfd.stall = opts.stall_timeout;
     if let Some(d) = dem.as_mut() {
@@ -388,12 +431,11 @@ fn couple<'a>(
         // The driver checked couplingInterval against the script's timestep; LIGGGHTS
         // must run with that same step, or the DEM would drift from the CFD.
         if (h.time_step - case.dem_timestep).abs() > 1e-9 * case.dem_timestep {
-            return Err(format!(
-                "slm-dem runs with timestep {} s, but {} sets {} s",
-                h.time_step,
-                case.dem_script.display(),
-                case.dem_timestep
-            ));
+            return Err(Failure::Entry {
+                file: case.dem_script.clone(),
+                entry: "timestep".into(),
+                message: format!("slm-dem runs with timestep {} s, but the script sets {} s", h.time_step, case.dem_timestep),
+            });
         }
         d.stall = opts.stall_timeout;
     }
@@ -402,7 +444,7 @@ fn couple<'a>(
     let mut tracks = match (&dem, case.track_interval) {
         (Some(_), n) if n > 0 => Some(
             crate::tracks::Tracks::create(&case.root.join("particles.csv"), n)
-                .map_err(|e| format!("cannot write {}: {e}", case.root.join("particles.csv").display()))?,
+                .map_err(|e| Failure::output(&case.root.join("particles.csv"), format!("cannot write it: {e}")))?,
         ),
         _ => None,
     };
@@ -433,7 +475,7 @@ fn couple<'a>(
         cfd.send(Stamp::step(k), &Message::Particles(particles.clone()), "the particles")?;
         let (_, forces) = cfd.expect("particle forces", Message::into_forces)?;
         if forces.len() != particles.len() {
-            return Err(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len()));
+            return Err(cfd.protocol(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len())));
         }
         let (_, melts) = cfd.expect("melt events", Message::into_melt)?;
         let (_, r) = cfd.expect("the end of the CFD step", Message::into_done)?;
@@ -457,7 +499,7 @@ fn couple<'a>(
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
         if let Some(t) = tracks.as_mut() {
-            t.record(k, t1, &particles, &forces).map_err(|e| format!("cannot write particles.csv: {e}"))?;
+            t.record(k, t1, &particles, &forces).map_err(|e| Failure::output(&case.root.join("particles.csv"), format!("cannot write it: {e}")))?;
         }
         rec.wall = step_start.elapsed().as_secs_f64();
         if k == 0 || k + 1 == case.n_coupling_steps {

@@ -1,8 +1,11 @@
-//! Validations of the coupling (issue: foundation, resolved coupling).
+//! Validations of the coupling between slmFoam and slm-dem: the painting of particles into
+//! the mesh here; the immersed boundary (forces, heating, melting) in coupling/ib.rs.
+
+pub mod ib;
 
 use crate::error::Failure;
-use crate::harness::{self, Figure, Scratch};
-use crate::validate::Validation;
+use crate::verify::harness::{self, Figure, Scratch};
+use crate::verify::validations::Validation;
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[Validation {
@@ -19,10 +22,10 @@ fn particle_cells(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let s = Scratch::of("fallingParticles")?;
     let (summary, _) = harness::run_case(&s.case, &[])?;
-    let centres = harness::cell_centres(&s.case.join("CFD"))?;
+    let centres = harness::fields::cell_centres(&s.case.join("CFD"))?;
     let parts = summary["last_exchange"]["particles"]
         .as_array()
-        .ok_or_else(|| Failure::Run("summary.json has no last_exchange".into()))?;
+        .ok_or_else(|| Failure::output(&s.case.join("summary.json"), "no last_exchange"))?;
     let (mut got, mut want, mut vol, mut vol_ref) = (0i64, 0i64, 0.0, 0.0);
     for p in parts {
         let x: Vec<f64> = p["x"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();

@@ -1,4 +1,4 @@
-//! Immersed-boundary benchmarks (issue 6):
+//! Immersed-boundary benchmarks:
 //!
 //! * `ib-settling`: the settling sphere of ten Cate et al. (2002) in the full 100 x 100 x
 //!   160 mm box, u_max against the experiment for E1 and E2 (E4 on request) at several
@@ -24,10 +24,10 @@
 //!   per coupling step, default 1), SLM_IB_BED_CFD_PROCS (slmFoam ranks, default 1).
 //!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (slmFoam peaks at 3.3 GB).
 
-use crate::bench::Bench;
+use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::harness;
-use crate::validations::ib::{check_mesh, set_index_variable, track, Column, Sphere, D};
+use crate::verify::harness;
+use crate::verify::harness::cases::settling_sphere::{check_mesh, set_index_variable, track, Column, Sphere, D};
 use std::time::Instant;
 
 pub const BENCHES: &[Bench] = &[
@@ -74,22 +74,22 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
         let &(n, rho_f, mu_f, u_ref) = CASES
             .iter()
             .find(|c| c.0 == name)
-            .ok_or_else(|| Failure::Run(format!("ib-settling: unknown case {name} (E1, E2, E4)")))?;
+            .ok_or_else(|| Failure::check("ib-settling", format!("SLM_IB_SETTLING_CASES: unknown case {name} (E1, E2, E4)")))?;
         for dpd in env_list("SLM_IB_SETTLING_DPD", "4,6,8") {
-            let dpd: f64 = dpd.parse().map_err(|_| Failure::Run(format!("ib-settling: bad D/dx '{dpd}'")))?;
+            let dpd: f64 = dpd.parse().map_err(|_| Failure::check("ib-settling", format!("SLM_IB_SETTLING_DPD: bad D/dx '{dpd}'")))?;
             for mesh in &meshes {
                 let dx = D / dpd;
                 let column = match mesh.as_str() {
                     "uniform" => None,
                     // 2 D wide: the sphere's surface stays D/2 inside the uniform part
                     "graded" => Some(Column { width: 2.0 * D, dx, ratio: 3.0 }),
-                    m => return Err(Failure::Run(format!("ib-settling: mesh '{m}' (uniform, graded)"))),
+                    m => return Err(Failure::check("ib-settling", format!("SLM_IB_SETTLING_MESH: mesh '{m}' (uniform, graded)"))),
                 };
                 let sp = Sphere {
                     box_m: [0.1, 0.1, 0.16],
                     cells: [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64],
                     centre: [0.05, 0.05, 0.1275],
-                    rho_p: crate::validations::ib::RHO_P,
+                    rho_p: crate::verify::harness::cases::settling_sphere::RHO_P,
                     rho_f,
                     mu_f,
                     coupling_interval: dt,
@@ -140,7 +140,7 @@ fn coupling_cost() -> Result<Vec<(String, f64, String)>, Failure> {
         let script = harness::tutorials()?.join("bench/exchange/DEM/in.liggghts_run");
         let text = std::fs::read_to_string(script)?.replace("variable        nside index 10", &format!("variable        nside index {nside}"));
         std::fs::write(s.case.join("DEM/in.liggghts_run"), text)?;
-        let set = crate::harness::set_entry;
+        let set = crate::verify::harness::foam::set_entry;
         let ci = 1e-6;
         let cp = s.case.join("CFD/constant/couplingProperties");
         set(&cp, "couplingInterval", &format!("{ci:e}"))?;
@@ -221,10 +221,10 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
     let cfd_steps = env_f64("SLM_IB_BED_CFD_STEPS", 1.0).round().max(1.0);
     let procs = env_f64("SLM_IB_BED_CFD_PROCS", 1.0).round().max(1.0) as i64;
     if !(dpd > 0.0 && spacing > 1.0) {
-        return Err(Failure::Run(format!("ib-coupling-cost-resolved: D/dx {dpd} must be > 0 and a/D {spacing} > 1")));
+        return Err(Failure::check("ib-coupling-cost-resolved", format!("D/dx {dpd} must be > 0 and a/D {spacing} > 1")));
     }
     for nside in env_list("SLM_IB_BED_NSIDE", "10,22") {
-        let nside: i64 = nside.parse().map_err(|_| Failure::Run(format!("ib-coupling-cost-resolved: bad nside '{nside}'")))?;
+        let nside: i64 = nside.parse().map_err(|_| Failure::check("ib-coupling-cost-resolved", format!("SLM_IB_BED_NSIDE: bad nside '{nside}'")))?;
         let a = spacing * BED_D;
         let l = nside as f64 * a;
         let n = (l / BED_D * dpd).round().max(1.0) as i64;
@@ -232,17 +232,17 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let s = harness::Scratch::of("bench/ibBed")?;
         let cfd = s.case.join("CFD");
         // By text: foamDictionary -set would expand and freeze the $macros of blockMeshDict
-        let set_macro = |k: &str, v: &str| crate::validations::heat::set_macro(&cfd, "system/blockMeshDict", k, v);
+        let set_macro = |k: &str, v: &str| crate::verify::harness::foam::set_macro(&cfd, "system/blockMeshDict", k, v);
         set_macro("L", &format!("{l:e}"))?;
         set_macro("n", &n.to_string())?;
         let script = s.case.join("DEM/in.liggghts_run");
         let mut text = std::fs::read_to_string(&script)?;
         for (name, value) in [("nside", nside as f64), ("d", BED_D), ("a", a)] {
             text = set_index_variable(&text, name, value)
-                .ok_or_else(|| Failure::Run(format!("{}: no 'variable {name} index' line", script.display())))?;
+                .ok_or_else(|| Failure::Entry { file: script.clone(), entry: name.into(), message: "no 'variable NAME index' line".into() })?;
         }
         std::fs::write(&script, text)?;
-        let set = crate::harness::set_entry;
+        let set = crate::verify::harness::foam::set_entry;
         let ci = BED_COUPLING_INTERVAL;
         let dt = ci / cfd_steps;
         let cp = cfd.join("constant/couplingProperties");
@@ -264,7 +264,7 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let cells = check_mesh(&s.case, [n, n, n])?;
         let particles = summary["last_exchange"]["particles"].as_array().map_or(0, |p| p.len());
         if particles as i64 != nside.pow(3) {
-            return Err(Failure::Run(format!("ib-coupling-cost-resolved: {particles} particles exchanged, the lattice has {}", nside.pow(3))));
+            return Err(Failure::check("ib-coupling-cost-resolved", format!("{particles} particles exchanged, the lattice has {}", nside.pow(3))));
         }
         let m = step_means(&summary);
         let coupling = m.through_driver + m.cfd_coupling;

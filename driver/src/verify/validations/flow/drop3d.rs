@@ -1,4 +1,4 @@
-//! Issue 4 a in three dimensions: a static spherical drop of melt in gas, one octant
+//! The static drop in three dimensions: a static spherical drop of melt in gas, one octant
 //! (symmetry planes x = 0, y = 0, z = 0, the centre in the corner). The pressure jump
 //! against Laplace's 2 sigma / R, the largest spurious velocity and its growth, at one mesh
 //! (--quick) or three (the full run prints error and wall time per mesh: what accuracy costs).
@@ -6,10 +6,13 @@
 //! with the smoothed one for comparison (docs/flow.md).
 
 use crate::error::Failure;
-use crate::harness::{Figure, Scratch};
-use crate::validate::Validation;
-use crate::validations::flow::{crossings, curvature_override, damped_period, flow_lines, read_list, series, stability, times, write_field, Bounds};
-use crate::validations::heat::{prepare, run_slm_foam, set, set_macro};
+use crate::verify::harness::{Figure, Scratch};
+use crate::verify::validations::Validation;
+use crate::verify::harness::cases::grid2d::curvature_override;
+use crate::verify::harness::fields::{read_list, times, write_field};
+use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
+use crate::verify::harness::math::{crossings, damped_period};
+use crate::verify::harness::foam::{prepare, run_slm_foam, set, set_macro};
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -25,7 +28,7 @@ pub const VALIDATIONS: &[Validation] = &[
     },
 ];
 
-/// The case's numbers (tutorials/validation/static-drop-3d holds the same).
+/// The case's numbers (tutorials/validation/staticDrop3D holds the same).
 const SIGMA: f64 = 1.5; // N/m, Table 1 of the paper, at the liquidus
 const MU_METAL: f64 = 4000.0 * 1e-6; // rho nu of the case's metal, Pa s
 const R: f64 = 0.3e-3; // drop radius, m
@@ -62,7 +65,7 @@ fn drop_fraction(n: usize, eps: f64) -> Vec<f64> {
     out
 }
 
-/// curvatureSmoothing of the case (tutorials/validation/static-drop-3d) at 16 cells per edge.
+/// curvatureSmoothing of the case (tutorials/validation/staticDrop3D) at 16 cells per edge.
 const SMOOTH_PASSES_AT_16: f64 = 2.0;
 
 /// Writes over a run (the jump is averaged over those of the second half).
@@ -72,7 +75,7 @@ const WRITES: usize = 20;
 /// (equal cells: plain means).
 fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
     if p.len() != n * n * n {
-        return Err(Failure::Run(format!("{what}/p: {} values, expected {}", p.len(), n * n * n)));
+        return Err(Failure::check(what, format!("p: {} values, expected {}", p.len(), n * n * n)));
     }
     let d = BOX / n as f64;
     let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0usize, 0.0, 0usize);
@@ -89,7 +92,7 @@ fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
         }
     }
     if nin == 0 || nout == 0 {
-        return Err(Failure::Run(format!("{what}: no cell inside r < R/2 or outside r > 3R/2")));
+        return Err(Failure::check(what, "no cell inside r < R/2 or outside r > 3R/2"));
     }
     Ok(pin / nin as f64 - pout / nout as f64)
 }
@@ -97,7 +100,7 @@ fn jump_of(p: &[f64], n: usize, what: &str) -> Result<f64, Failure> {
 /// The octant case on n^3 cells with the drop r < R (1 + eps P2(cos theta)), run to `end`,
 /// written every `write`.
 fn octant_case(n: usize, eps: f64, end: f64, write: f64) -> Result<Scratch, Failure> {
-    let s = Scratch::of("validation/static-drop-3d")?;
+    let s = Scratch::of("validation/staticDrop3D")?;
     set_macro(&s.case, "system/blockMeshDict", "L", &format!("{BOX:e}"))?;
     set_macro(&s.case, "system/blockMeshDict", "n", &n.to_string())?;
     prepare(&s.case, 1)?;
@@ -135,7 +138,7 @@ fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
     let written = times(&s.case)?;
     let second_half: Vec<_> = written.iter().filter(|(t, _)| *t > 0.5 * end * (1.0 - 1e-9)).collect();
     if second_half.is_empty() {
-        return Err(Failure::Run(format!("{}: no time folder written in the second half of the run", s.case.display())));
+        return Err(Failure::field(&s.case, "no time folder written in the second half of the run"));
     }
     let mut jumps = Vec::new();
     for (_, dir) in &second_half {
@@ -148,7 +151,7 @@ fn one_mesh(n: usize, end: f64) -> Result<(Vec<Figure>, f64), Failure> {
     let l = flow_lines(&log);
     let u = series(&l, "maxU");
     if u.len() < 8 {
-        return Err(Failure::Run(format!("static-drop-3d: n {n}: only {} slmFlow lines in the log", u.len())));
+        return Err(Failure::check("static-drop-3d", format!("n {n}: only {} slmFlow lines in the log", u.len())));
     }
     let umax = u.iter().cloned().fold(0.0, f64::max);
     let early = u[u.len() / 4..u.len() / 2].iter().cloned().fold(0.0, f64::max);
@@ -226,7 +229,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
         for (ti, dir) in times(&s.case)? {
             let a = read_list(&dir.join("alpha.metal"))?;
             if a.len() != n * n * n {
-                return Err(Failure::Run(format!("{}/alpha.metal: {} values, expected {}", dir.display(), a.len(), n * n * n)));
+                return Err(Failure::field(&dir.join("alpha.metal"), format!("{} values, expected {}", a.len(), n * n * n)));
             }
             let mut sum = 0.0;
             for (c, ac) in a.iter().enumerate() {
@@ -239,7 +242,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
         }
         let zc = crossings(&t, &m);
         if zc.len() < 2 {
-            return Err(Failure::Run(format!("oscillating-drop-3d: n {n}: {} zero crossings of the mode-2 moment", zc.len())));
+            return Err(Failure::check("oscillating-drop-3d", format!("n {n}: {} zero crossings of the mode-2 moment", zc.len())));
         }
         let got = 2.0 * (zc[zc.len() - 1] - zc[0]) / (zc.len() - 1) as f64;
         let wall = t0.elapsed().as_secs_f64();
