@@ -1,4 +1,4 @@
-// Temperature, thermal properties, laser and energy ledger (issue 3)
+// Temperature, thermal properties, energy sources and energy ledger
 //
 // For the flow terms (forces/): T, alphaMetal (alpha'), and with energy on
 // thermo->rhoMetal(), CMetal(), kMetal(), rhoT(), liquidFraction(),
@@ -41,52 +41,31 @@ volScalarField T
 volScalarField alphaMetal(metalFraction(alpha1, voidfraction));
 
 autoPtr<slmThermo> thermo;
-autoPtr<laserSource> laser;
 
-// Surface losses: h_c (T - T_ref), emissivity sigma (T^4 - T_ref^4),
-// evaporation (Eq. 4), read only for the terms that are on
-scalar hConv = 0, TRef = 300, emissivity = 1, pAmbient = 101000;
+// The energy sources (energySourceList: the switched terms and the entries
+// of energySources) and the energy ledger; see TEqn.H
+autoPtr<energySourceList> energyTerms;
+energyLedger ledger;
+
+// No iterate of TEqn.H goes below T_ref (surfaceLosses.referenceTemperature
+// where a surface loss is on) or the coldest T at the start of the step
+scalar TRef = 300;
 
 // Energy equation controls
 label energyMaxIter = 50;
 scalar energyTolerance = 1e-7;     // K: linearisation residual of H
 // Heat transport by the flow (energySolution.transport): temperature (the
-// implicit cEff u.grad T of TEqn.H) or enthalpy (enthalpyTransport.H: the
-// VoF's own metal flux carries the metal's enthalpy, conservative)
+// implicit cEff u.grad T, energySources/temperatureAdvection) or enthalpy
+// (enthalpyTransport.H: the VoF's own metal flux carries the metal's
+// enthalpy, conservative)
 bool enthalpyTransport = false;
 label enthalpyTransportBounded = 0;     // cells held at the bounds (counted)
 label energyTfloorTotal = 0;            // TEqn.H iterates held at the T floor
-
-// Energy ledger, cumulative (J); see TEqn.H
-scalar ledgerH0 = 0, ledgerHPrev = 0;
-scalar ledgerAbsorbed = 0, ledgerTransmitted = 0, ledgerLosses = 0;
-scalar ledgerBoundary = 0, ledgerDissipation = 0, ledgerVoF = 0;
-scalar ledgerError = 0, ledgerLatent0 = 0;
 
 if (physics.on("energy"))
 {
     thermo.reset(new slmThermo(mesh, slmProperties, physics.on("latentHeat")));
     thermo->correct(T, alphaMetal, alpha1);
-
-    if (physics.on("laser"))
-    {
-        if (!slmProperties.isDict("laser"))
-        {
-            FatalIOErrorInFunction(slmProperties)
-                << "physics.laser is on but " << slmProperties.name()
-                << " has no sub-dictionary 'laser'" << exit(FatalIOError);
-        }
-        laser.reset
-        (
-            new laserSource
-            (
-                mesh,
-                slmProperties.subDict("laser"),
-                thermo->metal(),
-                physics.on("attenuation")
-            )
-        );
-    }
 
     if
     (
@@ -94,27 +73,7 @@ if (physics.on("energy"))
      || physics.on("evaporation")
     )
     {
-        const dictionary& sd = slmProperties.subDict("surfaceLosses");
-        TRef = sd.get<scalar>("referenceTemperature");
-        if (physics.on("convection"))
-        {
-            hConv = sd.get<scalar>("convectionCoefficient");
-        }
-        if (physics.on("radiation"))
-        {
-            emissivity = sd.get<scalar>("emissivity");
-        }
-        if (physics.on("evaporation"))
-        {
-            pAmbient = sd.get<scalar>("ambientPressure");
-        }
-        if (hConv < 0 || emissivity < 0 || emissivity > 1 || pAmbient < 0)
-        {
-            FatalIOErrorInFunction(sd)
-                << "entries of " << sd.name() << ": convectionCoefficient and"
-                << " ambientPressure must be >= 0, emissivity in [0, 1]"
-                << exit(FatalIOError);
-        }
+        TRef = slmProperties.subDict("surfaceLosses").get<scalar>("referenceTemperature");
     }
 
     if (const dictionary* ed = slmProperties.findDict("energySolution"))
@@ -131,11 +90,12 @@ if (physics.on("energy"))
         enthalpyTransport = (tr == "enthalpy");
     }
 
-    ledgerH0 = gSum(mesh.V()*thermo->H(T, alphaMetal)().primitiveField());
-    ledgerHPrev = ledgerH0;
-    forAll(T, i)
-    {
-        ledgerLatent0 += mesh.V()[i]*thermo->latent(T[i], alphaMetal[i]);
-    }
-    reduce(ledgerLatent0, sumOp<scalar>());
+    energyTerms.reset
+    (
+        new energySourceList
+        (
+            mesh, thermo(), physics, slmProperties, !enthalpyTransport
+        )
+    );
+    ledger.start(thermo(), T, alphaMetal);
 }

@@ -32,7 +32,7 @@ Description
 #include "particlePainter.H"
 #include "physicsSwitches.H"
 #include "slmThermo.H"
-#include "laserSource.H"
+#include "energySourceList.H"
 #include "physicoChemicalConstants.H"
 #include "metalFraction.H"
 #include "flowForces.H"

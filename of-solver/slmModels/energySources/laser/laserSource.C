@@ -8,11 +8,23 @@
 #include "mathematicalConstants.H"
 #include "calculatedFvPatchFields.H"
 #include "PstreamReduceOps.H"
+#include "slmThermo.H"
+#include "physicsSwitches.H"
+#include "addToRunTimeSelectionTable.H"
 #include <map>
 #include <vector>
 #include <algorithm>
 
 using Foam::constant::mathematical::pi;
+
+namespace Foam
+{
+namespace energySources
+{
+    defineTypeNameAndDebug(laserSource, 0);
+    addToRunTimeSelectionTable(energySource, laserSource, dictionary);
+}
+}
 
 namespace
 {
@@ -37,37 +49,57 @@ namespace
 }
 
 
-Foam::laserSource::laserSource
+Foam::word Foam::energySources::laserSource::absorptionType
 (
-    const fvMesh& mesh,
     const dictionary& dict,
-    const slmMaterial& metal,
-    bool beerLambert
+    const energyContext& ctx
+)
+{
+    const bool att = ctx.physics.on("attenuation");
+    const word byswitch(att ? "paperBeerLambert" : "firstMetalCell");
+    const word t(dict.lookupOrDefault<word>("absorption", byswitch));
+    // today's two members are what the switch means: they must agree
+    if
+    (
+        (t == "paperBeerLambert" || t == "firstMetalCell") && t != byswitch
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'absorption' of " << dict.name() << " is " << t
+            << " but physics.attenuation is " << (att ? "on" : "off")
+            << " (" << byswitch << ")" << exit(FatalIOError);
+    }
+    return t;
+}
+
+
+Foam::energySources::laserSource::laserSource
+(
+    const word& name,
+    const dictionary& dict,
+    const energyContext& ctx
 )
 :
-    mesh_(mesh),
-    metal_(metal),
-    beerLambert_(beerLambert),
+    energySource(name, dict, ctx),
+    metal_(ctx.thermo.metal()),
+    absorption_(absorptionModel::New(absorptionType(dict, ctx), dict, metal_)),
     P_(positiveEntry(dict, "power", true)),
     R0_(positiveEntry(dict, "radius")),
     lambda_(dict.found("wavelength") ? positiveEntry(dict, "wavelength") : 1.07e-6),
-    zf_(dict.lookupOrDefault<scalar>("focus", mesh.bounds().max().z())),
+    zf_(dict.lookupOrDefault<scalar>("focus", mesh_.bounds().max().z())),
     absorptivity_(dict.found("absorptivity") ? positiveEntry(dict, "absorptivity") : 1.0),
-    gamma1_(dict.found("gamma1") ? positiveEntry(dict, "gamma1") : 1.44e4),
-    gamma2_(0),
-    gamma2Auto_(true),
-    path_(dict.subDict("path"), mesh.bounds()),
+    path_(dict.subDict("path"), mesh_.bounds()),
     S_
     (
         IOobject
         (
             "laserSource",
-            mesh.time().timeName(),
-            mesh,
+            mesh_.time().timeName(),
+            mesh_,
             IOobject::NO_READ,
             IOobject::AUTO_WRITE
         ),
-        mesh,
+        mesh_,
         dimensionedScalar("zero", dimPower/dimVolume, 0),
         calculatedFvPatchScalarField::typeName
     ),
@@ -84,22 +116,7 @@ Foam::laserSource::laserSource
             << " must be in (0, 1], not " << absorptivity_
             << exit(FatalIOError);
     }
-    if (dict.found("gamma2"))
-    {
-        ITstream& is = dict.lookup("gamma2");
-        const token t(is);
-        if (t.isNumber())
-        {
-            gamma2Auto_ = false;
-            gamma2_ = positiveEntry(dict, "gamma2");
-        }
-        else if (!(t.isWord() && t.wordToken() == "auto"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "entry 'gamma2' of " << dict.name()
-                << " must be a number (1/m) or auto" << exit(FatalIOError);
-        }
-    }
+    const fvMesh& mesh = mesh_;
 
     // Cell heights and tops
     const pointField& pts = mesh.points();
@@ -173,25 +190,14 @@ Foam::laserSource::laserSource
 
     Info<< "Laser: P " << P_ << " W, R0 " << R0_ << " m, wavelength "
         << lambda_ << " m, focus z " << zf_ << " m, absorptivity "
-        << absorptivity_ << ", "
-        << (beerLambert_ ? "Beer-Lambert column absorption" : "surface absorption")
-        << ", gamma1 " << gamma1_ << " 1/m, gamma2 "
-        << (gamma2Auto_ ? word("auto (4 cells absorb 99 %)") : name(gamma2_))
-        << "; " << returnReduce(segKeyX_.size(), sumOp<label>())
+        << absorptivity_ << ", ";
+    absorption_->describe(Info);
+    Info<< "; " << returnReduce(segKeyX_.size(), sumOp<label>())
         << " column segments" << nl << endl;
 }
 
 
-Foam::scalar Foam::laserSource::gamma(scalar T, scalar dz) const
-{
-    const scalar g2 = gamma2Auto_ ? std::log(100.0)/(4*dz) : gamma2_;
-    const scalar Tl = metal_.Tl(), Tlv = metal_.Tlv();
-    return gamma1_
-      + 0.5*(g2 - gamma1_)*(1 + std::erf(4/(Tlv - Tl)*(T - 0.5*(Tlv + Tl))));
-}
-
-
-void Foam::laserSource::update
+void Foam::energySources::laserSource::update
 (
     const volScalarField& T,
     const volScalarField& a
@@ -213,28 +219,29 @@ void Foam::laserSource::update
     const scalarField& ac = a.primitiveField();
     const label nSeg = segKeyX_.size();
 
-    // Per segment: zTop, optical depth, metal count, metal surface height
-    scalarList local(6*nSeg);
+    const absorptionModel& model = absorption_();
+
+    // Per segment: zTop, optical depth, metal surface height
+    const label w = 5;
+    scalarList local(w*nSeg);
     for (label s = 0; s < nSeg; ++s)
     {
-        scalar tau = 0, cnt = 0, zs = -GREAT;
+        scalar tau = 0, zs = -GREAT;
         for (label j = segStart_[s]; j < segStart_[s + 1]; ++j)
         {
             const label c = order_[j];
             const scalar am = min(max(ac[c], 0), 1);
-            tau += (beerLambert_ ? gamma(Tc[c], dz_[c]) : 0)*am*dz_[c];
-            cnt += am;
+            tau += model.depth(Tc[c], am, dz_[c]);
             if (am > 0.5 && zs == -GREAT)
             {
                 zs = zTop_[order_[j]];
             }
         }
-        local[6*s + 0] = segKeyX_[s];
-        local[6*s + 1] = segKeyY_[s];
-        local[6*s + 2] = zTop_[order_[segStart_[s]]];
-        local[6*s + 3] = tau;
-        local[6*s + 4] = cnt;
-        local[6*s + 5] = zs;
+        local[w*s + 0] = segKeyX_[s];
+        local[w*s + 1] = segKeyY_[s];
+        local[w*s + 2] = zTop_[order_[segStart_[s]]];
+        local[w*s + 3] = tau;
+        local[w*s + 4] = zs;
     }
 
     // All processors' segments, by column
@@ -246,15 +253,15 @@ void Foam::laserSource::update
         Pstream::scatterList(all);
     }
     typedef std::pair<long long, long long> key;
-    struct segInfo { scalar zTop, tau, cnt, zs; };
+    struct segInfo { scalar zTop, tau, zs; };
     std::map<key, std::vector<segInfo>> columns;
     for (const scalarList& L : all)
     {
-        for (label s = 0; s < L.size()/6; ++s)
+        for (label s = 0; s < L.size()/w; ++s)
         {
-            columns[key(llround(L[6*s]), llround(L[6*s + 1]))].push_back
+            columns[key(llround(L[w*s]), llround(L[w*s + 1]))].push_back
             (
-                segInfo{L[6*s + 2], L[6*s + 3], L[6*s + 4], L[6*s + 5]}
+                segInfo{L[w*s + 2], L[w*s + 3], L[w*s + 4]}
             );
         }
     }
@@ -265,15 +272,14 @@ void Foam::laserSource::update
 
     for (label s = 0; s < nSeg; ++s)
     {
-        const scalar myTop = local[6*s + 2];
-        scalar tau = 0, cnt = 0, zs = -GREAT;
+        const scalar myTop = local[w*s + 2];
+        scalar tau = 0, zs = -GREAT;
         bool lowest = true;
         for (const segInfo& g : columns[key(segKeyX_[s], segKeyY_[s])])
         {
             if (g.zTop > myTop)
             {
                 tau += g.tau;
-                cnt += g.cnt;
             }
             else if (g.zTop < myTop)
             {
@@ -292,19 +298,9 @@ void Foam::laserSource::update
         {
             const label c = order_[j];
             const scalar am = min(max(ac[c], 0), 1);
-            scalar f;
-            if (beerLambert_)
-            {
-                const scalar tau2 = tau + gamma(Tc[c], dz_[c])*am*dz_[c];
-                f = std::exp(-tau) - std::exp(-tau2);
-                tau = tau2;
-            }
-            else
-            {
-                const scalar cnt2 = cnt + am;
-                f = min(cnt2, 1) - min(cnt, 1);
-                cnt = cnt2;
-            }
+            const scalar tau2 = tau + model.depth(Tc[c], am, dz_[c]);
+            const scalar f = model.absorbed(tau, tau2);
+            tau = tau2;
             S[c] = f*Q/dz_[c];
             absorbed_ += S[c]*V[c];
         }
@@ -312,13 +308,33 @@ void Foam::laserSource::update
         {
             const label cb = order_[segStart_[s + 1] - 1];
             const scalar A = V[cb]/dz_[cb];
-            transmitted_ +=
-                Q*A*(beerLambert_ ? std::exp(-tau) : 1 - min(cnt, 1));
+            transmitted_ += Q*A*model.remaining(tau);
         }
     }
     reduce(absorbed_, sumOp<scalar>());
     reduce(transmitted_, sumOp<scalar>());
     incident_ = absorbed_ + transmitted_;
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix> Foam::energySources::laserSource::matrix
+(
+    const energyIterate& it
+) const
+{
+    tmp<fvScalarMatrix> tm(emptyMatrix(it.T));
+    tm.ref() -= S_;
+    return tm;
+}
+
+
+void Foam::energySources::laserSource::report(Ostream& os) const
+{
+    os  << "Laser: " << (on() ? "on" : "off") << " at ("
+        << pos_.x() << " " << pos_.y()
+        << ") nominal " << nominal() << " W incident "
+        << incident_ << " W absorbed " << absorbed_
+        << " W transmitted " << transmitted_ << " W" << nl;
 }
 
 

@@ -2,10 +2,12 @@
   slm-couple: slmFoam
 
 Class
-    Foam::laserSource
+    Foam::energySources::laserSource
 
 Description
-    The laser heat source S_l of the paper's Eqs. 5-8.
+    The laser heat source S_l of the paper's Eqs. 5-8: the energy source
+    `laser` (physics.laser on), explicit at T^n; booked as absorbed, and its
+    transmitted power besides.
 
         laser
         {
@@ -14,11 +16,10 @@ Description
             wavelength    1.07e-6;    // lambda, m (default: fibre laser)
             focus         0;          // z_f, m (default: top of the mesh)
             absorptivity  1;          // factor on P, (0, 1] (default 1 = paper)
-            gamma1        1.44e4;     // attenuation below T_l, 1/m (Table 1's
-                                      // 0.0144 read per micrometre)
-            gamma2        auto;       // attenuation above T_LV, 1/m;
-                                      // auto: (1 - exp(-4 gamma2 dL)) = 0.99
-                                      // with dL the cell height
+            absorption    paperBeerLambert;   // absorptionModels/ (default:
+                                      // physics.attenuation on: paperBeerLambert,
+                                      // off: firstMetalCell); its entries
+                                      // (paperBeerLambert: gamma1, gamma2)
             path { type line; ... }   // scanPath
         }
 
@@ -27,19 +28,14 @@ Description
     highest cell with alpha' > 0.5; the focus law varies over millimetres,
     the absorption depth over micrometres).
 
-    Beer-Lambert (physics.attenuation on): along each column of cells under
-    the beam (the beam runs along -z) the optical depth tau accumulates
-    gamma(T) alpha' dz cell by cell from the top; a cell absorbs
-    f = exp(-tau1) - exp(-tau2) (Eq. 6: z1, z2 are the metal-equivalent
-    depths of its top and bottom, so that the paper's alpha' factor is the
-    cell's own share) and S_l = f Q/dz (Eq. 5). gamma(T) by Eq. 8 between
-    T_l and T_LV. What leaves the bottom of a column, Q A exp(-tau_total),
-    is the transmitted power (into the substrate below the mesh; counted in
-    the energy ledger as leaving).
-
-    Surface absorption (attenuation off): the first metal along the column
-    takes everything: f = min(c2, 1) - min(c1, 1) with c the accumulated
-    alpha' (number of metal cells) from the top.
+    Along each column of cells under the beam (the beam runs along -z) the
+    absorption model's optical depth accumulates cell by cell from the top;
+    a cell absorbs the fraction f the model gives between the depths of its
+    top and bottom, S_l = f Q/dz (Eq. 5). What leaves the bottom of a
+    column, Q A times the model's remaining fraction, is the transmitted
+    power (into the substrate below the mesh; counted in the energy ledger
+    as leaving). Beer-Lambert (Eqs. 6, 8): absorptionModels/paperBeerLambert;
+    surface absorption: absorptionModels/firstMetalCell.
 
     Decomposed meshes: the column sums cross processor boundaries. Every
     processor cuts its cells of each column into runs of z-adjacent cells
@@ -54,21 +50,24 @@ Description
 #ifndef laserSource_H
 #define laserSource_H
 
-#include "volFields.H"
+#include "energySource.H"
 #include "scanPath.H"
 #include "slmMaterial.H"
+#include "absorptionModel.H"
 
 namespace Foam
 {
+namespace energySources
+{
 
 class laserSource
+:
+    public energySource
 {
-    const fvMesh& mesh_;
     const slmMaterial& metal_;
-    bool beerLambert_;
+    autoPtr<absorptionModel> absorption_;
 
-    scalar P_, R0_, lambda_, zf_, absorptivity_, gamma1_, gamma2_;
-    bool gamma2Auto_;
+    scalar P_, R0_, lambda_, zf_, absorptivity_;
     scanPath path_;
 
     // Static column structure
@@ -84,24 +83,47 @@ class laserSource
     bool on_;
     vector2D pos_;
 
+    //- The absorption model: laser.absorption, or by physics.attenuation
+    static word absorptionType(const dictionary& dict, const energyContext& ctx);
+
 public:
+
+    TypeName("laser");
 
     laserSource
     (
-        const fvMesh& mesh,
+        const word& name,
         const dictionary& laserDict,
-        const slmMaterial& metal,
-        bool beerLambert
+        const energyContext& ctx
     );
 
     //- Compute S_l for the step ending at t (position at t - deltaT/2)
     //  from T and the metal fraction a
     void update(const volScalarField& T, const volScalarField& a);
 
-    //- Eq. 8
-    scalar gamma(scalar T, scalar dz) const;
-
     const volScalarField& S() const { return S_; }
+
+    // energySource
+
+        energyLedger::account ledgerAccount() const override
+        {
+            return energyLedger::absorbed;
+        }
+
+        void correct(const energyState& s) override
+        {
+            update(s.T, s.alphaMetal);
+        }
+
+        tmp<fvScalarMatrix> matrix(const energyIterate& it) const override;
+
+        void book(const volScalarField&) override
+        {
+            power_ = absorbed_;
+        }
+
+        //- The laser's line of the step
+        void report(Ostream& os) const override;
 
     //- Powers of the last update, W (global)
     scalar incident() const { return incident_; }
@@ -112,6 +134,7 @@ public:
     const vector2D& position() const { return pos_; }
 };
 
+} // End namespace energySources
 } // End namespace Foam
 
 #endif

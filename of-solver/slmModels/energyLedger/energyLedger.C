@@ -1,0 +1,176 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- energyLedger
+\*---------------------------------------------------------------------------*/
+
+#include "energyLedger.H"
+#include "slmThermo.H"
+#include "fvMesh.H"
+#include "PstreamReduceOps.H"
+
+
+Foam::energyLedger::energyLedger()
+:
+    H0_(0), HPrev_(0), latent0_(0),
+    absorbed_(0), transmitted_(0), losses_(0), boundary_(0), dissipation_(0),
+    VoF_(0), sources_(0), error_(0),
+    pAbs_(0), pTrans_(0), pLoss_(0), pBoundary_(0), pDiss_(0), pTransport_(0),
+    pSources_(0),
+    dH_(0), latent_(0)
+{}
+
+
+Foam::scalar Foam::energyLedger::latentSum
+(
+    const slmThermo& thermo,
+    const volScalarField& T,
+    const volScalarField& a
+)
+{
+    const scalarField& V = T.mesh().V();
+    scalar s = 0;
+    forAll(T, i)
+    {
+        s += V[i]*thermo.latent(T[i], a[i]);
+    }
+    reduce(s, sumOp<scalar>());
+    return s;
+}
+
+
+void Foam::energyLedger::start
+(
+    const slmThermo& thermo,
+    const volScalarField& T,
+    const volScalarField& a
+)
+{
+    H0_ = gSum(T.mesh().V()*thermo.H(T, a)().primitiveField());
+    HPrev_ = H0_;
+    latent0_ = latentSum(thermo, T, a);
+}
+
+
+void Foam::energyLedger::beginStep(scalar H0sum)
+{
+    VoF_ += H0sum - HPrev_;
+    pAbs_ = pTrans_ = pLoss_ = pBoundary_ = pDiss_ = pTransport_ = pSources_ = 0;
+    forAll(stepPower_, i)
+    {
+        stepPower_[i] = 0;
+    }
+}
+
+
+void Foam::energyLedger::book(const word& name, account a, scalar power)
+{
+    label k = names_.find(name);
+    if (k < 0)
+    {
+        k = names_.size();
+        names_.append(name);
+        accounts_.append(a);
+        stepPower_.append(0);
+        total_.append(0);
+    }
+    stepPower_[k] = power;
+    switch (a)
+    {
+        case absorbed: pAbs_ += power; break;
+        case losses: pLoss_ += power; break;
+        case dissipation: pDiss_ += power; break;
+        case transport: pTransport_ += power; break;
+        case sources: pSources_ += power; break;
+    }
+}
+
+
+void Foam::energyLedger::endStep
+(
+    const slmThermo& thermo,
+    const volScalarField& T,
+    const volScalarField& a,
+    const surfaceScalarField& kappaf,
+    scalar dt
+)
+{
+    const fvMesh& mesh = T.mesh();
+
+    // The flow's transport (the integral of the advection term) is reported
+    // with the VoF's
+    VoF_ += dt*pTransport_;
+
+    const scalar Hsum = gSum(mesh.V()*thermo.H(T, a)().primitiveField());
+    latent_ = latentSum(thermo, T, a);
+
+    pBoundary_ = 0;
+    forAll(T.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& Tp = T.boundaryField()[patchi];
+        if (!Tp.coupled())
+        {
+            pBoundary_ += gSum
+            (
+                kappaf.boundaryField()[patchi]*Tp.snGrad()
+               *mesh.magSf().boundaryField()[patchi]
+            );
+        }
+    }
+
+    absorbed_ += pAbs_*dt;
+    transmitted_ += pTrans_*dt;
+    losses_ += pLoss_*dt;
+    boundary_ += pBoundary_*dt;
+    dissipation_ += pDiss_*dt;
+    sources_ += pSources_*dt;
+    forAll(total_, i)
+    {
+        total_[i] += stepPower_[i]*dt;
+    }
+    HPrev_ = Hsum;
+
+    dH_ = Hsum - H0_ - VoF_;
+    const scalar in = absorbed_ + boundary_ + dissipation_ + sources_;
+    const scalar scale =
+        max
+        (
+            max(absorbed_, mag(dH_)) + losses_ + mag(boundary_) + mag(sources_),
+            VSMALL
+        );
+    error_ = (in - losses_ - dH_)/scale;
+}
+
+
+Foam::scalar Foam::energyLedger::stepPower(const word& name) const
+{
+    const label k = names_.find(name);
+    return k < 0 ? 0 : stepPower_[k];
+}
+
+
+void Foam::energyLedger::report(Ostream& os) const
+{
+    os  << "Energy ledger: step power absorbed " << pAbs_
+        << " W boundaries " << pBoundary_ << " W dissipation " << pDiss_
+        << " W losses " << pLoss_ << " W (convection " << stepPower("convection")
+        << " radiation " << stepPower("radiation") << " evaporation "
+        << stepPower("evaporation") << ")" << nl
+        << "Energy ledger: cumulative absorbed " << absorbed_
+        << " J transmitted " << transmitted_ << " J boundaries "
+        << boundary_ << " J dissipation " << dissipation_
+        << " J losses " << losses_ << " J dH " << dH_
+        << " J (sensible " << dH_ - (latent_ - latent0_) << " latent "
+        << latent_ - latent0_
+        << ") VoF " << VoF_ << " J error " << error_ << nl;
+    forAll(names_, i)
+    {
+        if (accounts_[i] == sources)
+        {
+            os  << "Energy ledger: source " << names_[i] << " power "
+                << stepPower_[i] << " W cumulative " << total_[i] << " J" << nl;
+        }
+    }
+    os  << endl;
+}
+
+
+// ************************************************************************* //
