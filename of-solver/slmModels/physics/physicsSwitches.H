@@ -35,7 +35,11 @@ Description
     scene --, energy and every thermal term off). A keyword that is not a known
     switch is a FatalIOError naming the file and the entry. A term whose
     switch is off is not built and not assembled (the solver constructs its
-    objects conditionally on these switches).
+    objects conditionally on these switches). The energy terms (laser,
+    convection, radiation, evaporation, viscousDissipation) are energy sources
+    (energySources/): a switch that is on puts its source in the list of
+    energySourceList; attenuation selects the laser's absorption model
+    (on: paperBeerLambert, off: firstMetalCell).
 
     Without constant/slmProperties the scene is the isothermal flow.
 
