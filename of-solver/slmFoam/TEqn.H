@@ -1,15 +1,9 @@
-// Energy equation (Eq. 4) in enthalpy form, over the whole domain
-//
-//   dH/dt = div(k grad T) + sum of the energy sources (energySourceList:
-//           advection, laser, dissipation, surface losses, user terms)
-//
-// H(T, alpha') = sensible + latent enthalpy per volume (slmThermo).
-// Enthalpy-consistent linearisation (Voller & Prakash 1987, Swaminathan &
-// Voller 1993): at iterate k, H(T) ~ H(T^k) + cEff^k (T - T^k), cEff = dH/dT;
-// the solve predicts H* = H^k + cEff (T - T^k), and T^{k+1} = T(H*) inverts H
-// (robust in the mushy zone, where plain Newton oscillates); repeat until the
-// inversion moves T by less than energySolution.tolerance (K). The converged
-// step conserves H exactly (backward Euler), which the ledger shows each step.
+// Energy equation (Eq. 4) in enthalpy form H(T, alpha') (slmThermo), over the
+// whole domain: dH/dt = div(k grad T) + the energy sources (energySourceList).
+// Linearised (Voller & Prakash 1987): H(T) ~ H(T^k) + cEff^k (T - T^k); the
+// solve predicts H*, T^{k+1} = T(H*) (enthalpyUpdate.H) until T moves by less
+// than energySolution.tolerance (K). The converged step conserves H (backward
+// Euler), which the ledger shows every step.
 {
     // alpha' and the properties at T^n (alpha has not moved since the last
     // step's TEqn: step order T, alpha, U, p)
@@ -20,8 +14,7 @@
     ledger.beginStep(gSum(mesh.V()*H0.primitiveField()));
     const dimensionedScalar rDeltaT("rDeltaT", dimless/dimTime, 1/runTime.deltaTValue());
 
-    // the sources' explicit parts at T^n; the dissipation's viscosity is the
-    // momentum equation's (Eq. 9 where given)
+    // the sources at T^n; the viscosity is the momentum equation's (Eq. 9)
     energyTerms->correct
     ({
         T, alphaMetal,
@@ -78,7 +71,6 @@
 
     coupling.setReportValues
     (
-        ledger.stepAbsorbed(), ledger.stepTransmitted(),
-        ledger.error(), ledger.stepLosses()
+        ledger.stepAbsorbed(), ledger.stepTransmitted(), ledger.error(), ledger.stepLosses()
     );
 }
