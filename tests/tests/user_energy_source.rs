@@ -108,3 +108,44 @@ fn user_heat_source_without_its_library_is_named_in_the_error() {
         assert!(t.contains(n), "error lacks '{n}':\n{t}");
     }
 }
+
+/// The energy validation case, meshed, with `from` replaced by `to` in its slmProperties;
+/// slmFoam's output.
+fn energy_case_with(from: &str, to: &str) -> std::process::Output {
+    let (_d, c) = scratch_case("validation/energy");
+    std::fs::copy(repo().join("of-solver/materials/materialProperties"), c.join("constant/materialProperties")).unwrap();
+    let o = foam_in(&c, Path::new("blockMesh"), &[]);
+    assert!(o.status.success(), "blockMesh:\n{}", text(&o));
+    copy_tree(&c.join("0.orig"), &c.join("0"));
+    let sp = c.join("constant/slmProperties");
+    let s = std::fs::read_to_string(&sp).unwrap();
+    assert!(s.contains(from), "slmProperties lacks '{from}'");
+    std::fs::write(&sp, s.replacen(from, to, 1)).unwrap();
+    foam_in(&c, &slm_foam(), &[])
+}
+
+fn expect_fail(o: std::process::Output, needles: &[&str]) {
+    let t = text(&o);
+    assert!(!o.status.success(), "slmFoam accepted bad input:\n{t}");
+    for n in needles {
+        assert!(t.contains(n), "error lacks '{n}':\n{t}");
+    }
+}
+
+#[test]
+fn each_surface_loss_checks_its_own_entry() {
+    expect_fail(energy_case_with("emissivity              0.4;", "emissivity              1.4;"), &["entry 'emissivity'", "surfaceLosses", "in [0, 1]"]);
+    expect_fail(energy_case_with("convectionCoefficient   19;", "convectionCoefficient   -19;"), &["entry 'convectionCoefficient'", "surfaceLosses", ">= 0"]);
+}
+
+#[test]
+fn absorption_model_must_agree_with_the_attenuation_switch() {
+    expect_fail(
+        energy_case_with("absorptivity    0.5;", "absorptivity    0.5; absorption firstMetalCell;"),
+        &["entry 'absorption'", "firstMetalCell", "physics.attenuation is on"],
+    );
+    expect_fail(
+        energy_case_with("absorptivity    0.5;", "absorptivity    0.5; absorption rayTracing;"),
+        &["unknown absorption model rayTracing", "firstMetalCell", "paperBeerLambert"],
+    );
+}
