@@ -8,8 +8,8 @@
 //! * the echoed message is the same bytes (header and payload) as the one sent,
 //! * the echo's field dump equals the same dump made from the Rust structs (so bindgen's
 //!   layout and g++'s agree field by field, not only in size),
-//! * a payload whose size does not fit its kind is refused by the C++ channel, and one sent
-//!   to the Rust channel is refused there too.
+//! * a payload whose size does not fit its kind, and a kind the table does not have, are
+//!   refused by the C++ channel, and by the Rust channel too.
 //!
 //! `harness = false`: MPI is initialised once, on the main thread.
 
@@ -264,6 +264,13 @@ fn relabelled() -> Vec<u8> {
     w
 }
 
+/// A header of a kind the table does not have.
+fn unknown_kind() -> Vec<u8> {
+    let mut w = to_wire(&Stamp::step(1), &Message::Stop);
+    w[..4].copy_from_slice(&99i32.to_ne_bytes());
+    w
+}
+
 fn main() {
     std::env::set_var("OMPI_MCA_rmaps_base_oversubscribe", "1");
     if unsafe { libc::geteuid() } == 0 {
@@ -286,6 +293,11 @@ fn main() {
         }
         other => panic!("the Rust channel took a MELT of FORCES records: {:?}", other.map(|m| m.1)),
     }
+    send_raw(me.comm(), 0, &unknown_kind(), header_bytes);
+    match recv(&me) {
+        Err(TransportError::Protocol(t)) => assert!(t.contains("unknown message kind 99"), "Rust refusal: {t}"),
+        other => panic!("the Rust channel took kind 99: {:?}", other.map(|m| m.1)),
+    }
 
     let req = SpawnRequest { program: echo, args: vec![dump_file.to_string_lossy().into()], nprocs: 1, ..Default::default() };
     let comm = slm_ffi::spawn(&req).expect("spawn slm-echo");
@@ -299,6 +311,11 @@ fn main() {
             println!("roundtrip: C++ channel refuses a relabelled payload: {t}");
         }
         (_, m) => panic!("the C++ channel took a MELT of FORCES records: echoed {}", m.name()),
+    }
+    send_raw(comm, 0, &unknown_kind(), header_bytes);
+    match recv(&ch).expect("answer to kind 99") {
+        (_, Message::Error(t)) => assert!(t.contains("unknown message kind 99"), "C++ refusal: {t}"),
+        (_, m) => panic!("the C++ channel took kind 99: echoed {}", m.name()),
     }
 
     // 3. Every kind there and back; STOP last, since it ends the echo.
