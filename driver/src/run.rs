@@ -367,6 +367,9 @@ fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Stri
         return Err(format!("{} introduced itself with role {}, expected {role}", link.solver.name, h.role));
     }
     let (_, ranks) = link.expect("its rank list", Message::into_ranks)?;
+    if ranks.len() as i64 != h.nranks {
+        return Err(format!("{}: protocol error: HELLO says {} ranks, RANKS lists {}", link.solver.name, h.nranks, ranks.len()));
+    }
     Ok((h, ranks))
 }
 
