@@ -1,18 +1,17 @@
-// Momentum predictor (Eq. 3): the switched-on terms of forces/
+// Momentum predictor (Eq. 3) with the switched-on momentum sources
 
 flowTerms.correct();
 
-// Face force densities: surface tension, recoil, Marangoni (each with
-// 2 rho/(rho1 + rho2)) and buoyancy -ghf snGrad(rho); the pressure equation
-// uses the same field (balanced force)
-const surfaceScalarField phiForces(flowTerms.faceForces(ghf));
+// Face force densities of the sources (surface forces with 2 rho/(rho1 +
+// rho2), buoyancy); the pressure equation uses the same field (balanced force)
+const surfaceScalarField phiForces(flowTerms.faceForces());
 couplingFaceForces = phiForces;   // for the particles' load (ibCorrect.H)
 
+// Eq. 9 viscosity, named like the laminar model's so that the case's scheme
+// entries apply unchanged; else the turbulence model's
 tmp<fvVectorMatrix> tViscous;
 if (flowTerms.variableViscosity())
 {
-    // Eq. 9 viscosity; named like the laminar model's so that the case's
-    // scheme entries apply unchanged
     const volScalarField muEff("(rho*nuEff)", flowTerms.mu());
     tViscous =
         -fvm::laplacian(muEff, U)
@@ -31,11 +30,8 @@ fvVectorMatrix UEqn
     fvOptions(rho, U)
 );
 
-if (flowTerms.darcy())
-{
-    // Darcy damping of the mushy zone, implicit
-    UEqn += fvm::Sp(flowTerms.darcyCoeff(), U);
-}
+// Implicit parts (Darcy damping of the mushy zone)
+flowTerms.addSup(UEqn);
 
 UEqn.relax();
 

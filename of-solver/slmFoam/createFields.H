@@ -149,49 +149,8 @@ mesh.setFluxRequired(alpha1.name());
 isoAdvection advector(alpha1, phi, U);
 
 
-// Coupling to DEM particles
-
-// Coupling settings; the driver owns the file (couplingInterval, cfdProcs,
-// demProcs, demScript ...): slmFoam reads only its own optional entries
-IOdictionary couplingProperties
-(
-    IOobject
-    (
-        "couplingProperties",
-        runTime.constant(),
-        mesh,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE
-    )
-);
-
-// Fluid void fraction: 1 in fluid, 0 inside a particle
-volScalarField voidfraction
-(
-    IOobject
-    (
-        "voidfraction",
-        runTime.timeName(),
-        mesh,
-        IOobject::NO_READ,
-        IOobject::AUTO_WRITE
-    ),
-    mesh,
-    dimensionedScalar("one", dimless, 1),
-    zeroGradientFvPatchScalarField::typeName
-);
-
-particlePainter painter
-(
-    mesh,
-    voidfraction,
-    couplingProperties.lookupOrDefault<label>("voidFractionSamples", 4)
-);
+// The models: particles (painting, immersed boundary, load, melt check),
+// energy, momentum sources (keep last: they need T and the mixture)
 #include "createCouplingFields.H"
-
-
-// Temperature, thermal properties, laser (issue 3)
 #include "createHeatFields.H"
-
-// Momentum terms of Eq. 3 (keep last: needs T and the mixture)
-#include "createFlowForces.H"
+#include "createMomentumSources.H"

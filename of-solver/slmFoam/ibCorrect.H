@@ -17,7 +17,7 @@ if (coupling.active())
 
     // The surface forces of the momentum equation as a cell force density
     // (no buoyancy: that one is in -grad p), for the load and its log
-    // (meltCheck/particleLoadTerms.H)
+    // (particleLoad/particleLoadTerms.H)
     tmp<volVectorField> tfSurface;
     if
     (
@@ -25,13 +25,8 @@ if (coupling.active())
      && (loadTerms.surfaceForces() || loadTerms.logging())
     )
     {
-        // Those of the last momentum predictor, less buoyancy: alpha and rho
-        // have not changed since
-        surfaceScalarField fs(couplingFaceForces);
-        if (flowTerms.buoyancy())
-        {
-            fs += ghf*fvc::snGrad(rho);
-        }
+        // Those of the last momentum predictor: alpha and rho have not
+        // changed since
         tfSurface = tmp<volVectorField>
         (
             new volVectorField
@@ -43,7 +38,7 @@ if (coupling.active())
         );
         particleLoadTerms::reconstructInParticles
         (
-            fs,
+            flowTerms.particleLoadFaceForces(couplingFaceForces)(),
             painter,
             label(coupling.particles().size()),
             tfSurface.ref()

@@ -13,7 +13,7 @@
     );
     adjustPhi(phiHbyA, U, p_rgh);
 
-    // Surface forces and buoyancy as face fluxes
+    // The momentum sources' face forces as fluxes
     const surfaceScalarField phig(phiForces*rAUf*mesh.magSf());
 
     phiHbyA += phig;

@@ -8,9 +8,10 @@ Description
     CFD side of the slm-couple resolved CFD-DEM simulator for selective laser
     melting.
 
-    Two incompressible, isothermal, immiscible fluids (metal and gas) with
-    the isoAdvector geometric VoF scheme and the PIMPLE algorithm (the
-    algorithm of interIsoFoam on a static mesh).
+    Two incompressible, immiscible fluids (metal and gas) with the
+    isoAdvector geometric VoF scheme and the PIMPLE algorithm (the algorithm
+    of interIsoFoam on a static mesh), the energy equation and the momentum
+    sources of slmModels, each switched in constant/slmProperties.
 
     Spawned by the slm-couple driver it runs coupling steps: receive the DEM
     particles, paint them as the void fraction field "voidfraction", advance
@@ -29,13 +30,16 @@ Description
 #include "upwind.H"
 
 #include "couplingInterface.H"
-#include "particlePainter.H"
 #include "physicsSwitches.H"
+#include "particlePainter.H"
+#include "immersedBoundary.H"
+#include "particleLoadTerms.H"
+#include "meltCheck.H"
 #include "slmThermo.H"
 #include "laserSource.H"
 #include "physicoChemicalConstants.H"
 #include "metalFraction.H"
-#include "flowForces.H"
+#include "momentumSourceList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,6 +92,8 @@ int main(int argc, char *argv[])
 
         if (coupling.active())
         {
+            // One coupling step: paint the particles (and melt them), run
+            // the CFD time steps to its end, send their load back
             while (coupling.receiveStep())
             {
                 #include "paintParticles.H"

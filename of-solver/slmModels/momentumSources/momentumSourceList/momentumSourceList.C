@@ -1,0 +1,336 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmModels -- momentum sources: the switched-on terms of Eq. 3
+\*---------------------------------------------------------------------------*/
+
+#include "momentumSourceList.H"
+#include "surfaceTension.H"
+#include "marangoni.H"
+#include "sharpSurface.H"
+#include "fvMatrices.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::momentumSourceList::momentumSourceList
+(
+    const physicsSwitches& physics,
+    const dictionary& dict,
+    const volScalarField& alpha1,
+    const volScalarField& rho,
+    const dimensionedScalar& rho1,
+    const dimensionedScalar& rho2,
+    const surfaceScalarField& ghf,
+    const volScalarField* T,
+    scalar sigmaTransport,
+    scalar muLiquid,
+    scalar muGas
+)
+:
+    PtrList<momentumSource>(),
+    mesh_(alpha1.mesh()),
+    alpha1_(alpha1),
+    rho_(rho),
+    rho1_(rho1),
+    rho2_(rho2),
+    ghf_(ghf),
+    T_(T),
+    sigmaTransport_(sigmaTransport),
+    dxMin_(GREAT),
+    maxCapillaryCo_(1),
+    minDeltaT_(dict.lookupOrDefault<scalar>("minDeltaT", 1e-12)),
+    nDeltaTFloored_(0)
+{
+    // Smallest distance between cell centres (static mesh)
+    const surfaceScalarField& dc = mesh_.deltaCoeffs();
+    const scalar dcMax = gMax(dc.primitiveField());
+    dxMin_ = dcMax > 0 ? 1/dcMax : GREAT;
+
+    // The built-in terms first, in their order; then any other registered
+    // source (a user library) whose physics switch is on
+    wordList names(order());
+    for (const word& term : physicsSwitches::known())
+    {
+        if (!names.found(term) && momentumSource::registered(term))
+        {
+            names.append(term);
+        }
+    }
+    for (const word& term : names)
+    {
+        if (physics.on(term))
+        {
+            append(momentumSource::New(term, dict, *this));
+        }
+    }
+
+    const momentumSources::surfaceTension* st = surfaceTension();
+    maxCapillaryCo_ = dict.lookupOrDefault<scalar>
+    (
+        "maxCapillaryCo",
+        st ? st->maxCapillaryCoDefault() : 1
+    );
+
+    if (dict.found("muSolidus"))
+    {
+        viscosity_.reset
+        (
+            new metalViscosity
+            (
+                alpha1, this->T("metal viscosity (muSolidus)"), dict,
+                muLiquid, muGas
+            )
+        );
+    }
+
+    report(Info);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::wordList& Foam::momentumSourceList::order()
+{
+    // marangoni follows surfaceTension (it takes the floor temperature of
+    // its sigma(T) and its normal); the surface forces are summed in this
+    // order
+    static const wordList names
+    ({
+        "buoyancy", "surfaceTension", "recoil", "marangoni", "darcy"
+    });
+    return names;
+}
+
+
+const Foam::volScalarField& Foam::momentumSourceList::T(const word& term) const
+{
+    if (!T_)
+    {
+        FatalErrorInFunction
+            << "the term '" << term << "' needs the temperature field T"
+            << " (energy on, or a T field in the start time folder)"
+            << exit(FatalError);
+    }
+    return *T_;
+}
+
+
+const Foam::momentumSource*
+Foam::momentumSourceList::find(const word& type) const
+{
+    forAll(*this, i)
+    {
+        if (operator[](i).type() == type)
+        {
+            return this->operator()(i);
+        }
+    }
+    return nullptr;
+}
+
+
+const Foam::momentumSources::surfaceTension*
+Foam::momentumSourceList::surfaceTension() const
+{
+    return findType<momentumSources::surfaceTension>();
+}
+
+
+bool Foam::momentumSourceList::anySurfaceForce() const
+{
+    forAll(*this, i)
+    {
+        if (operator[](i).surfaceForce()) return true;
+    }
+    return false;
+}
+
+
+void Foam::momentumSourceList::correct()
+{
+    forAll(*this, i)
+    {
+        operator[](i).correct();
+    }
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::momentumSourceList::faceForces() const
+{
+    tmp<surfaceScalarField> tf
+    (
+        new surfaceScalarField
+        (
+            IOobject("faceForces", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedScalar(dimForce/dimVolume, Zero)
+        )
+    );
+    surfaceScalarField& f = tf.ref();
+
+    // A face force is a flux-like (oriented) field, as snGrad makes it; set it
+    // here, or with no surface force and no buoyancy the zero field stays
+    // unoriented and phiHbyA += phig aborts ("Operator += is undefined for
+    // oriented and unoriented types")
+    f.setOriented();
+
+    // The surface forces summed first, then one sharp-surface factor
+    tmp<surfaceScalarField> surf;
+    forAll(*this, i)
+    {
+        const momentumSource& s = operator[](i);
+        if (!s.surfaceForce()) continue;
+        tmp<surfaceScalarField> fi(s.faceForce());
+        if (!fi.valid()) continue;
+        surf = surf.valid() ? tmp<surfaceScalarField>(surf() + fi()) : fi;
+    }
+    if (surf.valid())
+    {
+        f += sharpFactorf(rho_, rho1_, rho2_)*surf();
+    }
+
+    forAll(*this, i)
+    {
+        const momentumSource& s = operator[](i);
+        if (s.surfaceForce()) continue;
+        tmp<surfaceScalarField> fi(s.faceForce());
+        if (fi.valid())
+        {
+            f += fi();
+        }
+    }
+
+    return tf;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::momentumSourceList::particleLoadFaceForces
+(
+    const surfaceScalarField& faceForces
+) const
+{
+    tmp<surfaceScalarField> tfs(new surfaceScalarField(faceForces));
+    forAll(*this, i)
+    {
+        const momentumSource& s = operator[](i);
+        if (s.inParticleLoad()) continue;
+        tmp<surfaceScalarField> fi(s.faceForce());
+        if (fi.valid())
+        {
+            tfs.ref() -= fi();
+        }
+    }
+    return tfs;
+}
+
+
+void Foam::momentumSourceList::addSup(fvVectorMatrix& UEqn) const
+{
+    forAll(*this, i)
+    {
+        operator[](i).addSup(UEqn);
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::momentumSourceList::mu() const
+{
+    return viscosity_->mu();
+}
+
+
+Foam::scalar Foam::momentumSourceList::capillaryDeltaT() const
+{
+    const momentumSources::surfaceTension* st = surfaceTension();
+    if (!st)
+    {
+        return GREAT;
+    }
+    const scalar sigma = st->sigmaMax();
+    if (sigma <= 0)
+    {
+        return GREAT;
+    }
+    return Foam::sqrt
+    (
+        (rho1_.value() + rho2_.value())*pow3(dxMin_)
+       /(constant::mathematical::twoPi*sigma)
+    );
+}
+
+
+Foam::scalar Foam::momentumSourceList::limitDeltaT(scalar dt)
+{
+    if (dt < minDeltaT_)
+    {
+        ++nDeltaTFloored_;
+        Info<< "slmFoam limit: deltaT " << dt << " held at the floor minDeltaT "
+            << minDeltaT_ << " (" << nDeltaTFloored_ << " steps so far)"
+            << endl;
+        return minDeltaT_;
+    }
+    return dt;
+}
+
+
+Foam::label Foam::momentumSourceList::nSigmaFlooredTotal() const
+{
+    const momentumSources::surfaceTension* st = surfaceTension();
+    return st ? st->nFlooredTotal() : 0;
+}
+
+
+Foam::label Foam::momentumSourceList::nHeightFallbackTotal() const
+{
+    const momentumSources::surfaceTension* st = surfaceTension();
+    return st ? st->curvature().nFallbackTotal() : 0;
+}
+
+
+Foam::label Foam::momentumSourceList::nMarangoniClippedTotal() const
+{
+    const momentumSources::marangoni* m =
+        findType<momentumSources::marangoni>();
+    return m ? m->nClippedTotal() : 0;
+}
+
+
+void Foam::momentumSourceList::report(Ostream& os) const
+{
+    os  << nl << "Momentum terms (Eq. 3):" << nl;
+    for (const word& term : order())
+    {
+        const momentumSource* s = find(term);
+        if (s)
+        {
+            s->report(os);
+        }
+        else
+        {
+            os  << "    " << term << ": off" << nl;
+        }
+    }
+    forAll(*this, i)
+    {
+        if (!order().found(operator[](i).type()))
+        {
+            operator[](i).report(os);
+        }
+    }
+    if (viscosity_.valid()) viscosity_->report(os);
+    else os << "    viscosity: constant per phase (transportProperties)" << nl;
+    os  << "    surface forces carry 2 rho/(rho1 + rho2) = 2 rho/"
+        << (rho1_ + rho2_).value() << nl
+        << "    time step: Courant, interface Courant";
+    const momentumSources::surfaceTension* st = surfaceTension();
+    if (st)
+    {
+        os  << ", capillary limit " << maxCapillaryCo_ << " x "
+            << capillaryDeltaT() << " s (dx " << dxMin_ << " m)";
+    }
+    os  << "; floor minDeltaT " << minDeltaT_ << " s (counted)" << nl << endl;
+}
+
+
+// ************************************************************************* //

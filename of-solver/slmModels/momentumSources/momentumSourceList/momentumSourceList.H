@@ -1,0 +1,196 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmModels -- momentum sources
+
+Class
+    Foam::momentumSourceList
+
+Description
+    The momentum terms of Eq. 3 that a scene switches on (physics
+    sub-dictionary of constant/slmProperties), as a list of momentumSource
+    built by run-time selection, and the metal viscosity of Eq. 9 when the
+    flow sub-dictionary has muSolidus. Only the switched-on terms are
+    constructed; a term that is off is neither built nor assembled.
+
+    The list is built in the order of order(): the sources whose sum the
+    pressure balances are added in that order (as before the list existed,
+    so the figures stay the same to the last digit), then any other
+    registered source whose physics switch is on.
+
+    Per outer corrector (after the VoF advection) correct() updates each
+    source (the curvature); faceForces() is then
+        2 rho/(rho1 + rho2) (sum of the surface forces) + sum of the others,
+    used alike by the momentum predictor and the pressure equation
+    (balanced force); addSup() the implicit parts (Darcy); mu() the
+    viscosity of Eq. 9.
+
+    The time step: capillaryDeltaT() = sqrt((rho1 + rho2) dx^3/(2 pi sigma))
+    with dx the smallest distance between cell centres (surfaceTension), a
+    limit maxCapillaryCo (flow sub-dictionary; default from the curvature
+    model) and a floor minDeltaT (default 1e-12 s) that is counted in the
+    log when it holds the time step up.
+
+SourceFiles
+    momentumSourceList.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef momentumSourceList_H
+#define momentumSourceList_H
+
+#include "momentumSource.H"
+#include "metalViscosity.H"
+#include "physicsSwitches.H"
+#include "PtrList.H"
+#include "autoPtr.H"
+
+namespace Foam
+{
+
+namespace momentumSources
+{
+    class surfaceTension;
+}
+
+class momentumSourceList
+:
+    public PtrList<momentumSource>
+{
+    // Private data
+
+        const fvMesh& mesh_;
+        const volScalarField& alpha1_;
+        const volScalarField& rho_;
+        const dimensionedScalar rho1_;
+        const dimensionedScalar rho2_;
+
+        //- g.h on the faces (buoyancy)
+        const surfaceScalarField& ghf_;
+
+        //- The temperature the T-dependent terms see, or nullptr
+        const volScalarField* T_;
+
+        //- sigma of transportProperties (surfaceTension's default)
+        scalar sigmaTransport_;
+
+        autoPtr<metalViscosity> viscosity_;
+
+        //- Smallest distance between cell centres
+        scalar dxMin_;
+
+        scalar maxCapillaryCo_;
+        scalar minDeltaT_;
+
+        //- Steps whose time step was held up by the floor
+        label nDeltaTFloored_;
+
+
+public:
+
+    // Constructors
+
+        momentumSourceList
+        (
+            const physicsSwitches& physics,
+            const dictionary& flowDict,
+            const volScalarField& alpha1,
+            const volScalarField& rho,
+            const dimensionedScalar& rho1,
+            const dimensionedScalar& rho2,
+            const surfaceScalarField& ghf,
+            const volScalarField* T,
+            scalar sigmaTransport,
+            scalar muLiquid,
+            scalar muGas
+        );
+
+
+    // Member functions
+
+        //- The built-in sources, in the order they are built and summed
+        static const wordList& order();
+
+        // What the sources read
+
+            const fvMesh& mesh() const { return mesh_; }
+            const volScalarField& alpha1() const { return alpha1_; }
+            const volScalarField& rho() const { return rho_; }
+            const dimensionedScalar& rho1() const { return rho1_; }
+            const dimensionedScalar& rho2() const { return rho2_; }
+            const surfaceScalarField& ghf() const { return ghf_; }
+            scalar sigmaTransport() const { return sigmaTransport_; }
+            scalar dxMin() const { return dxMin_; }
+
+            //- The temperature field, or a FatalError naming the term
+            const volScalarField& T(const word& term) const;
+
+            //- The source of this type, or nullptr
+            const momentumSource* find(const word& type) const;
+
+            //- The source of class Type, or nullptr
+            template<class Type>
+            const Type* findType() const
+            {
+                forAll(*this, i)
+                {
+                    const Type* p = dynamic_cast<const Type*>(this->operator()(i));
+                    if (p) return p;
+                }
+                return nullptr;
+            }
+
+            const momentumSources::surfaceTension* surfaceTension() const;
+
+        bool buoyancy() const { return find("buoyancy") != nullptr; }
+        bool anySurfaceForce() const;
+        bool variableViscosity() const { return viscosity_.valid(); }
+
+        //- After the VoF advection: curvature and normal
+        void correct();
+
+        //- Sum of the face force densities (N/m^3, along the face normal)
+        tmp<surfaceScalarField> faceForces() const;
+
+        //- The part of faceForces (as returned by faceForces()) that acts
+        //  on the particles' surface: less the sources not in the load
+        //  (buoyancy, which is in -grad p)
+        tmp<surfaceScalarField> particleLoadFaceForces
+        (
+            const surfaceScalarField& faceForces
+        ) const;
+
+        //- Add the implicit parts (Darcy) to the momentum matrix
+        void addSup(fvVectorMatrix& UEqn) const;
+
+        //- Mixture viscosity of Eq. 9
+        tmp<volScalarField> mu() const;
+        const metalViscosity* viscosity() const { return viscosity_.get(); }
+
+        //- Largest stable time step of the capillary waves (GREAT: none)
+        scalar capillaryDeltaT() const;
+
+        scalar maxCapillaryCo() const { return maxCapillaryCo_; }
+
+        //- The time step floor; limitDeltaT(): the floored step, counted
+        scalar minDeltaT() const { return minDeltaT_; }
+        scalar limitDeltaT(scalar dt);
+        label nDeltaTFloored() const { return nDeltaTFloored_; }
+
+        //- Cells where sigma was floored (run total)
+        label nSigmaFlooredTotal() const;
+
+        //- Interface cells that kept the smoothed curvature because their
+        //  columns were not heights (curvature heightFunction), run total
+        label nHeightFallbackTotal() const;
+
+        //- Interface cells where the Marangoni stress was clipped with the
+        //  floored sigma (cell evaluations summed over the run)
+        label nMarangoniClippedTotal() const;
+
+        void report(Ostream& os) const;
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,537 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam -- immersedBoundary
+\*---------------------------------------------------------------------------*/
+
+#include "immersedBoundary.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvScalarMatrix.H"
+#include "zeroGradientFvPatchFields.H"
+#include "fixedValueFvPatchFields.H"
+#include "emptyFvPatchFields.H"
+#include "Pstream.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::wordList Foam::immersedBoundary::pIBTypes(const volScalarField& p_rgh)
+{
+    wordList types
+    (
+        p_rgh.boundaryField().size(),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    forAll(p_rgh.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pp = p_rgh.boundaryField()[patchi];
+        if (pp.coupled())
+        {
+            types[patchi] = pp.type();
+        }
+        else if (pp.fixesValue())
+        {
+            types[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+        else if (isA<emptyFvPatchScalarField>(pp))
+        {
+            types[patchi] = pp.type();
+        }
+    }
+    return types;
+}
+
+
+Foam::label Foam::immersedBoundary::addSlot(const label celli)
+{
+    if (slot_[celli] < 0)
+    {
+        slot_[celli] = gradCells_.size();
+        gradCells_.append(celli);
+    }
+    return slot_[celli];
+}
+
+
+void Foam::immersedBoundary::forceDensity
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu
+)
+{
+    // The same discretisation as fvc::grad (Gauss linear) and
+    // fvc::laplacian (Gauss linear corrected) on the whole mesh, evaluated
+    // on the painted cells (slots 0 .. nLoad-1) and, for grad U, on their
+    // face neighbours as well (the dev2 term interpolates grad U to faces)
+    if (slot_.size() != mesh_.nCells())
+    {
+        slot_.setSize(mesh_.nCells());
+        slot_ = -1;
+    }
+    gradCells_.clear();
+
+    const label n = label(particles.size());
+    for (label pi = 0; pi < n; ++pi)
+    {
+        for (const label celli : painter.cells(pi))
+        {
+            addSlot(celli);
+        }
+    }
+    const label nLoad = gradCells_.size();
+
+    const cellList& cellFaces = mesh_.cells();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const label nInternal = mesh_.nInternalFaces();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    for (label s = 0; s < nLoad; ++s)
+    {
+        for (const label facei : cellFaces[gradCells_[s]])
+        {
+            if (facei < nInternal)
+            {
+                addSlot(own[facei] == gradCells_[s] ? nei[facei] : own[facei]);
+            }
+        }
+    }
+    const label nGrad = gradCells_.size();
+
+    const vectorField& Sf = mesh_.Sf();
+    const scalarField& magSf = mesh_.magSf();
+    const scalarField& w = mesh_.weights();
+    const scalarField& V = mesh_.V();
+    const vectorField& Ui = U;
+    const scalarField& pIn = p;
+    const scalarField& mui = mu;
+
+    // Boundary face -> (patch, local face); -1 for empty (no fvPatch faces)
+    auto patchFace = [&](const label facei, label& patchi) -> label
+    {
+        patchi = pbm.whichPatch(facei);
+        if (U.boundaryField()[patchi].empty())
+        {
+            return -1;
+        }
+        return facei - pbm[patchi].start();
+    };
+
+    // grad U (Gauss linear), cell by cell
+    gradU_.setSize(nGrad);
+    for (label s = 0; s < nGrad; ++s)
+    {
+        const label celli = gradCells_[s];
+        tensor g(Zero);
+        for (const label facei : cellFaces[celli])
+        {
+            if (facei < nInternal)
+            {
+                const vector Uf =
+                    w[facei]*Ui[own[facei]] + (1 - w[facei])*Ui[nei[facei]];
+                g += (own[facei] == celli ? 1 : -1)*(Sf[facei]*Uf);
+            }
+            else
+            {
+                label patchi;
+                const label f = patchFace(facei, patchi);
+                if (f >= 0)
+                {
+                    g += mesh_.Sf().boundaryField()[patchi][f]
+                        *U.boundaryField()[patchi][f];
+                }
+            }
+        }
+        gradU_[s] = g/V[celli];
+    }
+
+    // snGrad U of the patches the painted cells touch (computed on demand)
+    PtrList<vectorField> snGradU(pbm.size());
+    // correctedSnGrad: always corrected (zero on orthogonal meshes)
+    const surfaceVectorField& corrVec = mesh_.nonOrthCorrectionVectors();
+
+    // Face sums, face by face: an internal face between two painted cells
+    // is evaluated once and its flux added to both (sign for the owner)
+    const scalarField& nonOrthDeltaCoeffs = mesh_.nonOrthDeltaCoeffs();
+    fPressure_.setSize(nLoad);
+    fViscous_.setSize(nLoad);
+    // sum over faces of S p_f, and of the viscous flux (laplacian + div dev2)
+    for (label s = 0; s < nLoad; ++s)
+    {
+        fPressure_[s] = Zero;
+        fViscous_[s] = Zero;
+    }
+
+    for (label s = 0; s < nLoad; ++s)
+    {
+        const label celli = gradCells_[s];
+
+        for (const label facei : cellFaces[celli])
+        {
+            if (facei < nInternal)
+            {
+                const label o = own[facei];
+                const label nb = nei[facei];
+                const label so = slot_[o];
+                const label sn = slot_[nb];
+                const label other = (o == celli ? sn : so);
+                // both cells painted: the one of the lower slot does the face
+                if (other < nLoad && other < s)
+                {
+                    continue;
+                }
+                const scalar wf = w[facei];
+
+                const vector pS = Sf[facei]*(wf*pIn[o] + (1 - wf)*pIn[nb]);
+
+                vector snGrad = nonOrthDeltaCoeffs[facei]*(Ui[nb] - Ui[o]);
+                snGrad += corrVec[facei]
+                  & (wf*gradU_[so] + (1 - wf)*gradU_[sn]);
+                const vector lapl =
+                    (wf*mui[o] + (1 - wf)*mui[nb])*magSf[facei]*snGrad;
+
+                const tensor tauf =
+                    wf*mui[o]*dev2(gradU_[so].T())
+                  + (1 - wf)*mui[nb]*dev2(gradU_[sn].T());
+                const vector visc = lapl + (Sf[facei] & tauf);
+
+                // owner: +, neighbour: -
+                if (so < nLoad)
+                {
+                    fPressure_[so] += pS;
+                    fViscous_[so] += visc;
+                }
+                if (sn < nLoad)
+                {
+                    fPressure_[sn] -= pS;
+                    fViscous_[sn] -= visc;
+                }
+            }
+            else
+            {
+                label patchi;
+                const label f = patchFace(facei, patchi);
+                if (f < 0)
+                {
+                    continue;
+                }
+                const fvPatchVectorField& Up = U.boundaryField()[patchi];
+                if (!snGradU.set(patchi))
+                {
+                    snGradU.set(patchi, Up.snGrad().ptr());
+                }
+                const vector& Sb = mesh_.Sf().boundaryField()[patchi][f];
+                const scalar mub = mu.boundaryField()[patchi][f];
+                const vector& snb = snGradU[patchi][f];
+
+                fPressure_[s] += Sb*p.boundaryField()[patchi][f];
+
+                // Coupled (processor) faces: the neighbour's grad U is not
+                // at hand, the own cell's stands in for the face value
+                tensor gb = gradU_[s];
+                vector snGrad = snb;
+                if (!Up.coupled())
+                {
+                    const vector nb = Sb/mesh_.magSf().boundaryField()[patchi][f];
+                    gb += nb*(snb - (nb & gb));
+                }
+                else
+                {
+                    snGrad += corrVec.boundaryField()[patchi][f] & gb;
+                }
+                fViscous_[s] +=
+                    mub*mesh_.magSf().boundaryField()[patchi][f]*snGrad
+                  + (Sb & (mub*dev2(gb.T())));
+            }
+        }
+    }
+
+    for (label s = 0; s < nLoad; ++s)
+    {
+        const scalar Vc = V[gradCells_[s]];
+        fPressure_[s] = -fPressure_[s]/Vc;
+        fViscous_[s] /= Vc;
+    }
+}
+
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::immersedBoundary::loadWeighting>
+Foam::immersedBoundary::loadWeightingNames
+({
+    { loadWeighting::solidFraction, "solidFraction" },
+    { loadWeighting::viscousOutside, "viscousOutside" },
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::immersedBoundary::immersedBoundary
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict,
+    const volScalarField& p_rgh
+)
+:
+    mesh_(mesh),
+    active_(couplingDict.lookupOrDefault<Switch>("immersedBoundary", false)),
+    pIB_
+    (
+        IOobject
+        (
+            "pIB",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(p_rgh.dimensions(), Zero),
+        pIBTypes(p_rgh)
+    ),
+    loadWeighting_
+    (
+        loadWeightingNames.getOrDefault
+        (
+            "ibLoad", couplingDict, loadWeighting::solidFraction
+        )
+    ),
+    load_(),
+    loadTime_(0),
+    lastContinuity_(0)
+{
+    mesh.setFluxRequired(pIB_.name());
+
+    const bool viscousOutside =
+        (loadWeighting_ == loadWeighting::viscousOutside);
+    Info<< "Immersed-boundary load: " << loadWeightingNames[loadWeighting_]
+        << (viscousOutside
+            ? " (pressure by solid fraction, viscous stress on whole cells)"
+            : " (painted cells weighted by solid fraction)")
+        << endl;
+
+    Info<< "Immersed boundary (rigid-body velocity in particles, projection):"
+        << (active_ ? " on" : " off") << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::immersedBoundary::correct
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    volVectorField& U,
+    surfaceScalarField& phi,
+    volScalarField& p_rgh,
+    const volScalarField& rho,
+    const label pRefCell
+)
+{
+    if (!active_)
+    {
+        return;
+    }
+
+    const label n = label(particles.size());
+    if (returnReduce(n, sumOp<label>()) == 0)
+    {
+        return;
+    }
+
+    // 1. rigid-body velocity inside the particles
+    const volVectorField U0("U0", U);
+    const volVectorField& C = mesh_.C();
+    vectorField& Ui = U.primitiveFieldRef();
+
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const point xp(prt.x[0], prt.x[1], prt.x[2]);
+        const vector up(prt.v[0], prt.v[1], prt.v[2]);
+        const vector om(prt.omega[0], prt.omega[1], prt.omega[2]);
+
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            const label celli = cells[i];
+            const scalar f = min(solid[i], scalar(1));
+            const vector uRigid = up + (om ^ (C[celli] - xp));
+            Ui[celli] = (1 - f)*Ui[celli] + f*uRigid;
+        }
+    }
+    U.correctBoundaryConditions();
+
+    // 2. projection: divergence-free flux and velocity
+    const dimensionedScalar dt = mesh_.time().deltaT();
+    const surfaceScalarField rAUf("rAUIB", dt/fvc::interpolate(rho));
+
+    surfaceScalarField phiStar("phiStar", phi + fvc::flux(U - U0));
+
+    fvScalarMatrix pIBEqn
+    (
+        fvm::laplacian(rAUf, pIB_) == fvc::div(phiStar)
+    );
+    if (pIB_.needReference())
+    {
+        pIBEqn.setReference(pRefCell, 0);
+    }
+    // Solver settings: solvers.pIB of fvSolution, else those of p_rghFinal
+    pIBEqn.solve
+    (
+        mesh_.solverDict
+        (
+            static_cast<const solution&>(mesh_).solutionDict().subDict("solvers").found(pIB_.name()) ? pIB_.name() : "p_rghFinal"
+        )
+    );
+
+    const surfaceScalarField dPhi(pIBEqn.flux());
+    phi = phiStar - dPhi;
+    U -= fvc::reconstruct(dPhi);
+    U.correctBoundaryConditions();
+
+    p_rgh += pIB_;
+    p_rgh.correctBoundaryConditions();
+
+    lastContinuity_ = gMax(mag(fvc::div(phi))().primitiveField())*dt.value();
+}
+
+
+void Foam::immersedBoundary::resetLoad(const label nParticles)
+{
+    load_.setSize(6*nParticles);
+    load_ = Zero;
+    loadTime_ = 0;
+}
+
+
+void Foam::immersedBoundary::accumulateLoad
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& mu,
+    const volVectorField* fSurface,
+    const bool surfaceInLoad,
+    scalarList* terms
+)
+{
+    const label n = label(particles.size());
+    if (load_.size() != 6*n)
+    {
+        resetLoad(n);
+    }
+
+    const scalar dt = mesh_.time().deltaTValue();
+    loadTime_ += dt;
+
+    if (returnReduce(n, sumOp<label>()) == 0)
+    {
+        return;
+    }
+
+    // Force density on the painted cells only, O(painted cells)
+    forceDensity(particles, painter, U, p, mu);
+
+    const scalarField& V = mesh_.V();
+    const volVectorField& C = mesh_.C();
+    const bool viscousOutside =
+        (loadWeighting_ == loadWeighting::viscousOutside);
+
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const point xp(prt.x[0], prt.x[1], prt.x[2]);
+
+        vector F(Zero);
+        vector Tq(Zero);
+        vector Fp(Zero), Fv(Zero), Fs(Zero);
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            const label celli = cells[i];
+            // viscousOutside: div tau over the painted cells taken whole, by
+            // Gauss the viscous traction on their outer faces, in the fluid
+            // just outside the sphere; the pressure keeps the solid fraction
+            // fSurface: the surface forces that balance the pressure jump
+            // at an interface on the particle's surface, weighted
+            // like the pressure they balance
+            const label s = slot_[celli];
+            const vector dFp(V[celli]*solid[i]*fPressure_[s]);
+            const vector dFv
+            (
+                V[celli]*(viscousOutside ? scalar(1) : solid[i])*fViscous_[s]
+            );
+            const vector dFs
+            (
+                fSurface ? V[celli]*solid[i]*(*fSurface)[celli] : vector::zero
+            );
+            const vector dF(surfaceInLoad ? dFp + dFv + dFs : dFp + dFv);
+            F += dF;
+            Tq += (C[celli] - xp) ^ dF;
+            Fp += dFp;
+            Fv += dFv;
+            Fs += dFs;
+        }
+
+        if (terms)
+        {
+            scalar* t = &(*terms)[9*pi];
+            for (direction d = 0; d < 3; ++d)
+            {
+                t[d] += dt*Fp[d];
+                t[3 + d] += dt*Fv[d];
+                t[6 + d] += dt*Fs[d];
+            }
+        }
+
+        scalar* v = &load_[6*pi];
+        for (direction d = 0; d < 3; ++d)
+        {
+            v[d] += dt*F[d];
+            v[3 + d] += dt*Tq[d];
+        }
+    }
+
+    // Leave the slot map clean for the next call
+    for (const label celli : gradCells_)
+    {
+        slot_[celli] = -1;
+    }
+    gradCells_.clear();
+}
+
+
+void Foam::immersedBoundary::averageLoad
+(
+    std::vector<slm_particle_force>& loads
+) const
+{
+    const label n = label(loads.size());
+
+    scalarList sum(6*n, Zero);
+    if (load_.size() == 6*n)
+    {
+        sum = load_;
+    }
+    Pstream::listCombineGather(sum, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sum);
+
+    const scalar T = loadTime_ > 0 ? loadTime_ : 1;
+    for (label pi = 0; pi < n; ++pi)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            loads[pi].force[d] = sum[6*pi + d]/T;
+            loads[pi].torque[d] = sum[6*pi + 3 + d]/T;
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,216 @@
+/*---------------------------------------------------------------------------*\
+  slm-couple: slmFoam
+
+Class
+    Foam::immersedBoundary
+
+Description
+    Immersed-boundary coupling of resolved DEM particles (spheres) to the
+    two-phase flow, in the spirit of Shirgaonkar et al. (2009) and CFDEM's
+    cfdemSolverIB (Hager et al. 2014), with the void fraction painted by
+    particlePainter (eps: 1 in fluid, 0 inside a particle).
+
+    Switch: `immersedBoundary on;` in constant/couplingProperties (default
+    off: the particles are painted and their load is integrated, but the
+    flow does not see them).
+
+    correct(), after the PIMPLE loop of every CFD time step:
+
+      1. rigid-body velocity inside each particle, weighted by the solid
+         fraction f = 1 - eps of the particle in the cell:
+             U = (1 - f) U + f (u_p + omega_p x (x - x_p))
+      2. projection that keeps the flux field divergence free (the variable
+         density form of CFDEM's laplacian(phiIB) = div(U)):
+             phi*  = phi + flux(U_new - U_old)
+             laplacian(dt/rho_f, p_IB) = div(phi*)
+             phi   = phi* - (dt/rho_f) snGrad(p_IB) |S_f|
+             U    -= reconstruct of the same flux correction
+             p_rgh += p_IB                (for constant rho: p_IB = rho phiIB/dt)
+         p_IB is zero on patches where p_rgh has a fixed value and has zero
+         gradient elsewhere; in a closed domain it is referenced at pRefCell.
+
+    accumulateLoad(), after correct() in every CFD time step: the load on
+    each particle integrated over its painted volume
+        F = sum f V (-grad p + div tau),   p = p_rgh + rho g.h (buoyancy in)
+        T = sum f V (x - x_p) x (-grad p + div tau)
+    (ibLoad solidFraction, the default), or with `ibLoad viscousOutside;`
+        F = sum (f V (-grad p) + V div tau)
+    the viscous part over the painted cells taken whole: by Gauss the
+    viscous traction on their outer faces, in the fluid just outside the
+    sphere. The pressure is continuous across the smeared surface, so its
+    solid-fraction weighted integral stands for the surface integral (and
+    keeps buoyancy and added mass); the viscous stress is not: it drops
+    from the fluid's value to zero (rigid motion) across the interface
+    cells, where f < 1, so the solid-fraction weighting counts only part
+    of the friction (ten Cate E1 sphere: docs/coupling.md).
+    tau = mu (grad U + grad U^T), discretised as fvc::grad (Gauss
+    linear) and fvc::laplacian (Gauss linear corrected) would on the whole
+    mesh but evaluated on the painted cells only (and grad U on their face
+    neighbours), whatever fvSchemes says; weighted by the sub-step length, so
+    that the load sent for a coupling step is its time average over the
+    step (the pressure impulse of the IB projection, i.e. the added mass,
+    is in the sub-step where the particle velocity changed).
+
+SourceFiles
+    immersedBoundary.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef immersedBoundary_H
+#define immersedBoundary_H
+
+#include <vector>
+
+#include "slm_couple.h"
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "Switch.H"
+#include "Enum.H"
+
+#include "particlePainter.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class immersedBoundary
+{
+public:
+
+    //- How the load weights the viscous stress (ibLoad)
+    enum class loadWeighting
+    {
+        solidFraction,      //!< pressure and viscous stress by f (default)
+        viscousOutside      //!< viscous stress on the painted cells whole
+    };
+
+    static const Enum<loadWeighting> loadWeightingNames;
+
+
+private:
+
+    // Private data
+
+        const fvMesh& mesh_;
+
+        //- IB correction on
+        Switch active_;
+
+        //- Projection potential p_IB, Pa
+        volScalarField pIB_;
+
+        //- ibLoad
+        loadWeighting loadWeighting_;
+
+        //- Per particle: time integral of force (3), torque (3) over the
+        //  current coupling step, and the time integrated
+        scalarList load_;
+        scalar loadTime_;
+
+        //- Largest divergence of phi after the last correction (|div phi| V^-1 dt)
+        scalar lastContinuity_;
+
+        //- Load integration work space: per cell its slot (-1: none), the
+        //  cells with a slot (painted cells first, then their neighbours),
+        //  grad U per slot and the force density per painted slot, pressure
+        //  (-grad p) and viscous (div tau) apart
+        labelList slot_;
+        DynamicList<label> gradCells_;
+        DynamicList<tensor> gradU_;
+        DynamicList<vector> fPressure_;
+        DynamicList<vector> fViscous_;
+
+
+    // Private Member Functions
+
+        //- Boundary types of p_IB from those of p_rgh
+        static wordList pIBTypes(const volScalarField& p_rgh);
+
+        //- Give a cell a slot in the load work space
+        label addSlot(const label celli);
+
+        //- -grad p + div(mu (grad U + grad U^T)) on the painted cells
+        //  (fPressure_, fViscous_), with the fvc discretisation (Gauss linear, linear
+        //  corrected) evaluated cell by cell: O(painted cells), not O(mesh)
+        void forceDensity
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& mu
+        );
+
+
+public:
+
+    // Constructors
+
+        immersedBoundary
+        (
+            const fvMesh& mesh,
+            const dictionary& couplingDict,
+            const volScalarField& p_rgh
+        );
+
+
+    // Member Functions
+
+        bool active() const
+        {
+            return active_;
+        }
+
+        //- Impose the rigid-body velocity inside the particles and project
+        void correct
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            volVectorField& U,
+            surfaceScalarField& phi,
+            volScalarField& p_rgh,
+            const volScalarField& rho,
+            const label pRefCell
+        );
+
+        //- Add this time step's load (dt-weighted) to the coupling step's;
+        //  fSurface (optional): the surface-force density of the momentum
+        //  equation (particleLoad/particleLoadTerms.H), added to the load when
+        //  surfaceInLoad; terms (optional): 9 per particle, the dt-weighted
+        //  pressure, viscous and surface parts of the same integral, for the
+        //  particleLoad log line
+        void accumulateLoad
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volVectorField& U,
+            const volScalarField& p,
+            const volScalarField& mu,
+            const volVectorField* fSurface = nullptr,
+            const bool surfaceInLoad = true,
+            scalarList* terms = nullptr
+        );
+
+        //- Forget the accumulated load (start of a coupling step)
+        void resetLoad(const label nParticles);
+
+        //- The coupling step's time-averaged load in loads (same order),
+        //  summed over ranks; leaves n_cells, solid_volume, temperature
+        void averageLoad(std::vector<slm_particle_force>& loads) const;
+
+        //- Continuity error after the last correction
+        scalar lastContinuity() const
+        {
+            return lastContinuity_;
+        }
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
