@@ -35,6 +35,13 @@ Foam::momentumSources::recoil::recoil
     M_(dict.get<scalar>("molarMass")),
     Tb_(dict.get<scalar>("Tboil"))
 {
+    if (p0_ <= 0 || Lv_ <= 0 || M_ <= 0 || Tb_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "recoil needs p0, Lv, molarMass and Tboil > 0 (p0 " << p0_
+            << ", Lv " << Lv_ << ", molarMass " << M_ << ", Tboil " << Tb_
+            << ")" << exit(FatalIOError);
+    }
     if (M_ > 1)
     {
         FatalIOErrorInFunction(dict)
