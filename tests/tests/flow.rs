@@ -109,3 +109,25 @@ fn height_function_curvature_in_parallel_is_refused() {
         assert!(t.contains(needle), "no '{needle}' in:\n{t}");
     }
 }
+
+/// The curvature model is a run-time selection: an unknown `curvature` stops slmFoam with an
+/// error naming the entry, its file and the models there are.
+#[test]
+fn unknown_curvature_model_is_refused_with_the_choices() {
+    let (_d, c) = scratch_case("validation/static-drop");
+    let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
+    assert!(o.status.success(), "{}", text(&o));
+    copy_tree(&c.join("0.orig"), &c.join("0"));
+    let o = foam_in(
+        &c,
+        std::path::Path::new("foamDictionary"),
+        &["constant/slmProperties", "-entry", "flow.curvature", "-set", "bogus"],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let o = foam_in(&c, &slm_foam(), &[]);
+    let t = text(&o);
+    assert!(!o.status.success(), "slmFoam ran with curvature bogus:\n{t}");
+    for needle in ["curvature bogus", "heightFunction", "smoothedAlpha", "slmProperties"] {
+        assert!(t.contains(needle), "no '{needle}' in:\n{t}");
+    }
+}
