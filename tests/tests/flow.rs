@@ -1,4 +1,4 @@
-//! slmFoam melt flow (issue 4): the flow validations (--quick): surface tension, Marangoni,
+//! slmFoam melt flow: the flow validations (--quick): surface tension, Marangoni,
 //! Darcy, and the hard cases' stability. Each runs 2D cases on small meshes (about 1 min in
 //! all on 2 cores).
 

@@ -1,4 +1,4 @@
-//! The immersed-boundary coupling (issue 6), through the user's own command
+//! The immersed-boundary coupling, through the user's own command
 //! `slm-couple validate NAME --quick`: every figure line must PASS.
 
 use slm_tests::*;

@@ -1,7 +1,6 @@
 //! The main job at a reduced size: a powder bed made by `slm-couple powder`, one laser track
 //! over it with every term on and the IB coupling; the energy ledger closes within 1 %, the
-//! melting particles leave LIGGGHTS, and the melt events throw no particle out of the bed
-//! (issue 6).
+//! melting particles leave LIGGGHTS, and the melt events throw no particle out of the bed.
 
 use slm_tests::*;
 
@@ -13,7 +12,8 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // 15 of the tutorial's 28 coupling steps: the first particles melt after about 9.
     set_entry(&case.join("CFD/system/controlDict"), "endTime", "1.5e-4");
     set_entry(&case.join("CFD/system/controlDict"), "writeInterval", "1.5e-4");
-    // The load's terms (pressure, viscous, surface) of the largest loads, for issue 6's check
+    // The load's terms (pressure, viscous, surface) of the largest loads, for the check that
+    // the melt events throw no particle out
     set_entry(&case.join("CFD/constant/couplingProperties"), "loadTermsLog", "6");
     let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "run failed:\n{}", text(&o));
