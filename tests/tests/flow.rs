@@ -131,3 +131,25 @@ fn unknown_curvature_model_is_refused_with_the_choices() {
         assert!(t.contains(needle), "no '{needle}' in:\n{t}");
     }
 }
+
+/// A momentum source without a physics switch is named in `flow { momentumSources (...); }`
+/// and built by run-time selection: an unknown name stops slmFoam with the registered ones.
+#[test]
+fn unknown_momentum_source_is_refused_with_the_registered_ones() {
+    let (_d, c) = scratch_case("validation/static-drop");
+    let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
+    assert!(o.status.success(), "{}", text(&o));
+    copy_tree(&c.join("0.orig"), &c.join("0"));
+    let o = foam_in(
+        &c,
+        std::path::Path::new("foamDictionary"),
+        &["constant/slmProperties", "-entry", "flow.momentumSources", "-set", "(bogus)"],
+    );
+    assert!(o.status.success(), "{}", text(&o));
+    let o = foam_in(&c, &slm_foam(), &[]);
+    let t = text(&o);
+    assert!(!o.status.success(), "slmFoam ran with momentumSources (bogus):\n{t}");
+    for needle in ["Unknown momentum source bogus", "marangoni", "recoil", "darcy", "buoyancy", "surfaceTension"] {
+        assert!(t.contains(needle), "no '{needle}' in:\n{t}");
+    }
+}

@@ -63,6 +63,20 @@ Foam::momentumSourceList::momentumSourceList
         }
     }
 
+    // Sources without a physics switch, by name (`momentumSources (...)` of
+    // the flow sub-dictionary), e.g. from a library of `libs` in controlDict
+    for (const word& term : dict.lookupOrDefault<wordList>("momentumSources", wordList()))
+    {
+        if (physicsSwitches::known().found(term) || find(term))
+        {
+            FatalIOErrorInFunction(dict)
+                << "momentumSources: " << term << " is a physics switch or"
+                << " listed twice; switch it in `physics` instead"
+                << exit(FatalIOError);
+        }
+        append(momentumSource::New(term, dict, *this));
+    }
+
     const momentumSources::surfaceTension* st = surfaceTension();
     maxCapillaryCo_ = dict.lookupOrDefault<scalar>
     (

@@ -14,7 +14,10 @@ Description
     The list is built in the order of order(): the sources whose sum the
     pressure balances are added in that order (as before the list existed,
     so the figures stay the same to the last digit), then any other
-    registered source whose physics switch is on.
+    registered source whose physics switch is on, then the sources named in
+    the optional `momentumSources (NAME ...)` entry of the flow
+    sub-dictionary (sources without a physics switch, e.g. of a user
+    library loaded through `libs (...)` in controlDict).
 
     Per outer corrector (after the VoF advection) correct() updates each
     source (the curvature); faceForces() is then
