@@ -9,7 +9,69 @@
 #include "zeroGradientFvPatchFields.H"
 #include "fixedValueFvPatchFields.H"
 #include "emptyFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
 #include "Pstream.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The values of the cells across each coupled patch (processor: the
+// neighbouring rank's cells; cyclic: the other side's), from the cell values
+// value(celli) of this side's patch cells. The patches swap them as they swap
+// any field (collective over the ranks: every rank calls it, in the same
+// order). A field's own patch values are not used: a processor patch of p
+// holds p_rgh + rho g.h with the face's h, a cyclic the face values.
+template<class Type, class CellValue>
+void neighbourCellValues
+(
+    const Foam::fvMesh& mesh,
+    const CellValue& value,
+    Foam::PtrList<Foam::Field<Type>>& nb
+)
+{
+    using namespace Foam;
+    GeometricField<Type, fvPatchField, volMesh> swap
+    (
+        IOobject
+        (
+            "immersedBoundary:swap",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensioned<Type>("zero", dimless, pTraits<Type>::zero),
+        calculatedFvPatchField<Type>::typeName
+    );
+    Field<Type>& cells = swap.primitiveFieldRef();
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    forAll(pbm, patchi)
+    {
+        if (swap.boundaryField()[patchi].coupled())
+        {
+            for (const label celli : pbm[patchi].faceCells())
+            {
+                cells[celli] = value(celli);
+            }
+        }
+    }
+    swap.correctBoundaryConditions();
+    nb.setSize(pbm.size());
+    forAll(pbm, patchi)
+    {
+        if (swap.boundaryField()[patchi].coupled())
+        {
+            nb.set(patchi, swap.boundaryField()[patchi].patchNeighbourField().ptr());
+        }
+    }
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -118,11 +180,27 @@ void Foam::immersedBoundary::forceDensity
         return facei - pbm[patchi].start();
     };
 
-    // grad U (Gauss linear), cell by cell
-    gradU_.setSize(nGrad);
-    for (label s = 0; s < nGrad; ++s)
+    // Coupled (processor, cyclic) patches: the cells across them, whose
+    // values the faces there interpolate as fvc::grad and fvc::laplacian do
+    bool anyCoupled = false;
+    forAll(U.boundaryField(), patchi)
     {
-        const label celli = gradCells_[s];
+        anyCoupled = anyCoupled || U.boundaryField()[patchi].coupled();
+    }
+    const bool swapCoupled = Pstream::parRun() || anyCoupled;
+    PtrList<vectorField> UNb(pbm.size());
+    PtrList<scalarField> pNb(pbm.size());
+    PtrList<scalarField> muNb(pbm.size());
+    if (swapCoupled)
+    {
+        neighbourCellValues(mesh_, [&](const label c){ return Ui[c]; }, UNb);
+        neighbourCellValues(mesh_, [&](const label c){ return pIn[c]; }, pNb);
+        neighbourCellValues(mesh_, [&](const label c){ return mui[c]; }, muNb);
+    }
+
+    // grad U (Gauss linear) of one cell
+    auto cellGradU = [&](const label celli) -> tensor
+    {
         tensor g(Zero);
         for (const label facei : cellFaces[celli])
         {
@@ -136,14 +214,38 @@ void Foam::immersedBoundary::forceDensity
             {
                 label patchi;
                 const label f = patchFace(facei, patchi);
-                if (f >= 0)
+                if (f < 0)
+                {
+                }
+                else if (UNb.set(patchi))
+                {
+                    const scalar wb = mesh_.weights().boundaryField()[patchi][f];
+                    g += mesh_.Sf().boundaryField()[patchi][f]
+                        *(wb*Ui[celli] + (1 - wb)*UNb[patchi][f]);
+                }
+                else
                 {
                     g += mesh_.Sf().boundaryField()[patchi][f]
                         *U.boundaryField()[patchi][f];
                 }
             }
         }
-        gradU_[s] = g/V[celli];
+        return g/V[celli];
+    };
+
+    gradU_.setSize(nGrad);
+    for (label s = 0; s < nGrad; ++s)
+    {
+        gradU_[s] = cellGradU(gradCells_[s]);
+    }
+
+    // ... and the grad U of the cells across coupled patches, so that a
+    // face between two ranks sees the same two gradients as the internal
+    // face of the serial mesh
+    PtrList<tensorField> gradUNb(pbm.size());
+    if (swapCoupled)
+    {
+        neighbourCellValues(mesh_, cellGradU, gradUNb);
     }
 
     // snGrad U of the patches the painted cells touch (computed on demand)
@@ -217,31 +319,49 @@ void Foam::immersedBoundary::forceDensity
                     continue;
                 }
                 const fvPatchVectorField& Up = U.boundaryField()[patchi];
+                const vector& Sb = mesh_.Sf().boundaryField()[patchi][f];
+                const scalar magSb = mesh_.magSf().boundaryField()[patchi][f];
+
+                if (UNb.set(patchi))
+                {
+                    // As the internal face above, with the neighbour cell's
+                    // U, p, mu and grad U from across the patch
+                    const label o = gradCells_[s];
+                    const scalar wf = mesh_.weights().boundaryField()[patchi][f];
+                    fPressure_[s] += Sb*(wf*pIn[o] + (1 - wf)*pNb[patchi][f]);
+                    const tensor& gNb = gradUNb[patchi][f];
+                    const scalar muN = muNb[patchi][f];
+
+                    vector snGrad =
+                        mesh_.nonOrthDeltaCoeffs().boundaryField()[patchi][f]
+                       *(UNb[patchi][f] - Ui[o]);
+                    snGrad += corrVec.boundaryField()[patchi][f]
+                      & (wf*gradU_[s] + (1 - wf)*gNb);
+                    const vector lapl =
+                        (wf*mui[o] + (1 - wf)*muN)*magSb*snGrad;
+                    const tensor tauf =
+                        wf*mui[o]*dev2(gradU_[s].T())
+                      + (1 - wf)*muN*dev2(gNb.T());
+                    fViscous_[s] += lapl + (Sb & tauf);
+                    continue;
+                }
+
+                fPressure_[s] += Sb*p.boundaryField()[patchi][f];
+
                 if (!snGradU.set(patchi))
                 {
                     snGradU.set(patchi, Up.snGrad().ptr());
                 }
-                const vector& Sb = mesh_.Sf().boundaryField()[patchi][f];
                 const scalar mub = mu.boundaryField()[patchi][f];
                 const vector& snb = snGradU[patchi][f];
 
-                fPressure_[s] += Sb*p.boundaryField()[patchi][f];
-
-                // Coupled (processor) faces: the neighbour's grad U is not
-                // at hand, the own cell's stands in for the face value
+                // A wall: the face gradient takes the wall-normal part
+                // from snGrad and the tangential part from the cell
                 tensor gb = gradU_[s];
-                vector snGrad = snb;
-                if (!Up.coupled())
-                {
-                    const vector nb = Sb/mesh_.magSf().boundaryField()[patchi][f];
-                    gb += nb*(snb - (nb & gb));
-                }
-                else
-                {
-                    snGrad += corrVec.boundaryField()[patchi][f] & gb;
-                }
+                const vector nb = Sb/magSb;
+                gb += nb*(snb - (nb & gb));
                 fViscous_[s] +=
-                    mub*mesh_.magSf().boundaryField()[patchi][f]*snGrad
+                    mub*magSb*snb
                   + (Sb & (mub*dev2(gb.T())));
             }
         }
