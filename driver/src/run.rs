@@ -411,7 +411,7 @@ fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Fail
     }
     let (_, ranks) = link.expect("its rank list", Message::into_ranks)?;
     if ranks.len() as i64 != h.nranks {
-        return Err(format!("{}: protocol error: HELLO says {} ranks, RANKS lists {}", link.solver.name, h.nranks, ranks.len()));
+        return Err(link.protocol(format!("HELLO says {} ranks, RANKS lists {}", h.nranks, ranks.len())));
     }
     Ok((h, ranks))
 }

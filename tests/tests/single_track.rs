@@ -116,3 +116,54 @@ fn the_run_goes_on_after_the_last_particle_melts() {
 fn text_of(o: &std::process::Output) -> String {
     format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr))
 }
+
+#[test]
+fn the_coupled_track_on_two_cfd_ranks_loads_the_particles_as_on_one() {
+    // The first 4 coupling steps of the main job, serial and on 2 CFD ranks (simple split
+    // in x through the bed): the particles straddling the processor boundary take the
+    // neighbour cells' U, p, mu and grad U there, so every particle's load must be the
+    // serial one. What may differ is the linear solvers' round-off (sums in another order):
+    // measured 1.3e-6 of the largest force; bound 1e-4. A load that took the processor
+    // patch's own values (p there is p_rgh + rho g.h at the face) or no neighbour at all
+    // differs by the pressure across one cell, percents of the load.
+    let (_d, a) = scratch_case("singleTrack");
+    let o = run(&["powder", a.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "powder failed:\n{}", text(&o));
+    // The same bed for both (the tutorial as it is, with the bed that powder wrote)
+    let (_d2, b) = scratch_case("singleTrack");
+    copy_tree(&a.join("DEM/bed"), &b.join("DEM/bed"));
+    for case in [&a, &b] {
+        for f in ["endTime", "writeInterval"] {
+            set_entry(&case.join("CFD/system/controlDict"), f, "4e-5");
+        }
+    }
+    for (case, procs) in [(&a, "1"), (&b, "2")] {
+        let o = run(&["run", case.to_str().unwrap(), "--quiet", "--cfd-procs", procs]);
+        assert!(o.status.success(), "run on {procs} CFD ranks failed:\n{}", text(&o));
+    }
+    let (sa, sb) = (summary(&a), summary(&b));
+    assert_eq!(sb["programs"]["slmFoam"]["ranks"], 2);
+    let loads = |s: &serde_json::Value| -> Vec<(i64, [f64; 3])> {
+        s["last_exchange"]["particles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let f = p["force"].as_array().unwrap();
+                (p["id"].as_i64().unwrap(), [0, 1, 2].map(|i| f[i].as_f64().unwrap()))
+            })
+            .collect()
+    };
+    let (la, lb) = (loads(&sa), loads(&sb));
+    assert_eq!(la.len(), lb.len());
+    let fmax = la.iter().map(|(_, f)| f.iter().map(|x| x * x).sum::<f64>().sqrt()).fold(0.0, f64::max);
+    assert!(fmax > 0.0, "no load on any particle");
+    for ((ia, fa), (ib, fb)) in la.iter().zip(&lb) {
+        assert_eq!(ia, ib);
+        let d = (0..3).map(|i| (fa[i] - fb[i]).powi(2)).sum::<f64>().sqrt();
+        assert!(d <= 1e-4 * fmax, "particle {ia}: load {fb:?} on 2 ranks, {fa:?} serial (largest load {fmax:e} N)");
+    }
+    let ea = sa["scene"]["laser_energy_absorbed_j"].as_f64().unwrap();
+    let eb = sb["scene"]["laser_energy_absorbed_j"].as_f64().unwrap();
+    assert!((ea - eb).abs() <= 1e-6 * ea, "absorbed {eb} J on 2 ranks, {ea} J serial");
+}
