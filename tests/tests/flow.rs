@@ -114,7 +114,7 @@ fn height_function_curvature_in_parallel_is_refused() {
 /// error naming the entry, its file and the models there are.
 #[test]
 fn unknown_curvature_model_is_refused_with_the_choices() {
-    let (_d, c) = scratch_case("validation/static-drop");
+    let (_d, c) = scratch_case("validation/staticDrop");
     let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
     assert!(o.status.success(), "{}", text(&o));
     copy_tree(&c.join("0.orig"), &c.join("0"));
@@ -136,7 +136,7 @@ fn unknown_curvature_model_is_refused_with_the_choices() {
 /// and built by run-time selection: an unknown name stops slmFoam with the registered ones.
 #[test]
 fn unknown_momentum_source_is_refused_with_the_registered_ones() {
-    let (_d, c) = scratch_case("validation/static-drop");
+    let (_d, c) = scratch_case("validation/staticDrop");
     let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
     assert!(o.status.success(), "{}", text(&o));
     copy_tree(&c.join("0.orig"), &c.join("0"));
