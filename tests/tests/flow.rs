@@ -110,10 +110,9 @@ fn height_function_curvature_in_parallel_is_refused() {
     }
 }
 
-/// The curvature model is a run-time selection: an unknown `curvature` stops slmFoam with an
-/// error naming the entry, its file and the models there are.
-#[test]
-fn unknown_curvature_model_is_refused_with_the_choices() {
+/// slmFoam on the static drop with one entry of slmProperties set: it must stop, and its
+/// error must contain every needle.
+fn slm_foam_refuses(entry: &str, value: &str, needles: &[&str]) {
     let (_d, c) = scratch_case("validation/staticDrop");
     let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
     assert!(o.status.success(), "{}", text(&o));
@@ -121,35 +120,31 @@ fn unknown_curvature_model_is_refused_with_the_choices() {
     let o = foam_in(
         &c,
         std::path::Path::new("foamDictionary"),
-        &["constant/slmProperties", "-entry", "flow.curvature", "-set", "bogus"],
+        &["constant/slmProperties", "-entry", entry, "-set", value],
     );
     assert!(o.status.success(), "{}", text(&o));
     let o = foam_in(&c, &slm_foam(), &[]);
     let t = text(&o);
-    assert!(!o.status.success(), "slmFoam ran with curvature bogus:\n{t}");
-    for needle in ["curvature bogus", "heightFunction", "smoothedAlpha", "slmProperties"] {
+    assert!(!o.status.success(), "slmFoam ran with {entry} {value}:\n{t}");
+    for needle in needles {
         assert!(t.contains(needle), "no '{needle}' in:\n{t}");
     }
+}
+
+/// The curvature model is a run-time selection: an unknown `curvature` stops slmFoam with an
+/// error naming the entry, its file and the models there are.
+#[test]
+fn unknown_curvature_model_is_refused_with_the_choices() {
+    slm_foam_refuses("flow.curvature", "bogus", &["curvature bogus", "heightFunction", "smoothedAlpha", "slmProperties"]);
 }
 
 /// A momentum source without a physics switch is named in `flow { momentumSources (...); }`
 /// and built by run-time selection: an unknown name stops slmFoam with the registered ones.
 #[test]
 fn unknown_momentum_source_is_refused_with_the_registered_ones() {
-    let (_d, c) = scratch_case("validation/staticDrop");
-    let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
-    assert!(o.status.success(), "{}", text(&o));
-    copy_tree(&c.join("0.orig"), &c.join("0"));
-    let o = foam_in(
-        &c,
-        std::path::Path::new("foamDictionary"),
-        &["constant/slmProperties", "-entry", "flow.momentumSources", "-set", "(bogus)"],
+    slm_foam_refuses(
+        "flow.momentumSources",
+        "(bogus)",
+        &["Unknown momentum source bogus", "marangoni", "recoil", "darcy", "buoyancy", "surfaceTension"],
     );
-    assert!(o.status.success(), "{}", text(&o));
-    let o = foam_in(&c, &slm_foam(), &[]);
-    let t = text(&o);
-    assert!(!o.status.success(), "slmFoam ran with momentumSources (bogus):\n{t}");
-    for needle in ["Unknown momentum source bogus", "marangoni", "recoil", "darcy", "buoyancy", "surfaceTension"] {
-        assert!(t.contains(needle), "no '{needle}' in:\n{t}");
-    }
 }
