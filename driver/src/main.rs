@@ -17,6 +17,7 @@ mod preprocess;
 mod results;
 mod run;
 mod solver;
+mod study;
 mod summary;
 mod tracks;
 mod verify;
@@ -66,6 +67,9 @@ enum Cmd {
     /// (internal) one stand-in-driver session with slm-dem for the DEM validations
     #[command(hide = true)]
     DemProbe { kind: String, case: PathBuf, np: i32, n: Option<i64> },
+    /// What accuracy costs: run a copy of the case for each combination of --vary values,
+    /// tabulate the metrics against wall and core-seconds (study.json, study.md, study.png)
+    Study(study::StudyOptions),
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -99,6 +103,7 @@ fn main() {
             }
         }
         Cmd::Powder(o) => report(powder::powder(&o).map(|_| ())),
+        Cmd::Study(o) => report(study::study(&o)),
         Cmd::DemProbe { kind, case, np, n } => verify::validations::dem::probe_main(&kind, &case, np, n),
         Cmd::Bench { names, list } => {
             if list {

@@ -1,0 +1,315 @@
+//! `slm-couple study CASE --vary KEY=V1,V2,...`: what accuracy costs. Runs a copy of the
+//! case for each combination of the varied keys (the user's case is never touched),
+//! tabulates the metrics against the cost (wall and core-seconds), and, when `refine`
+//! takes three or more levels, gives each metric's observed order of convergence, its
+//! Richardson-extrapolated value and each run's estimated error against it; for a
+//! validation scene also the error against its reference. Writes study.json, study.md and
+//! study.png to the output folder.
+
+pub mod convergence;
+pub mod keys;
+pub mod report;
+pub mod runs;
+
+use crate::error::{CaseError, Failure};
+use convergence::{converge, error_pct, Convergence};
+use keys::{parse_vary, CaseKind, Setting, Vary};
+use serde::Serialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct StudyOptions {
+    /// The case: a coupled case (CFD/, DEM/) or a stand-alone slmFoam case
+    /// (tutorials/validation/*); it is copied, never changed
+    pub case: PathBuf,
+    /// KEY=V1,V2,...: refine, couplingInterval, maxCo, maxAlphaCo, maxCapillaryCo,
+    /// voidFractionSamples, nOuterCorrectors, physics.TERM, or FILE:ENTRY; repeat for more
+    /// keys (every combination runs)
+    #[arg(long, required = true, value_name = "KEY=V1,V2,...")]
+    pub vary: Vec<String>,
+    /// Metrics to tabulate (default: melt-pool size, peak temperature, particles melted,
+    /// absorbed energy, ledger); also what --target looks at (default: melt-pool size)
+    #[arg(long, value_name = "NAME")]
+    pub metric: Vec<String>,
+    /// Name the cheapest run whose estimated error is within PCT % on every target metric
+    #[arg(long, value_name = "PCT")]
+    pub target: Option<f64>,
+    /// Runs at the same time
+    #[arg(long, default_value = "1")]
+    pub jobs: usize,
+    /// Output folder (default: ./study-<case name>); must not hold an earlier study
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+// Exit codes: 0 every run done; 1 some run failed (the study is written, the failed rows
+// say why); 2 bad input, nothing run.
+
+/// One run of the study: its settings, cost, metrics and errors.
+#[derive(Debug, Serialize, Clone)]
+pub struct Row {
+    /// Its folder: out/runs/<id>/ (its case, its log).
+    pub id: String,
+    /// key=value, ... as given on the command line.
+    pub label: String,
+    pub settings: BTreeMap<String, String>,
+    pub refine: u32,
+    pub ok: bool,
+    pub error: Option<String>,
+    pub wall_seconds: f64,
+    /// wall x the cores the run held (slmFoam and slm-dem ranks).
+    pub core_seconds: f64,
+    pub ranks: u32,
+    pub metrics: BTreeMap<String, f64>,
+    /// Error against the Richardson value of its group, % (refine over >= 3 levels).
+    pub estimated_error_pct: BTreeMap<String, f64>,
+    /// Error against the validation's reference, %.
+    pub reference_error_pct: BTreeMap<String, f64>,
+    /// On the Pareto front of (core-seconds, worst error over the target metrics).
+    pub pareto: bool,
+}
+
+/// Runs that differ only in `refine`, and the convergence of each metric over them.
+#[derive(Debug, Serialize)]
+pub struct Group {
+    /// The other keys' values.
+    pub settings: BTreeMap<String, String>,
+    pub runs: Vec<String>,
+    pub convergence: BTreeMap<String, Convergence>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct Study {
+    pub case: String,
+    pub kind: String,
+    pub vary: Vec<String>,
+    pub metrics: Vec<String>,
+    pub target_metrics: Vec<String>,
+    /// Reference values of the validation scene (by metric) and what they are.
+    pub reference: BTreeMap<String, f64>,
+    pub reference_name: Option<String>,
+    /// Rows in order of cost (core-seconds; failed runs last).
+    pub rows: Vec<Row>,
+    pub groups: Vec<Group>,
+    pub target_pct: Option<f64>,
+    pub target: Option<String>,
+}
+
+fn bad(message: String) -> Failure {
+    Failure::Case(CaseError::Results(message))
+}
+
+/// Everything checked before a run starts; exit 2 on bad input.
+pub fn study(o: &StudyOptions) -> Result<(), Failure> {
+    let kind = CaseKind::of(&o.case)?;
+    let case = o.case.canonicalize()?;
+    let mut vary: Vec<Vary> = Vec::new();
+    for a in &o.vary {
+        let v = parse_vary(a, &case, kind)?;
+        if vary.iter().any(|w| w.key == v.key) {
+            return Err(bad(format!("--vary {}: the key is given twice", v.key)));
+        }
+        vary.push(v);
+    }
+    for m in &o.metric {
+        if !runs::METRICS.contains(&m.as_str()) {
+            return Err(bad(format!("--metric '{m}': unknown metric; known: {}", runs::METRICS.join(", "))));
+        }
+    }
+    if let Some(t) = o.target {
+        if !(t > 0.0 && t.is_finite()) {
+            return Err(bad(format!("--target {t}: expected a percentage > 0")));
+        }
+    }
+    if o.jobs < 1 {
+        return Err(bad("--jobs 0: expected at least 1".into()));
+    }
+    let out = o.out.clone().unwrap_or_else(|| PathBuf::from(format!("study-{}", case.file_name().unwrap_or_default().to_string_lossy())));
+    if out.join("study.json").exists() || out.join("runs").exists() {
+        return Err(bad(format!("--out {}: holds an earlier study (study.json or runs/); remove it or give another folder", out.display())));
+    }
+    if out.starts_with(&case) || out.canonicalize().is_ok_and(|p| p.starts_with(&case)) {
+        return Err(bad(format!("--out {}: inside the case; the case is copied, not written into", out.display())));
+    }
+    std::fs::create_dir_all(out.join("runs"))?;
+    let out = out.canonicalize()?;
+
+    // every combination, the last key varying fastest
+    let mut combos: Vec<Vec<(String, String, Setting)>> = vec![Vec::new()];
+    for v in &vary {
+        let mut next = Vec::new();
+        for c in &combos {
+            for (val, s) in v.values.iter().zip(&v.settings) {
+                let mut c = c.clone();
+                c.push((v.key.clone(), val.clone(), s.clone()));
+                next.push(c);
+            }
+        }
+        combos = next;
+    }
+    let n = combos.len();
+    println!("study: {} runs of {} in {} ({} at a time)", n, case.display(), out.display(), o.jobs.min(n));
+
+    let next = AtomicUsize::new(0);
+    let done: Mutex<Vec<Option<Row>>> = Mutex::new(vec![None; n]);
+    std::thread::scope(|s| {
+        for _ in 0..o.jobs.min(n) {
+            s.spawn(|| loop {
+                let i = next.fetch_add(1, Ordering::SeqCst);
+                if i >= n {
+                    break;
+                }
+                let c = &combos[i];
+                let id = format!("run-{:02}", i + 1);
+                let dir = out.join("runs").join(&id);
+                let label = c.iter().map(|(k, v, _)| format!("{k}={v}")).collect::<Vec<_>>().join(", ");
+                let settings: Vec<Setting> = c.iter().map(|(_, _, s)| s.clone()).collect();
+                let r = runs::run(kind, &case, &dir, &settings);
+                let refine = settings.iter().find_map(|s| if let Setting::Refine(r) = s { Some(*r) } else { None }).unwrap_or(1);
+                let row = Row {
+                    id: id.clone(),
+                    label: label.clone(),
+                    settings: c.iter().map(|(k, v, _)| (k.clone(), v.clone())).collect(),
+                    refine,
+                    ok: r.error.is_none(),
+                    error: r.error.clone(),
+                    wall_seconds: r.wall,
+                    core_seconds: r.wall * r.ranks as f64,
+                    ranks: r.ranks,
+                    metrics: r.metrics.clone(),
+                    estimated_error_pct: BTreeMap::new(),
+                    reference_error_pct: r
+                        .reference
+                        .iter()
+                        .filter_map(|(k, rv)| r.metrics.get(k).map(|v| (k.clone(), error_pct(*v, *rv))))
+                        .collect(),
+                    pareto: false,
+                };
+                match &r.error {
+                    None => println!("study: {id} ({label}) done in {:.1} s", r.wall),
+                    Some(e) => println!("study: {id} ({label}) FAILED: {}", e.lines().next().unwrap_or("")),
+                }
+                let mut d = done.lock().unwrap();
+                d[i] = Some(row);
+                drop(d);
+                if let (Some(name), false) = (&r.reference_name, r.reference.is_empty()) {
+                    REFERENCE.lock().unwrap().get_or_insert((name.clone(), r.reference.clone()));
+                }
+            });
+        }
+    });
+    let rows: Vec<Row> = done.into_inner().unwrap().into_iter().flatten().collect();
+    let reference = REFERENCE.lock().unwrap().take();
+    let st = analyse(&case, kind, o, rows, reference);
+    report::write(&st, &out).map_err(|e| Failure::output(&out, format!("cannot write the study: {e}")))?;
+    print!("{}", report::summary_lines(&st));
+    println!("study: {} (study.json, study.md, study.png)", out.display());
+    let failed = st.rows.iter().filter(|r| !r.ok).count();
+    if failed > 0 {
+        // the study is written; the exit code still tells a script that runs failed
+        return Err(Failure::Check { name: "study".into(), message: format!("{failed} of {} runs failed; their rows in {} say why", st.rows.len(), out.join("study.md").display()) });
+    }
+    Ok(())
+}
+
+/// The first validation reference met (the same for every run unless the runs vary the
+/// scene's physics: then each row carries its own errors).
+static REFERENCE: Mutex<Option<(String, BTreeMap<String, f64>)>> = Mutex::new(None);
+
+/// Groups, convergence, estimated errors, order of cost, Pareto front and target.
+pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>, reference: Option<(String, BTreeMap<String, f64>)>) -> Study {
+    let metrics: Vec<String> = if o.metric.is_empty() {
+        runs::DEFAULT_METRICS.iter().filter(|m| rows.iter().any(|r| r.metrics.contains_key(**m))).map(|m| m.to_string()).collect()
+    } else {
+        o.metric.clone()
+    };
+    let target_metrics: Vec<String> = if o.metric.is_empty() { runs::POOL_METRICS.iter().map(|m| m.to_string()).collect() } else { o.metric.clone() };
+
+    // groups: same settings but refine
+    let mut groups: Vec<Group> = Vec::new();
+    for r in &rows {
+        let key: BTreeMap<String, String> = r.settings.iter().filter(|(k, _)| *k != "refine").map(|(k, v)| (k.clone(), v.clone())).collect();
+        match groups.iter_mut().find(|g| g.settings == key) {
+            Some(g) => g.runs.push(r.id.clone()),
+            None => groups.push(Group { settings: key, runs: vec![r.id.clone()], convergence: BTreeMap::new() }),
+        }
+    }
+    let all_metrics: Vec<String> = {
+        let mut m: Vec<String> = rows.iter().filter(|r| r.ok).flat_map(|r| r.metrics.keys().cloned()).collect();
+        m.sort();
+        m.dedup();
+        m
+    };
+    for g in &mut groups {
+        let members: Vec<&Row> = rows.iter().filter(|r| r.ok && g.runs.contains(&r.id)).collect();
+        for m in &all_metrics {
+            let pts: Vec<(u32, f64)> = members.iter().filter_map(|r| r.metrics.get(m).map(|v| (r.refine, *v))).collect();
+            if let Some(c) = converge(&pts) {
+                g.convergence.insert(m.clone(), c);
+            }
+        }
+    }
+    for r in &mut rows {
+        let g = groups.iter().find(|g| g.runs.contains(&r.id)).unwrap();
+        for (m, c) in &g.convergence {
+            if let (Some(f0), Some(v)) = (c.richardson, r.metrics.get(m)) {
+                r.estimated_error_pct.insert(m.clone(), error_pct(*v, f0));
+            }
+        }
+    }
+    // cost order, failed runs last (in their order)
+    rows.sort_by(|a, b| b.ok.cmp(&a.ok).then(if a.ok && b.ok { a.core_seconds.partial_cmp(&b.core_seconds).unwrap() } else { a.id.cmp(&b.id) }));
+    let worst = |r: &Row| -> f64 {
+        let errs: Vec<f64> = target_metrics.iter().map(|m| error_of(r, m).unwrap_or(f64::NAN)).collect();
+        if errs.is_empty() || errs.iter().any(|e| !e.is_finite()) {
+            f64::NAN
+        } else {
+            errs.iter().copied().fold(0.0, f64::max)
+        }
+    };
+    let pts: Vec<(f64, f64)> = rows.iter().map(|r| if r.ok { (r.core_seconds, worst(r)) } else { (f64::NAN, f64::NAN) }).collect();
+    for i in convergence::pareto(&pts) {
+        rows[i].pareto = true;
+    }
+    let target = o.target.map(|pct| {
+        let hit = rows.iter().zip(&pts).find(|(r, (_, e))| r.ok && e.is_finite() && *e <= pct);
+        let kind_of = if rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "estimated (Richardson)" } else { "against the reference" };
+        match hit {
+            Some((r, (_, e))) => format!(
+                "target {pct} %: {} (run {}) is the cheapest within it: {} error {:.3} % at most on {}, {:.1} core-seconds ({:.1} s wall)",
+                r.label, r.id, kind_of, e, target_metrics.join(", "), r.core_seconds, r.wall_seconds
+            ),
+            None => {
+                let best = rows.iter().zip(&pts).filter(|(_, (_, e))| e.is_finite()).min_by(|a, b| a.1 .1.partial_cmp(&b.1 .1).unwrap());
+                match best {
+                    Some((r, (_, e))) => format!("target {pct} %: no run reaches it on {}; the best is {} at {:.3} % ({})", target_metrics.join(", "), r.label, e, kind_of),
+                    None => format!("target {pct} %: no run has an error estimate on {} (vary refine over >= 3 levels, or use a validation scene)", target_metrics.join(", ")),
+                }
+            }
+        }
+    });
+    let (reference_name, reference) = match reference {
+        Some((n, r)) => (Some(n), r),
+        None => (None, BTreeMap::new()),
+    };
+    Study {
+        case: case.display().to_string(),
+        kind: format!("{kind:?}"),
+        vary: o.vary.clone(),
+        metrics,
+        target_metrics,
+        reference,
+        reference_name,
+        rows,
+        groups,
+        target_pct: o.target,
+        target,
+    }
+}
+
+/// The error a row is judged by: against its Richardson value, else against the reference.
+pub fn error_of(r: &Row, metric: &str) -> Option<f64> {
+    r.estimated_error_pct.get(metric).or_else(|| r.reference_error_pct.get(metric)).copied()
+}
