@@ -101,11 +101,12 @@ fn eagar_tsai_refine_1_2_4_order_and_richardson() {
 }
 
 /// (e): one run fails (a scan path type slmFoam does not know); the study goes on and
-/// the failed row says why.
+/// the failed row says why (and --jobs 2 runs both at once).
 #[test]
 fn a_failed_run_is_a_row_with_its_error() {
     let case = eagar_tsai().to_string_lossy().to_string();
-    let (o, _d, out) = study(&[&case, "--vary", "constant/slmProperties:laser/path/type=zigzag,line"]);
+    // two at a time: the failed run ends while the other one is under way
+    let (o, _d, out) = study(&[&case, "--vary", "constant/slmProperties:laser/path/type=zigzag,line", "--jobs", "2"]);
     let t = text(&o);
     assert_eq!(o.status.code(), Some(1), "a study with a failed run exits 1 once written:\n{t}");
     let v = json(&out);

@@ -95,6 +95,9 @@ pub struct Study {
     pub groups: Vec<Group>,
     pub target_pct: Option<f64>,
     pub target: Option<String>,
+    /// What was done once for every run (the powder bed of a coupled case that has none)
+    /// and its wall time, s; not in the runs' cost.
+    pub preparation: Option<(String, f64)>,
 }
 
 fn bad(message: String) -> Failure {
@@ -151,6 +154,8 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
     }
     let n = combos.len();
     println!("study: {} runs of {} in {} ({} at a time)", n, case.display(), out.display(), o.jobs.min(n));
+    let (source, preparation) = prepare_base(&case, kind, &out)?;
+    let case_for_runs = source.clone();
 
     let next = AtomicUsize::new(0);
     let done: Mutex<Vec<Option<Row>>> = Mutex::new(vec![None; n]);
@@ -166,7 +171,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
                 let dir = out.join("runs").join(&id);
                 let label = c.iter().map(|(k, v, _)| format!("{k}={v}")).collect::<Vec<_>>().join(", ");
                 let settings: Vec<Setting> = c.iter().map(|(_, _, s)| s.clone()).collect();
-                let r = runs::run(kind, &case, &dir, &settings);
+                let r = runs::run(kind, &case_for_runs, &dir, &settings);
                 let refine = settings.iter().find_map(|s| if let Setting::Refine(r) = s { Some(*r) } else { None }).unwrap_or(1);
                 let row = Row {
                     id: id.clone(),
@@ -202,7 +207,8 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
     });
     let rows: Vec<Row> = done.into_inner().unwrap().into_iter().flatten().collect();
     let reference = REFERENCE.lock().unwrap().take();
-    let st = analyse(&case, kind, o, rows, reference);
+    let mut st = analyse(&case, kind, o, rows, reference);
+    st.preparation = preparation;
     report::write(&st, &out).map_err(|e| Failure::output(&out, format!("cannot write the study: {e}")))?;
     print!("{}", report::summary_lines(&st));
     println!("study: {} (study.json, study.md, study.png)", out.display());
@@ -212,6 +218,35 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
         return Err(Failure::Check { name: "study".into(), message: format!("{failed} of {} runs failed; their rows in {} say why", st.rows.len(), out.join("study.md").display()) });
     }
     Ok(())
+}
+
+/// The case every run copies: the user's case, or for a coupled case without its powder
+/// bed (DEM/in.liggghts_init but no DEM/bed/) a copy in out/base/ with the bed made once by
+/// `slm-couple powder`, so that every run starts from the same bed, as the main job does.
+fn prepare_base(case: &Path, kind: CaseKind, out: &Path) -> Result<(PathBuf, Option<(String, f64)>), Failure> {
+    let has_bed = case.join("DEM/bed").read_dir().is_ok_and(|mut d| d.next().is_some());
+    if kind != CaseKind::Coupled || has_bed || !case.join("DEM/in.liggghts_init").is_file() {
+        return Ok((case.to_path_buf(), None));
+    }
+    let base = out.join("base");
+    runs::copy_case(case, &base, Path::new("CFD"))?;
+    let log_path = out.join("log.powder");
+    let log = std::fs::File::create(&log_path)?;
+    println!("study: making the powder bed once in {} (slm-couple powder)", base.display());
+    let t0 = std::time::Instant::now();
+    let st = std::process::Command::new(std::env::current_exe()?)
+        .arg("powder")
+        .arg(&base)
+        .stdin(std::process::Stdio::null())
+        .stdout(log.try_clone()?)
+        .stderr(log)
+        .status()?;
+    let wall = t0.elapsed().as_secs_f64();
+    if !st.success() {
+        return Err(Failure::Check { name: "study".into(), message: format!("slm-couple powder {} failed (exit {}); its log: {}", base.display(), st.code().unwrap_or(-1), log_path.display()) });
+    }
+    let what = format!("slm-couple powder {}", base.display());
+    Ok((base, Some((what, wall))))
 }
 
 /// The first validation reference met (the same for every run unless the runs vary the
@@ -306,6 +341,7 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
         groups,
         target_pct: o.target,
         target,
+        preparation: None,
     }
 }
 

@@ -28,15 +28,19 @@ pub fn markdown(st: &Study) -> String {
     if let Some(n) = &st.reference_name {
         s += &format!("Reference: {n}: {}\n\n", st.reference.iter().map(|(k, v)| format!("{k} {}", num(*v))).collect::<Vec<_>>().join(", "));
     }
-    let has_est = st.rows.iter().any(|r| !r.estimated_error_pct.is_empty());
-    let has_ref = st.rows.iter().any(|r| !r.reference_error_pct.is_empty());
+    // error columns only for the metrics that have one
+    if let Some((what, wall)) = &st.preparation {
+        s += &format!("Made once for every run: `{what}` ({wall:.1} s, not in the runs' cost)\n\n");
+    }
+    let has_est = |m: &String| st.rows.iter().any(|r| r.estimated_error_pct.contains_key(m));
+    let has_ref = |m: &String| st.rows.iter().any(|r| r.reference_error_pct.contains_key(m));
     let mut head = vec!["run".to_string(), "settings".into()];
     for m in &st.metrics {
         head.push(m.clone());
-        if has_est {
+        if has_est(m) {
             head.push(format!("{m} est. err %"));
         }
-        if has_ref {
+        if has_ref(m) {
             head.push(format!("{m} ref. err %"));
         }
     }
@@ -51,10 +55,10 @@ pub fn markdown(st: &Study) -> String {
         }
         for m in &st.metrics {
             c.push(r.metrics.get(m).map_or("-".into(), |v| num(*v)));
-            if has_est {
+            if has_est(m) {
                 c.push(r.estimated_error_pct.get(m).map_or("-".into(), |v| format!("{v:.3}")));
             }
-            if has_ref {
+            if has_ref(m) {
                 c.push(r.reference_error_pct.get(m).map_or("-".into(), |v| format!("{v:.3}")));
             }
         }
@@ -162,7 +166,7 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     let (c0, c1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
     let (e0, e1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let mut chart = ChartBuilder::on(&root)
-        .caption("estimated error against cost", ("sans-serif", 22))
+        .caption(if st.rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "error against the Richardson value, by cost" } else { "error against the reference, by cost" }, ("sans-serif", 22))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(70)
@@ -174,14 +178,6 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
         .axis_desc_style(("sans-serif", 16))
         .label_style(("sans-serif", 14))
         .draw()?;
-    let n = series.len().max(1);
-    for (i, (m, pts)) in series.iter().enumerate() {
-        let c = ViridisRGB::get_color(i as f64 / n as f64);
-        let mut p = pts.clone();
-        p.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
-        chart.draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))?.label(m.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
-        chart.draw_series(p.iter().map(|q| Circle::new(*q, 4, c.filled())))?;
-    }
     let mut front: Vec<(f64, f64)> = st
         .rows
         .iter()
@@ -195,12 +191,19 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     front.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
     if !front.is_empty() {
         chart
-            .draw_series(LineSeries::new(front.clone(), BLACK.stroke_width(3)))?
+            .draw_series(LineSeries::new(front.clone(), RGBColor(170, 170, 170).stroke_width(8)))?
             .label(format!("Pareto front (worst of {})", st.target_metrics.join(", ")))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
-        chart.draw_series(front.iter().map(|q| Cross::new(*q, 7, BLACK.stroke_width(2))))?;
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RGBColor(170, 170, 170).stroke_width(8)));
+        chart.draw_series(front.iter().map(|q| Cross::new(*q, 9, BLACK.stroke_width(2))))?;
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).label_font(("sans-serif", 14)).draw()?;
+    for (i, (m, pts)) in series.iter().enumerate() {
+        let c = Palette99::pick(i).to_rgba();
+        let mut p = pts.clone();
+        p.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        chart.draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))?.label(m.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart.draw_series(p.iter().map(|q| Circle::new(*q, 4, c.filled())))?;
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).border_style(BLACK).background_style(WHITE).label_font(("sans-serif", 14)).draw()?;
     root.present()?;
     Ok(())
 }

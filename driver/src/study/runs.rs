@@ -100,7 +100,7 @@ pub fn run(kind: CaseKind, src: &Path, dir: &Path, settings: &[Setting]) -> Outc
 /// The case without the results of earlier runs (time folders after 0, processor*,
 /// summary and pictures) and, when it has a blockMeshDict, without its mesh (made again,
 /// refined or not).
-fn copy_case(src: &Path, dst: &Path, cfd_rel: &Path) -> Result<(), Failure> {
+pub fn copy_case(src: &Path, dst: &Path, cfd_rel: &Path) -> Result<(), Failure> {
     let cfd_src = src.join(cfd_rel);
     let has_bmd = cfd_src.join("system/blockMeshDict").is_file();
     fn walk(from: &Path, to: &Path, skip: &dyn Fn(&Path) -> bool) -> std::io::Result<()> {
