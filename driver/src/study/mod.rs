@@ -62,6 +62,8 @@ pub struct Row {
     /// wall x the cores the run held (slmFoam and slm-dem ranks).
     pub core_seconds: f64,
     pub ranks: u32,
+    /// CPU its processes used, s (runs::Outcome::cpu_seconds).
+    pub cpu_seconds: Option<f64>,
     pub metrics: BTreeMap<String, f64>,
     /// Error against the Richardson value of its group, % (refine over >= 3 levels).
     pub estimated_error_pct: BTreeMap<String, f64>,
@@ -171,7 +173,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
                 let dir = out.join("runs").join(&id);
                 let label = c.iter().map(|(k, v, _)| format!("{k}={v}")).collect::<Vec<_>>().join(", ");
                 let settings: Vec<Setting> = c.iter().map(|(_, _, s)| s.clone()).collect();
-                let r = runs::run(kind, &case_for_runs, &dir, &settings);
+                let r = runs::run(kind, &case_for_runs, &dir, &settings, o.jobs == 1);
                 let refine = settings.iter().find_map(|s| if let Setting::Refine(r) = s { Some(*r) } else { None }).unwrap_or(1);
                 let row = Row {
                     id: id.clone(),
@@ -183,6 +185,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
                     wall_seconds: r.wall,
                     core_seconds: r.wall * r.ranks as f64,
                     ranks: r.ranks,
+                    cpu_seconds: r.cpu_seconds,
                     metrics: r.metrics.clone(),
                     estimated_error_pct: BTreeMap::new(),
                     reference_error_pct: r

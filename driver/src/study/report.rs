@@ -44,7 +44,7 @@ pub fn markdown(st: &Study) -> String {
             head.push(format!("{m} ref. err %"));
         }
     }
-    head.extend(["wall (s)".to_string(), "core-s".into(), "Pareto".into()]);
+    head.extend(["wall (s)".to_string(), "core-s".into(), "CPU-s".into(), "Pareto".into()]);
     s += &format!("| {} |\n|{}\n", head.join(" | "), " --- |".repeat(head.len()));
     for r in &st.rows {
         let mut c = vec![r.id.clone(), r.label.clone()];
@@ -64,6 +64,7 @@ pub fn markdown(st: &Study) -> String {
         }
         c.push(format!("{:.2}", r.wall_seconds));
         c.push(format!("{:.2}", r.core_seconds));
+        c.push(r.cpu_seconds.map_or("-".into(), |v| format!("{v:.2}")));
         c.push(if r.pareto { "yes".into() } else { String::new() });
         s += &format!("| {} |\n", c.join(" | "));
     }
@@ -114,7 +115,8 @@ pub fn summary_lines(st: &Study) -> String {
                 })
             })
             .collect();
-        s += &format!("study: {} {}: {} wall={:.2}s core-seconds={:.2}\n", r.id, r.label, ms.join(" "), r.wall_seconds, r.core_seconds);
+        let cpu = r.cpu_seconds.map_or(String::new(), |c| format!(" cpu-seconds={c:.2}"));
+        s += &format!("study: {} {}: {} wall={:.2}s core-seconds={:.2}{cpu}\n", r.id, r.label, ms.join(" "), r.wall_seconds, r.core_seconds);
     }
     for g in &st.groups {
         for m in &st.metrics {

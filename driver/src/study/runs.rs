@@ -73,6 +73,10 @@ pub struct Outcome {
     pub wall: f64,
     /// Cores the run held: slmFoam ranks + slm-dem ranks (stand-alone: slmFoam's).
     pub ranks: u32,
+    /// CPU the run's processes used, s: coupled, the user CPU summary.json reports for every
+    /// program; stand-alone, user + system CPU of the child processes (blockMesh, slmFoam,
+    /// ...), known only when runs go one at a time.
+    pub cpu_seconds: Option<f64>,
     pub metrics: BTreeMap<String, f64>,
     /// Reference values (validation scenes) and what they are.
     pub reference: BTreeMap<String, f64>,
@@ -80,7 +84,7 @@ pub struct Outcome {
 }
 
 /// Copy `src` to `dir/case`, set `settings`, run it; a failure is in the outcome.
-pub fn run(kind: CaseKind, src: &Path, dir: &Path, settings: &[Setting]) -> Outcome {
+pub fn run(kind: CaseKind, src: &Path, dir: &Path, settings: &[Setting], alone: bool) -> Outcome {
     let mut o = Outcome { ranks: 1, ..Default::default() };
     let case = dir.join("case");
     let step = (|| -> Result<(), Failure> {
@@ -88,7 +92,7 @@ pub fn run(kind: CaseKind, src: &Path, dir: &Path, settings: &[Setting]) -> Outc
         apply(&kind.cfd(&case), settings)?;
         match kind {
             CaseKind::Coupled => run_coupled(&case, dir, &mut o),
-            CaseKind::StandAlone => run_stand_alone(&case, &mut o),
+            CaseKind::StandAlone => run_stand_alone(&case, &mut o, alone),
         }
     })();
     if let Err(e) = step {
@@ -202,23 +206,36 @@ pub fn summary_metrics(v: &serde_json::Value, o: &mut Outcome) {
         }
     }
     if let Some(progs) = v.get("programs").and_then(|p| p.as_object()) {
-        let cpu: f64 = progs
-            .values()
-            .filter_map(|p| p.get("user_cpu_seconds")?.as_array().map(|a| a.iter().filter_map(|x| x.as_f64()).sum::<f64>()))
-            .sum();
-        o.metrics.insert("solver_cpu_seconds".into(), cpu);
-        let ranks: i64 = progs.values().filter_map(|p| p.get("ranks")?.as_i64()).sum();
+        let cpu = |p: &serde_json::Value| -> f64 {
+            p.get("user_cpu_seconds").and_then(|a| a.as_array()).map_or(0.0, |a| a.iter().filter_map(|x| x.as_f64()).sum::<f64>())
+        };
+        let solvers = progs.iter().filter(|(k, _)| k.as_str() != "driver");
+        o.metrics.insert("solver_cpu_seconds".into(), solvers.clone().map(|(_, p)| cpu(p)).sum());
+        o.cpu_seconds = Some(progs.values().map(cpu).sum());
+        // the driver waits on a core it shares with the solvers (map_by slot:OVERSUBSCRIBE)
+        let ranks: i64 = solvers.filter_map(|(_, p)| p.get("ranks")?.as_i64()).sum();
         if ranks > 0 {
             o.ranks = ranks as u32;
         }
     }
 }
 
-fn run_stand_alone(case: &Path, o: &mut Outcome) -> Result<(), Failure> {
+/// User + system CPU of this process's reaped children, s.
+fn children_cpu() -> f64 {
+    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
+    unsafe { libc::getrusage(libc::RUSAGE_CHILDREN, &mut u) };
+    let t = |v: libc::timeval| v.tv_sec as f64 + 1e-6 * v.tv_usec as f64;
+    t(u.ru_utime) + t(u.ru_stime)
+}
+
+fn run_stand_alone(case: &Path, o: &mut Outcome, alone: bool) -> Result<(), Failure> {
     use crate::verify::harness::foam::{prepare, run_slm_foam};
     let t0 = Instant::now();
+    let c0 = children_cpu();
     let step = prepare(case, 1).and_then(|_| run_slm_foam(case, 1, &[]));
     o.wall = t0.elapsed().as_secs_f64();
+    // the children of other runs under way would count too
+    o.cpu_seconds = alone.then(|| children_cpu() - c0);
     let (log, _) = step?;
     if let Some(l) = log.lines().filter(|l| l.starts_with("Energy ledger: cumulative")).last() {
         if let Some(e) = after(l, "error") {
@@ -409,7 +426,7 @@ mod tests {
     #[test]
     fn summary_metrics_are_flattened() {
         let v: serde_json::Value = serde_json::from_str(
-            r#"{"steps_completed": 3, "wall_seconds": 2.5, "programs": {"slmFoam": {"ranks": 1, "user_cpu_seconds": [1.5]}, "slm-dem": {"ranks": 1, "user_cpu_seconds": [0.5, null]}},
+            r#"{"steps_completed": 3, "wall_seconds": 2.5, "programs": {"slmFoam": {"ranks": 1, "user_cpu_seconds": [1.5]}, "slm-dem": {"ranks": 1, "user_cpu_seconds": [0.5, null]}, "driver": {"ranks": 1, "user_cpu_seconds": [0.25]}},
                "scene": {"particles_melted": 2, "melt_pool": [3e-4, 1e-4, 5e-5], "clipped_cell_steps": {"cell_steps": 10}, "surface_height": null}}"#,
         )
         .unwrap();
@@ -420,6 +437,7 @@ mod tests {
         assert_eq!(o.metrics["clipped_cell_steps_cell_steps"], 10.0);
         assert_eq!(o.metrics["solver_cpu_seconds"], 2.0);
         assert_eq!(o.ranks, 2);
+        assert_eq!(o.cpu_seconds, Some(2.25));
         for k in o.metrics.keys() {
             assert!(METRICS.contains(&k.as_str()), "{k} is not in METRICS");
         }
