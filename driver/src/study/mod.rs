@@ -313,11 +313,11 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
     }
     let target = o.target.map(|pct| {
         let hit = rows.iter().zip(&pts).find(|(r, (_, e))| r.ok && e.is_finite() && *e <= pct);
-        let kind_of = if rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "estimated (Richardson)" } else { "against the reference" };
+        let kind_of = if rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "estimated, against the Richardson value" } else { "against the reference" };
         match hit {
             Some((r, (_, e))) => format!(
-                "target {pct} %: {} (run {}) is the cheapest within it: {} error {:.3} % at most on {}, {:.1} core-seconds ({:.1} s wall)",
-                r.label, r.id, kind_of, e, target_metrics.join(", "), r.core_seconds, r.wall_seconds
+                "target {pct} %: {} (run {}) is the cheapest within it: error {:.3} % ({}) at most on {}, {:.1} core-seconds ({:.1} s wall)",
+                r.label, r.id, e, kind_of, target_metrics.join(", "), r.core_seconds, r.wall_seconds
             ),
             None => {
                 let best = rows.iter().zip(&pts).filter(|(_, (_, e))| e.is_finite()).min_by(|a, b| a.1 .1.partial_cmp(&b.1 .1).unwrap());
