@@ -59,6 +59,14 @@ enum Cmd {
         /// List the validations
         #[arg(long)]
         list: bool,
+        /// Run one validation on other parameters (repeatable): the reference is recomputed
+        /// and the case sized from them; see --params
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// List each key of the named validations (default: all that take parameters),
+        /// its default and its unit
+        #[arg(long)]
+        params: bool,
     },
     /// Make a case's powder bed: run DEM/in.liggghts_init with slm-dem (rain, settle, cut
     /// to the layer, settle), write DEM/bed/, report packing fraction and size distribution
@@ -90,12 +98,14 @@ fn main() {
                 exit::ENVIRONMENT
             }
         }
-        Cmd::Validate { names, quick, list } => {
+        Cmd::Validate { names, quick, list, set, params } => {
             if list {
                 verify::validations::list();
                 exit::OK
+            } else if params {
+                report(verify::validations::params(&names))
             } else {
-                report(verify::validations::run(&names, quick))
+                report(verify::validations::run(&names, quick, &set))
             }
         }
         Cmd::Powder(o) => report(powder::powder(&o).map(|_| ())),

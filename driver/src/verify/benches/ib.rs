@@ -89,6 +89,7 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
                     box_m: [0.1, 0.1, 0.16],
                     cells: [(0.1 / dx).round() as i64, (0.1 / dx).round() as i64, (0.16 / dx).round() as i64],
                     centre: [0.05, 0.05, 0.1275],
+                    d: D,
                     rho_p: crate::verify::harness::cases::settling_sphere::RHO_P,
                     rho_f,
                     mu_f,

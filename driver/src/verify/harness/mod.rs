@@ -10,6 +10,7 @@ pub mod fields;
 pub mod foam;
 pub mod logs;
 pub mod math;
+pub mod params;
 pub mod slm_dem;
 
 use crate::error::Failure;
@@ -89,11 +90,20 @@ impl Figure {
         }
     }
 
+    /// A figure without a reference (a parameter set outside every reference's range):
+    /// its value is printed with `reference=none` and it neither passes nor fails.
+    pub fn no_reference(&self) -> bool {
+        self.reference.is_nan()
+    }
+
     pub fn pass(&self) -> bool {
-        self.value.is_finite() && self.error_pct() <= self.tolerance_pct
+        self.no_reference() || (self.value.is_finite() && self.error_pct() <= self.tolerance_pct)
     }
 
     pub fn line(&self) -> String {
+        if self.no_reference() {
+            return format!("{} {} value={:.6e} reference=none wall={:.2}s NO-REFERENCE", self.name, self.metric, self.value, self.wall);
+        }
         format!(
             "{} {} value={:.6e} reference={:.6e} error={:.3}% tolerance={}% wall={:.2}s {}",
             self.name,

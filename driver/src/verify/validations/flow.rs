@@ -15,8 +15,9 @@ use crate::verify::harness::fields::{read_list, times};
 use crate::verify::harness::foam::{run_slm_foam, set};
 use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
 use crate::verify::harness::math::{crossings, damped_period};
+use crate::verify::harness::params::{Kind as ParamKind, Param, Values};
 use crate::verify::harness::Figure;
-use crate::verify::validations::Validation;
+use crate::verify::validations::{Parameterised, Validation};
 use std::path::Path;
 use std::time::Instant;
 
@@ -57,28 +58,82 @@ pub const VALIDATIONS: &[Validation] = &[
 // ------------------------------------------------------------------------------------------
 // Physical constants of the cases (the case files hold the same numbers)
 
-const SIGMA: f64 = 1.5; // N/m, Table 1
-const RHO_GAS: f64 = 1.0; // Table 1
 const DSIGMA_DT: f64 = -2.6e-4; // N/(m K), Table 1
 
 // ------------------------------------------------------------------------------------------
 // a. Static drop
 
+/// The keys of the 2D drops (`validate static-drop|oscillating-drop --set`): resolution and
+/// the two fluids; the drop radius (0.3 mm) and the 1 mm box stay.
+pub const STATIC_DROP_PARAMS: &[Param] = &[
+    Param::new("R/dx", "12", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)"),
+    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
+    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
+    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
+    Param::new("nu_d", "1e-6", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
+    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
+];
+
+pub const OSCILLATING_DROP_PARAMS: &[Param] = &[
+    Param::new("R/dx", "38.4", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)").quick("19.2"),
+    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
+    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
+    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
+    Param::new("nu_d", "1e-5", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
+    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
+];
+
+/// static-drop and oscillating-drop take parameters.
+pub const PARAMETERISED: &[Parameterised] = &[
+    Parameterised { name: "static-drop", params: STATIC_DROP_PARAMS, run: static_drop_with },
+    Parameterised { name: "oscillating-drop", params: OSCILLATING_DROP_PARAMS, run: oscillating_drop_with },
+];
+
+/// Drop radius and box side of the 2D drops (m).
+const DROP_R: f64 = 0.3e-3;
+const DROP_BOX: f64 = 1e-3;
+
+/// The square grid of the box at `R/dx` (whole cells; the cell size follows).
+fn drop_grid(p: &Values) -> Result<Grid, Failure> {
+    let n = (DROP_BOX / (DROP_R / p.num("R/dx"))).round() as usize;
+    if n < 8 {
+        return Err(p.refuse("R/dx", format!("{} gives {n} cells across the box; at least 8", p.num("R/dx"))));
+    }
+    Ok(Grid { nx: n, ny: n, d: DROP_BOX / n as f64 })
+}
+
+/// The fluids of the parameters into the scratch case.
+fn set_fluids(case: &Path, p: &Values) -> Result<(), Failure> {
+    let tp = "constant/transportProperties";
+    set(case, tp, "sigma", &format!("{:e}", p.num("sigma")))?;
+    set(case, tp, "metal.rho", &format!("{:e}", p.num("rho_d")))?;
+    set(case, tp, "gas.rho", &format!("{:e}", p.num("rho_o")))?;
+    set(case, tp, "metal.nu", &format!("{:e}", p.num("nu_d")))?;
+    set(case, tp, "gas.nu", &format!("{:e}", p.num("nu_o")))?;
+    Ok(())
+}
+
 fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
+    static_drop_with(quick, &Values::defaults("static-drop", STATIC_DROP_PARAMS, quick))
+}
+
+fn static_drop_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let grid = Grid { nx: 40, ny: 40, d: 25e-6 };
-    let r = 0.3e-3;
+    let grid = drop_grid(p)?;
+    let r = DROP_R;
+    let sigma = p.num("sigma");
     let s = drop_case("staticDrop", grid, r, 0.0)?;
+    set_fluids(&s.case, p)?;
     let end = if quick { 1e-3 } else { 3e-3 };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", end / 2.0))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
     let wall = t0.elapsed().as_secs_f64();
     let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
-    let p = read_list(&last.1.join("p"))?;
+    let p_field = read_list(&last.1.join("p"))?;
     let (xc, yc) = (0.5 * grid.nx as f64 * grid.d, 0.5 * grid.ny as f64 * grid.d);
     let (mut pin, mut nin, mut pout, mut nout) = (0.0, 0, 0.0, 0);
-    for (c, pc) in p.iter().enumerate() {
+    for (c, pc) in p_field.iter().enumerate() {
         let (x, y) = grid.centre(c);
         let d = ((x - xc).powi(2) + (y - yc).powi(2)).sqrt();
         if d < 0.5 * r {
@@ -96,12 +151,14 @@ fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     let n = u.len();
     let early = u[n / 4..n / 2].iter().cloned().fold(0.0, f64::max);
     let late = u[3 * n / 4..].iter().cloned().fold(0.0, f64::max);
-    let mu = 4000.0 * 1e-6;
+    let mu = p.num("rho_d") * p.num("nu_d");
+    let tag = p.set_text();
+    let tag = if tag.is_empty() { String::new() } else { format!(" {tag}") };
     let fig = |metric: &str, value: f64, reference: f64, tol: f64| Figure { name: "static-drop".into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall };
     let mut v = vec![
-        fig(&format!("pressure_jump_2d_cylinder(sigma/R, R/dx {:.0})", r / grid.d), jump, SIGMA / r, 5.0),
+        fig(&format!("pressure_jump_2d_cylinder(sigma/R, R/dx {:.1}{tag})", r / grid.d), jump, sigma / r, 5.0),
         // capillary number of the spurious currents mu u / sigma: absolute tolerance 1e-2
-        fig(&format!("spurious_capillary_number(max |u| {umax:.3e} m/s)"), mu * umax / SIGMA, 0.0, 1e-2),
+        fig(&format!("spurious_capillary_number(max |u| {umax:.3e} m/s)"), mu * umax / sigma, 0.0, 1e-2),
         // growth: max |u| over the last quarter against the second quarter, at least 1
         fig(&format!("spurious_velocity_growth(late {late:.3e} / early {early:.3e})"), (late / early).max(1.0), 1.0, 50.0),
     ];
@@ -152,35 +209,53 @@ fn decay_2d(n: f64, nu: f64, r: f64) -> f64 {
 }
 
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
+    oscillating_drop_with(quick, &Values::defaults("oscillating-drop", OSCILLATING_DROP_PARAMS, quick))
+}
+
+fn oscillating_drop_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    // R/dx 19 (quick) or 38; the box 1 mm (the gas, 4000 times lighter, does not feel it)
-    let grid = if quick { Grid { nx: 64, ny: 64, d: 15.625e-6 } } else { Grid { nx: 128, ny: 128, d: 7.8125e-6 } };
+    // R/dx 19.2 (quick) or 38.4; the box 1 mm (the gas, 4000 times lighter, does not feel it)
+    let grid = drop_grid(p)?;
     // nu 1e-5 m^2/s (Oh = mu/sqrt(rho sigma R) 0.03): at the melt's 1e-6 (Oh 0.003) the
     // spurious currents of the CSF (max |u| ~0.5 m/s in the drop) exceed the oscillation's
     // own speed (eps R omega 0.14 m/s), feed energy into the mode (its amplitude grew 15 %
     // in 1.5 periods) and the period came out 6.6 % (R/dx 19) and 5.3 % (R/dx 38) long;
     // see docs/flow.md. The viscous shift of the period at nu 1e-5 is 0.1 % and is taken
     // into the reference (damped frequency).
-    let (r, rho, nu, eps) = (0.3e-3, 4000.0, 1e-5, 0.05);
+    let (r, eps) = (DROP_R, 0.05);
+    let (sigma, rho, rho_o, nu) = (p.num("sigma"), p.num("rho_d"), p.num("rho_o"), p.num("nu_d"));
     let s = drop_case("oscillatingDrop", grid, r, eps)?;
-    set(&s.case, "constant/transportProperties", "metal.nu", &format!("{nu:e}"))?;
-    let period0 = lamb_2d(2.0, SIGMA, r, rho, RHO_GAS);
+    set_fluids(&s.case, p)?;
+    let period0 = lamb_2d(2.0, sigma, r, rho, rho_o);
     let gamma = decay_2d(2.0, nu, r);
+    // the damping is the drop's own (irrotational, Lamb's method); with a damping ratio
+    // above 0.2 or an outer fluid of more than a tenth the drop's density its viscous
+    // share is not in the reference
+    let ratio = gamma * period0 / (2.0 * std::f64::consts::PI);
+    if ratio >= 0.9 {
+        return Err(p.refuse("nu_d", format!("damping ratio gamma / omega0 = {ratio:.2}: mode 2 hardly oscillates; lower nu_d")));
+    }
     let period = damped_period(period0, gamma);
+    let reference = if ratio <= 0.2 && rho_o <= 0.1 * rho { period } else { f64::NAN };
+    if reference.is_nan() {
+        println!("oscillating-drop: no reference: damping ratio {ratio:.3} (bound 0.2), rho_o / rho_d {:.3} (bound 0.1)", rho_o / rho);
+    }
     let end = if quick { 1.8 * period } else { 2.3 * period };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
     let (got, nz) = drop_period(&s.case, grid)?;
     let wall = t0.elapsed().as_secs_f64();
+    let tag = p.set_text();
+    let tag = if tag.is_empty() { String::new() } else { format!(" {tag}") };
     let mut v = vec![Figure {
         name: "oscillating-drop".into(),
         metric: format!(
-            "mode2_period_2d_lamb_damped({nz} zero crossings, R/dx {:.0}, eps {eps}, nu {nu:e}, gamma {gamma:.0}/s, undamped {period0:.4e} s)",
+            "mode2_period_2d_lamb_damped({nz} zero crossings, R/dx {:.1}, eps {eps}, nu {nu:e}, gamma {gamma:.0}/s, undamped {period0:.4e} s{tag})",
             r / grid.d
         ),
         value: got,
-        reference: period,
+        reference,
         tolerance_pct: 5.0,
         wall,
     }];

@@ -12,8 +12,9 @@ use crate::error::Failure;
 use crate::verify::harness::fields::read_field;
 use crate::verify::harness::foam::{material_library, prepare, run_slm_foam, set, set_macro};
 use crate::verify::harness::math::erf;
+use crate::verify::harness::params::{print_cost_table, CostRow, Kind, Param, Values};
 use crate::verify::harness::{Figure, Scratch};
-use crate::verify::validations::Validation;
+use crate::verify::validations::{Parameterised, Validation};
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -37,6 +38,12 @@ pub const VALIDATIONS: &[Validation] = &[
         about: "Ti-6Al-4V tables of the shipped material library give Eq. 10 at and between the breakpoints (read by slmFoam -dumpProperties)",
         run: ti64_properties,
     },
+];
+
+/// eagar-tsai and stefan take parameters (`validate NAME --set KEY=VALUE`).
+pub const PARAMETERISED: &[Parameterised] = &[
+    Parameterised { name: "eagar-tsai", params: EAGAR_TSAI_PARAMS, run: eagar_tsai_with },
+    Parameterised { name: "stefan", params: STEFAN_PARAMS, run: stefan_with },
 ];
 
 // ------------------------------------------------------------------------------------------
@@ -159,9 +166,15 @@ impl EagarTsai {
         self.k / (self.rho * self.c)
     }
 
-    /// T(x, y, z), z <= 0 below the surface. tau = u^2 removes the tau^-1/2 singularity;
-    /// composite Simpson on u in [0, sqrt(tau_max)].
+    /// T(x, y, z), z <= 0 below the surface, in the steady state.
     pub fn temperature(&self, x: f64, y: f64, z: f64) -> f64 {
+        self.temperature_after(x, y, z, f64::INFINITY)
+    }
+
+    /// T(x, y, z) when the beam has been on for `t_on` (started on a half-space at T0: the
+    /// same integral over tau in [0, t_on]). tau = u^2 removes the tau^-1/2 singularity;
+    /// composite Simpson on u in [0, sqrt(min(tau_max, t_on))].
+    pub fn temperature_after(&self, x: f64, y: f64, z: f64, t_on: f64) -> f64 {
         let (a, s2, v) = (self.a(), self.sigma * self.sigma, self.speed);
         let g = |u: f64| -> f64 {
             let tau = u * u;
@@ -173,7 +186,7 @@ impl EagarTsai {
         };
         // the integrand is negligible once v tau is far beyond x, and beyond the decay of
         // the spread (sigma^2 + 2 a tau)^-1 for a point behind the beam
-        let tau_max = 4.0 * (x.abs() + 12.0 * self.sigma) / v + 1e-9;
+        let tau_max = (4.0 * (x.abs() + 12.0 * self.sigma) / v + 1e-9).min(t_on);
         let umax = tau_max.sqrt();
         let n = 4000;
         let h = umax / n as f64;
@@ -198,8 +211,8 @@ impl EagarTsai {
         0.5 * (lo + hi)
     }
 
-    /// Maximise f on [lo, hi] (golden section; f unimodal).
-    fn max_of(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    /// (x, f(x)) of the maximum of f on [lo, hi] (golden section; f unimodal).
+    fn arg_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> (f64, f64) {
         let gr = 0.5 * (5f64.sqrt() - 1.0);
         let (mut c, mut d) = (hi - gr * (hi - lo), lo + gr * (hi - lo));
         let (mut fc, mut fd) = (f(c), f(d));
@@ -218,39 +231,137 @@ impl EagarTsai {
                 fd = f(d);
             }
         }
-        fc.max(fd)
+        if fc > fd {
+            (c, fc)
+        } else {
+            (d, fd)
+        }
     }
 
-    /// Melt pool (width, depth, length) of the isotherm tm, m.
+    /// The hottest surface point on the centre line (x, T).
+    pub fn peak(&self) -> (f64, f64) {
+        Self::arg_max(|x| self.temperature(x, 0.0, 0.0), -20.0 * self.sigma, 2.0 * self.sigma)
+    }
+
+    /// Melt pool (width, depth, length) of the isotherm tm, m, in the steady state.
     pub fn pool(&self, tm: f64) -> (f64, f64, f64) {
+        let p = self.pool_after(tm, f64::INFINITY);
+        (p.width, p.depth, p.length)
+    }
+
+    /// Melt pool of the isotherm tm when the beam has been on for t_on. Every position is
+    /// relative to the beam (x along the track, rear < 0 < front).
+    pub fn pool_after(&self, tm: f64, t_on: f64) -> Pool {
+        let t = |x: f64, y: f64, z: f64| self.temperature_after(x, y, z, t_on);
         let scale = 40.0 * self.sigma;
-        // rear and front of the pool on the surface centre line
-        let front = Self::root(|x| self.temperature(x, 0.0, 0.0) - tm, -self.sigma, scale);
-        let rear = Self::root(|x| -(self.temperature(x, 0.0, 0.0) - tm), -50.0 * scale, -self.sigma);
-        let rear = -rear.abs();
-        let half_width = |x: f64| {
-            if self.temperature(x, 0.0, 0.0) <= tm {
-                0.0
-            } else {
-                Self::root(|y| self.temperature(x, y, 0.0) - tm, 0.0, scale)
-            }
-        };
-        let depth_at = |x: f64| {
-            if self.temperature(x, 0.0, 0.0) <= tm {
-                0.0
-            } else {
-                Self::root(|z| self.temperature(x, 0.0, -z) - tm, 0.0, scale)
-            }
-        };
-        let w = 2.0 * Self::max_of(half_width, rear, front);
-        let d = Self::max_of(depth_at, rear, front);
-        (w, d, front - rear)
+        // rear and front of the pool on the surface centre line (the peak is between them)
+        let (x_peak, _) = Self::arg_max(|x| t(x, 0.0, 0.0), -20.0 * self.sigma, 2.0 * self.sigma);
+        let front = Self::root(|x| t(x, 0.0, 0.0) - tm, x_peak, scale);
+        let rear = Self::root(|x| -(t(x, 0.0, 0.0) - tm), -50.0 * scale, x_peak);
+        let half_width = |x: f64| if t(x, 0.0, 0.0) <= tm { 0.0 } else { Self::root(|y| t(x, y, 0.0) - tm, 0.0, scale) };
+        let depth_at = |x: f64| if t(x, 0.0, 0.0) <= tm { 0.0 } else { Self::root(|z| t(x, 0.0, -z) - tm, 0.0, scale) };
+        let (x_wide, hw) = Self::arg_max(half_width, rear, front);
+        let (x_deep, d) = Self::arg_max(depth_at, rear, front);
+        Pool { width: 2.0 * hw, depth: d, length: front - rear, front, x_wide, x_deep }
     }
 }
 
+/// A melt pool of the Eagar-Tsai solution (m).
+#[derive(Clone, Copy, Debug)]
+pub struct Pool {
+    pub width: f64,
+    pub depth: f64,
+    pub length: f64,
+    pub front: f64,
+    /// where the pool is widest and deepest
+    pub x_wide: f64,
+    pub x_deep: f64,
+}
+
 /// The validation-targets.md example (Ti-6Al-4V, constant properties, sigma 25 um, eta 0.35).
+#[cfg(test)]
 pub fn ti64_eagar_tsai(p: f64, v: f64) -> EagarTsai {
     EagarTsai { power: 0.35 * p, speed: v, sigma: 25e-6, rho: 4420.0, c: 800.0, k: 28.8, t0: 298.0 }
+}
+
+/// The keys of `validate eagar-tsai --set`; the defaults are the validation-targets.md
+/// example at 200 W and 0.8 m/s.
+pub const EAGAR_TSAI_PARAMS: &[Param] = &[
+    Param::new("power", "200", "W", Kind::Positive, "laser power P (absorbed: absorptivity x P)"),
+    Param::new("speed", "0.8", "m/s", Kind::Positive, "scan speed"),
+    Param::new("absorptivity", "0.35", "1", Kind::Fraction, "absorbed share eta of the beam"),
+    Param::new("sigma", "25e-6", "m", Kind::Positive, "beam standard deviation (laser radius 2 sigma)"),
+    Param::new("rho", "4420", "kg/m^3", Kind::Positive, "density"),
+    Param::new("c", "800", "J/(kg K)", Kind::Positive, "specific heat"),
+    Param::new("k", "28.8", "W/(m K)", Kind::Positive, "conductivity"),
+    Param::new("T0", "298", "K", Kind::Positive, "initial (far-field) temperature"),
+    Param::new("Tm", "1878", "K", Kind::Positive, "melt isotherm (the pool's boundary)"),
+    Param::new("dx", "5e-6", "m", Kind::Positive, "finest cell size; the meshes are 4, 2, 1 x dx (quick 2, 1 x dx)").quick("10e-6"),
+];
+
+/// How far the case's walls and track must reach for the pool it measures to be the
+/// steady half-space pool. The walls are adiabatic (zeroGradient T), so each acts as a
+/// mirror source: the image's rise at the pool's edge is what the wall adds there.
+/// IMAGE_SHARE bounds it as a share of Tm - T0: 0.5 % moves the pool's edge by about
+/// 0.3 % of the width at the default case's edge gradient (docs/validate-params.md has
+/// the domains it gives).
+const IMAGE_SHARE: f64 = 0.005;
+/// The track is long enough when the pool the beam has after it equals the steady one
+/// to this share in each of width, depth and length (the truncated-history integral).
+const STEADY_SHARE: f64 = 0.005;
+
+/// The case's geometry (m): beam from x_start to x_start + track at y = 0 (symmetry
+/// plane), domain [0, xlen] x [0, ylen] x [-zlen, 0].
+#[derive(Clone, Copy, Debug)]
+pub struct EagarTsaiDomain {
+    pub x_start: f64,
+    pub track: f64,
+    pub xlen: f64,
+    pub ylen: f64,
+    pub zlen: f64,
+}
+
+impl EagarTsai {
+    /// The domain for the isotherm tm, each side a whole number of `dx_coarse` cells.
+    pub fn domain(&self, tm: f64, dx_coarse: f64) -> EagarTsaiDomain {
+        let steady = self.pool_after(tm, f64::INFINITY);
+        let rise = tm - self.t0;
+        let up = |l: f64| (l / dx_coarse).ceil() * dx_coarse;
+        // track: grow until the started pool is the steady one
+        let mut track = steady.length.max(4.0 * self.sigma);
+        loop {
+            let p = self.pool_after(tm, track / self.speed);
+            let near = |a: f64, b: f64| (a - b).abs() <= STEADY_SHARE * b;
+            if near(p.length, steady.length) && near(p.width, steady.width) && near(p.depth, steady.depth) {
+                break;
+            }
+            track *= 1.1;
+        }
+        // the smallest wall distance whose image adds at most IMAGE_SHARE of the rise at
+        // the pool's edge: the image of the edge point at distance e from the wall is at
+        // 2 e beyond the edge
+        let wall = |image_rise: &dyn Fn(f64) -> f64| {
+            let mut e = dx_coarse;
+            while image_rise(e) > IMAGE_SHARE * rise {
+                e += dx_coarse;
+            }
+            e
+        };
+        let hw = 0.5 * steady.width;
+        let side = wall(&|e| self.temperature(steady.x_wide, hw + 2.0 * e, 0.0) - self.t0);
+        let bottom = wall(&|e| self.temperature(steady.x_deep, 0.0, -(steady.depth + 2.0 * e)) - self.t0);
+        let ahead = wall(&|e| self.temperature(steady.front + 2.0 * e, 0.0, 0.0) - self.t0);
+        // behind the start: the beam's flux beyond 2 R = 4 sigma is exp(-8) of its peak,
+        // so the wall at x = 0 gets none of it directly
+        let x_start = 4.0 * self.sigma;
+        EagarTsaiDomain {
+            x_start,
+            track,
+            xlen: up(x_start + track + steady.front + ahead),
+            ylen: up(hw + side),
+            zlen: up(steady.depth + bottom),
+        }
+    }
 }
 
 struct PoolRun {
@@ -263,11 +374,12 @@ struct PoolRun {
     wall: f64,
 }
 
-/// One mesh of the Eagar-Tsai case: cell size dx (cubes), the laser from x = 0.1 mm to the
-/// end of its track; the pool is measured when the laser is at its end (quasi-steady).
-fn eagar_tsai_run(dx: f64, xlen: f64, ylen: f64, zlen: f64, track: (f64, f64), speed: f64) -> Result<PoolRun, Failure> {
+/// One mesh of the Eagar-Tsai case: cell size dx (cubes), the material, laser and domain
+/// of `et` and `dom`; the pool (isotherm tm) is measured when the laser is at its end.
+fn eagar_tsai_run(et: &EagarTsai, eta: f64, tm: f64, dx: f64, dom: &EagarTsaiDomain) -> Result<PoolRun, Failure> {
     let s = Scratch::of("validation/eagarTsai")?;
     let c = &s.case;
+    let (xlen, ylen, zlen) = (dom.xlen, dom.ylen, dom.zlen);
     let (nx, ny, nz) = ((xlen / dx).round() as usize, (ylen / dx).round() as usize, (zlen / dx).round() as usize);
     for (e, v) in [("nx", nx), ("ny", ny), ("nz", nz)] {
         set_macro(c, "system/blockMeshDict", e, &v.to_string())?;
@@ -276,21 +388,33 @@ fn eagar_tsai_run(dx: f64, xlen: f64, ylen: f64, zlen: f64, track: (f64, f64), s
         set_macro(c, "system/blockMeshDict", e, &format!("{}", v * 1e3))?;
     }
     // dt: the laser moves half a cell per step
+    let speed = et.speed;
     let dt = 0.5 * dx / speed;
-    let t_end = (track.1 - track.0) / speed;
-    let steps = (t_end / dt).round() as usize;
+    let t_end = dom.track / speed;
+    let steps = (t_end / dt).round().max(1.0) as usize;
     let dt = t_end / steps as f64;
     set(c, "system/controlDict", "deltaT", &format!("{dt:e}"))?;
     set(c, "system/controlDict", "endTime", &format!("{t_end:e}"))?;
     set(c, "system/controlDict", "writeInterval", &format!("{t_end:e}"))?;
-    set(c, "constant/slmProperties", "laser/path/start", &format!("({:e} 0)", track.0))?;
-    set(c, "constant/slmProperties", "laser/path/end", &format!("({:e} 0)", track.1))?;
-    set(c, "constant/slmProperties", "laser/path/speed", &format!("{speed}"))?;
+    let sp = "constant/slmProperties";
+    set(c, sp, "laser/path/start", &format!("({:e} 0)", dom.x_start))?;
+    set(c, sp, "laser/path/end", &format!("({:e} 0)", dom.x_start + dom.track))?;
+    set(c, sp, "laser/path/speed", &format!("{speed:e}"))?;
+    set(c, sp, "laser/power", &format!("{:e}", et.power / eta))?;
+    set(c, sp, "laser/absorptivity", &format!("{eta:e}"))?;
+    set(c, sp, "laser/radius", &format!("{:e}", 2.0 * et.sigma))?;
+    set(c, sp, "initialTemperature", &format!("{:e}", et.t0))?;
+    set(c, "0.orig/T", "internalField", &format!("uniform {:e}", et.t0))?;
+    let mp = "constant/materialProperties";
+    for (e, v) in [("rho", et.rho), ("C", et.c), ("k", et.k), ("solidus", tm), ("liquidus", tm + 45.0)] {
+        set(c, mp, &format!("Ti64const/{e}"), &format!("{v:e}"))?;
+    }
+    // the boiling point only bounds the temperature watch; keep it above any peak
+    set(c, mp, "Ti64const/boiling", &format!("{:e}", (et.peak().1 * 2.0).max(3133.0)))?;
     prepare(c, 1)?;
     let (_, wall) = run_slm_foam(c, 1, &[])?;
     let n = nx * ny * nz;
     let t = read_field(c, "T", n)?;
-    let tm = 1878.0;
     let at = |i: usize, j: usize, k: usize| t[i + nx * (j + ny * k)];
     let top = nz - 1;
     let xc = |i: usize| (i as f64 + 0.5) * dx;
@@ -346,10 +470,39 @@ fn eagar_tsai_run(dx: f64, xlen: f64, ylen: f64, zlen: f64, track: (f64, f64), s
 }
 
 fn eagar_tsai(quick: bool) -> Result<Vec<Figure>, Failure> {
+    eagar_tsai_with(quick, &Values::defaults("eagar-tsai", EAGAR_TSAI_PARAMS, quick))
+}
+
+fn eagar_tsai_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    // 200 W, eta 0.35, 0.8 m/s, sigma 25 um (R = 2 sigma = 50 um), Ti-6Al-4V constants
-    let et = ti64_eagar_tsai(200.0, 0.8);
-    let (w_ref, d_ref, l_ref) = et.pool(1878.0);
+    let eta = p.num("absorptivity");
+    let et = EagarTsai {
+        power: eta * p.num("power"),
+        speed: p.num("speed"),
+        sigma: p.num("sigma"),
+        rho: p.num("rho"),
+        c: p.num("c"),
+        k: p.num("k"),
+        t0: p.num("T0"),
+    };
+    let tm = p.num("Tm");
+    if tm <= et.t0 {
+        return Err(p.refuse("Tm", format!("the melt isotherm {tm} K must be above T0 = {} K", et.t0)));
+    }
+    let (_, peak) = et.peak();
+    if peak <= tm * 1.01 {
+        return Err(p.refuse(
+            "power",
+            format!("no melt pool to measure: the Eagar-Tsai peak is {peak:.0} K, not above Tm = {tm} K by 1 % (raise power or absorptivity, or lower speed)"),
+        ));
+    }
+    let dx = p.num("dx");
+    let factors: &[f64] = if quick { &[2.0, 1.0] } else { &[4.0, 2.0, 1.0] };
+    let dom = et.domain(tm, factors[0] * dx);
+    let (w_ref, d_ref, l_ref) = et.pool(tm);
+    if w_ref < 4.0 * factors[0] * dx {
+        return Err(p.refuse("dx", format!("the reference pool is {:.1} um wide: the coarsest mesh ({:.1} um) needs at least 4 cells across it", w_ref * 1e6, factors[0] * dx * 1e6)));
+    }
     let wall_ref = t0.elapsed().as_secs_f64();
     println!(
         "eagar-tsai reference (numerical integration): width {:.1} um depth {:.1} um length {:.1} um ({:.2} s)",
@@ -358,15 +511,20 @@ fn eagar_tsai(quick: bool) -> Result<Vec<Figure>, Failure> {
         l_ref * 1e6,
         wall_ref
     );
-    let meshes: &[f64] = if quick { &[20e-6, 10e-6] } else { &[20e-6, 10e-6, 5e-6] };
-    // domain: x 0 .. 0.7 mm (track 0.1 .. 0.55 mm), y 0 .. 0.16 mm (symmetry at y = 0),
-    // z -0.12 .. 0 mm
+    println!(
+        "eagar-tsai domain from the reference pool: {:.3} x {:.3} x {:.3} mm, track {:.3} mm from x = {:.3} mm",
+        dom.xlen * 1e3,
+        dom.ylen * 1e3,
+        dom.zlen * 1e3,
+        dom.track * 1e3,
+        dom.x_start * 1e3
+    );
     let mut runs = Vec::new();
-    for &dx in meshes {
-        let r = eagar_tsai_run(dx, 0.7e-3, 0.16e-3, 0.12e-3, (0.1e-3, 0.55e-3), 0.8)?;
-        let e = |v: f64, r: f64| 100.0 * (v - r).abs() / r;
+    let e = |v: f64, r: f64| 100.0 * (v - r).abs() / r;
+    for &f in factors {
+        let r = eagar_tsai_run(&et, eta, tm, f * dx, &dom)?;
         println!(
-            "eagar-tsai mesh dx {:.1} um: {} cells, {} steps, width {:.1} um ({:.2} %), depth {:.1} um ({:.2} %), length {:.1} um ({:.2} %), wall {:.2} s",
+            "eagar-tsai mesh dx {:.2} um: {} cells, {} steps, width {:.1} um ({:.2} %), depth {:.1} um ({:.2} %), length {:.1} um ({:.2} %), wall {:.2} s",
             r.dx * 1e6,
             r.cells,
             r.steps,
@@ -380,12 +538,25 @@ fn eagar_tsai(quick: bool) -> Result<Vec<Figure>, Failure> {
         );
         runs.push(r);
     }
+    print_cost_table(
+        "eagar-tsai",
+        &runs
+            .iter()
+            .map(|r| CostRow {
+                mesh: format!("dx {:.2} um", r.dx * 1e6),
+                cells: r.cells,
+                errors: vec![("width".into(), e(r.width, w_ref)), ("depth".into(), e(r.depth, d_ref)), ("length".into(), e(r.length, l_ref))],
+                wall: r.wall,
+            })
+            .collect::<Vec<_>>(),
+    );
     let fin = runs.last().unwrap();
+    let tag = p.set_text();
     let mut figs = Vec::new();
     for (metric, v, r) in [("width(m)", fin.width, w_ref), ("depth(m)", fin.depth, d_ref), ("length(m)", fin.length, l_ref)] {
         figs.push(Figure {
             name: "eagar-tsai".into(),
-            metric: format!("{metric} dx={:.0}um", fin.dx * 1e6),
+            metric: format!("{metric} dx={:.0}um{}{tag}", fin.dx * 1e6, if tag.is_empty() { "" } else { " " }),
             value: v,
             reference: r,
             tolerance_pct: 5.0,
@@ -429,32 +600,72 @@ pub fn stefan_lambda(st: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// The keys of `validate stefan --set`; the defaults are the validation-targets.md set
+/// (paraffin-like: k 1.5, c 2500, rho 870, L 179 kJ/kg, T_m 299.15 K, T_w 309.15 K).
+pub const STEFAN_PARAMS: &[Param] = &[
+    Param::new("k", "1.5", "W/(m K)", Kind::Positive, "conductivity (liquid)"),
+    Param::new("c", "2500", "J/(kg K)", Kind::Positive, "specific heat (liquid)"),
+    Param::new("rho", "870", "kg/m^3", Kind::Positive, "density"),
+    Param::new("L", "179e3", "J/kg", Kind::Positive, "latent heat of fusion"),
+    Param::new("Tm", "299.15", "K", Kind::Positive, "melting temperature (the solid starts at it)"),
+    Param::new("Tw", "309.15", "K", Kind::Positive, "wall temperature, above Tm"),
+    Param::new("time", "3600", "s", Kind::Positive, "when the front is measured"),
+    Param::new("cells", "400", "1", Kind::Count, "cells along the slab").quick("160"),
+];
+
+/// Time steps of a Stefan run (today's 3600 s at 20 s in --quick, 5 s otherwise).
+const STEFAN_STEPS: (usize, usize) = (180, 720);
+
 fn stefan(quick: bool) -> Result<Vec<Figure>, Failure> {
+    stefan_with(quick, &Values::defaults("stefan", STEFAN_PARAMS, quick))
+}
+
+fn stefan_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    // validation-targets.md: k 1.5, c 2500, rho 870, L 179 kJ/kg, T_m 299.15, T_w 309.15;
-    // domain 40 mm (the front reaches 25.8 mm at 1 h; the solid stays at T_m)
-    let (k, c, rho, l, tw, tm) = (1.5, 2500.0, 870.0, 179e3, 309.15, 299.15);
+    let (k, c, rho, l, tw, tm) = (p.num("k"), p.num("c"), p.num("rho"), p.num("L"), p.num("Tw"), p.num("Tm"));
+    if tw <= tm {
+        return Err(p.refuse("Tw", format!("the wall ({tw} K) must be above the melting temperature Tm = {tm} K")));
+    }
     let st = c * (tw - tm) / l;
+    if st > 5.0 {
+        return Err(p.refuse("Tw", format!("Stefan number c (Tw - Tm) / L = {st:.2} is above 5: lambda is outside the root's bracket [0, 3]")));
+    }
     let lambda = stefan_lambda(st);
     let a = k / (rho * c);
-    let t_end = 3600.0;
+    let t_end = p.num("time");
     let s_ref = 2.0 * lambda * (a * t_end).sqrt();
-    let (n, dt) = if quick { (160, 20.0) } else { (400, 5.0) };
-    let len = 0.04;
+    let n = p.count("cells");
+    let steps = if quick { STEFAN_STEPS.0 } else { STEFAN_STEPS.1 };
+    let dt = t_end / steps as f64;
+    // the slab is 1.55 fronts long, in whole mm where the front is longer than 10 mm (the
+    // target set's 40 mm for its 25.8 mm front): the solid stays at Tm, so the far end
+    // only has to lie beyond the front
+    let len = if s_ref > 0.01 { (1.55 * s_ref * 1e3).ceil() * 1e-3 } else { 1.55 * s_ref };
+    // the solver's melting range: +-1 % of Tw - Tm around Tm (the target set's 0.1 K)
+    let half = 0.01 * (tw - tm);
     let s = Scratch::of("validation/stefan")?;
     set_macro(&s.case, "system/blockMeshDict", "nx", &n.to_string())?;
-    set(&s.case, "system/controlDict", "deltaT", &format!("{dt}"))?;
-    set(&s.case, "system/controlDict", "endTime", &format!("{t_end}"))?;
-    set(&s.case, "system/controlDict", "writeInterval", &format!("{t_end}"))?;
+    set_macro(&s.case, "system/blockMeshDict", "L", &format!("{len:e}"))?;
+    set(&s.case, "system/controlDict", "deltaT", &format!("{dt:e}"))?;
+    set(&s.case, "system/controlDict", "endTime", &format!("{t_end:e}"))?;
+    set(&s.case, "system/controlDict", "writeInterval", &format!("{t_end:e}"))?;
+    let mp = "constant/materialProperties";
+    for (e, v) in [("rho", rho), ("C", c), ("k", k), ("latentHeatFusion", l), ("solidus", tm - half), ("liquidus", tm + half), ("boiling", (2.0 * tw).max(1000.0))] {
+        set(&s.case, mp, &format!("pcm/{e}"), &format!("{v:e}"))?;
+    }
+    set(&s.case, "constant/slmProperties", "initialTemperature", &format!("{:e}", tm - half))?;
+    set(&s.case, "0.orig/T", "internalField", &format!("uniform {:e}", tm - half))?;
+    set(&s.case, "0.orig/T", "boundaryField/hot/value", &format!("uniform {tw:e}"))?;
     prepare(&s.case, 1)?;
     run_slm_foam(&s.case, 1, &[])?;
     let fl = read_field(&s.case, "liquidFraction", n)?;
     // front: the liquid volume per area (the initial liquid fraction at T_s taken off)
     let f0 = 0.5 * (1.0 + erf(-2.0));
     let front: f64 = fl.iter().map(|f| (f - f0) / (1.0 - f0) * len / n as f64).sum();
+    let tag = p.set_text();
     Ok(vec![Figure {
         name: "stefan".into(),
-        metric: format!("front_at_1h(m) St={st:.4} lambda={lambda:.4} cells={n}"),
+        metric: format!("front_at_{t_end}s(m) St={st:.4} lambda={lambda:.4} cells={n} dt={dt}s length={:.4}m{}{tag}", len, if tag.is_empty() { "" } else { " " }),
         value: front,
         reference: s_ref,
         tolerance_pct: 3.0,

@@ -19,6 +19,8 @@ pub struct Sphere {
     pub box_m: [f64; 3],
     pub cells: [i64; 3],
     pub centre: [f64; 3],
+    /// sphere diameter (ten Cate's D unless a validation's parameters say otherwise)
+    pub d: f64,
     pub rho_p: f64,
     pub rho_f: f64,
     pub mu_f: f64,
@@ -85,6 +87,7 @@ impl Sphere {
             box_m: [l; 3],
             cells: [n; 3],
             centre: [l / 2.0; 3],
+            d: D,
             rho_p: RHO_P,
             rho_f: 970.0,
             mu_f: 0.373,
@@ -138,6 +141,7 @@ impl Sphere {
             ("y0", self.centre[1]),
             ("z0", self.centre[2]),
             ("rhop", self.rho_p),
+            ("d", self.d),
             ("integrate", if self.integrate { 1.0 } else { 0.0 }),
         ];
         for (name, value) in vars {
@@ -149,7 +153,15 @@ impl Sphere {
     }
 
     pub fn volume(&self) -> f64 {
-        std::f64::consts::PI * D.powi(3) / 6.0
+        std::f64::consts::PI * self.d.powi(3) / 6.0
+    }
+
+    /// The cells blockMesh makes for this run (the graded column sets those of x and y).
+    pub fn mesh_cells(&self) -> [i64; 3] {
+        match self.column {
+            Some(c) => [c.axis(self.box_m[0]).0, c.axis(self.box_m[1]).0, self.cells[2]],
+            None => self.cells,
+        }
     }
 }
 

@@ -4,10 +4,11 @@
 //! ten Cate et al. (2002) (tutorials/validation/settlingSphere), one fluid (alpha = 1).
 
 use crate::error::Failure;
-use crate::verify::harness::cases::settling_sphere::{check_mesh, track, Sphere, G};
+use crate::verify::harness::cases::settling_sphere::{check_mesh, track, Column, Sphere, D, G, RHO_P};
 use crate::verify::harness::math::{erf, slope};
+use crate::verify::harness::params::{Kind, Param, Values};
 use crate::verify::harness::{self, Figure, Scratch};
-use crate::verify::validations::Validation;
+use crate::verify::validations::{Parameterised, Validation};
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -26,7 +27,15 @@ pub const VALIDATIONS: &[Validation] = &[
         about: "IB: sphere released from rest (ten Cate densities): initial acceleration against (rho_p - rho_f) g / (rho_p + rho_f/2)",
         run: accel,
     },
+    Validation {
+        name: "settling-sphere",
+        about: "ten Cate settling sphere on the user's parameters: --quick the added-mass start (4 D box), otherwise u_max in the full box against E1/E2/E4",
+        run: settling_sphere,
+    },
 ];
+
+/// settling-sphere takes parameters (`validate settling-sphere --set KEY=VALUE`).
+pub const PARAMETERISED: &[Parameterised] = &[Parameterised { name: "settling-sphere", params: SETTLING_SPHERE_PARAMS, run: settling_sphere_with }];
 
 
 fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f64, wall: f64) -> Figure {
@@ -203,6 +212,162 @@ fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
         fig("ib-melt", "metal_volume_change_pct_of_particle", 100.0 * dv / v_p, 0.0, 2.0, wall),
         fig("ib-melt", "event_volume_m3", event_volume, v_p, 2.0, wall),
     ])
+}
+
+// ------------------------------------------------------------------------------------------
+// settling-sphere: the ib-settling bench's case as a validation on the user's parameters
+
+/// ten Cate et al. (2002) (validation-targets.md): (case, rho_f, mu_f, u_max of the
+/// experiment). E3's fluid (962 kg/m^3, 0.113 Pa s) is ten Cate's Table 1 as recalled, not
+/// in validation-targets.md, and its u_max is not there either: E3 runs with reference=none.
+const TEN_CATE: &[(&str, f64, f64, Option<f64>)] =
+    &[("E1", 970.0, 0.373, Some(0.0360)), ("E2", 965.0, 0.212, Some(0.0572)), ("E3", 962.0, 0.113, None), ("E4", 960.0, 0.058, Some(0.1222))];
+
+pub const SETTLING_SPHERE_PARAMS: &[Param] = &[
+    Param::new("case", "E1", "", Kind::Choice(&["E1", "E2", "E3", "E4"]), "ten Cate experiment: its fluid and u_max"),
+    Param::new("rho_f", "-", "kg/m^3", Kind::Positive, "fluid density (default: the case's)"),
+    Param::new("mu_f", "-", "Pa s", Kind::Positive, "fluid viscosity (default: the case's; quick: water's 1e-3)"),
+    Param::new("rho_p", "1120", "kg/m^3", Kind::Positive, "sphere density"),
+    Param::new("D", "0.015", "m", Kind::Positive, "sphere diameter (the box scales with it)"),
+    Param::new("dpd", "8", "1", Kind::Positive, "cells per diameter D/dx").quick("10"),
+    Param::new("mesh", "graded", "", Kind::Choice(&["uniform", "graded"]), "graded: uniform 2 D column, cells growing 3x to the side walls").quick("uniform"),
+    Param::new("end", "1.0", "s", Kind::Positive, "end time").quick("5e-3"),
+    Param::new("dt", "4e-3", "s", Kind::Positive, "coupling interval = CFD step").quick("2.5e-4"),
+];
+
+/// The Basset history force over the added-mass force of a sphere accelerating uniformly
+/// from rest for t: 6 R^2 sqrt(pi rho mu) 2 a sqrt(t) / (C_m rho V a) = 18 sqrt(mu t /
+/// (pi rho)) / R. Above HISTORY_SHARE the added-mass start is no reference.
+fn history_share(mu: f64, rho: f64, t: f64, r: f64) -> f64 {
+    18.0 * (mu * t / (std::f64::consts::PI * rho)).sqrt() / r
+}
+
+/// 0.1 at water's viscosity over the 5 ms of --quick (what ib-sphere-accel's 10 % allows).
+const HISTORY_SHARE: f64 = 0.15;
+
+fn settling_sphere(quick: bool) -> Result<Vec<Figure>, Failure> {
+    settling_sphere_with(quick, &Values::defaults("settling-sphere", SETTLING_SPHERE_PARAMS, quick))
+}
+
+/// --quick: the added-mass start (as ib-sphere-accel) in a box of 4 D; otherwise the
+/// ten Cate box (100 x 100 x 160 mm for D 15 mm, scaled with D), u_max against the
+/// experiment (the ib-settling bench's run). The tables of both in docs/validate-params.md.
+fn settling_sphere_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let name = "settling-sphere";
+    let &(case, rho_case, mu_case, u_case) = TEN_CATE.iter().find(|c| c.0 == p.text("case")).unwrap();
+    let rho_f = p.num_or("rho_f", rho_case);
+    let mu_f = p.num_or("mu_f", if quick { 1e-3 } else { mu_case });
+    let (rho_p, d, dpd, end, dt) = (p.num("rho_p"), p.num("D"), p.num("dpd"), p.num("end"), p.num("dt"));
+    if dt > end / 3.0 {
+        return Err(p.refuse("dt", format!("coupling interval {dt} s leaves fewer than 3 steps before end = {end} s")));
+    }
+    let dx = d / dpd;
+    let column = |l: f64| -> Result<Option<Column>, Failure> {
+        match p.text("mesh") {
+            "graded" if l > 2.5 * d => Ok(Some(Column { width: 2.0 * d, dx, ratio: 3.0 })),
+            "graded" => Err(p.refuse("mesh", format!("graded needs a box side above 2.5 D; this one is {:.2} D", l / d))),
+            _ => Ok(None),
+        }
+    };
+    let tag = p.set_text();
+    let tag = if tag.is_empty() { String::new() } else { format!(" {tag}") };
+    if quick {
+        let l = 4.0 * d;
+        let n = (l / dx).round() as i64;
+        let mut sp = Sphere::cube(l, n);
+        (sp.rho_f, sp.mu_f, sp.rho_p, sp.coupling_interval, sp.end_time, sp.d) = (rho_f, mu_f, rho_p, dt, end, d);
+        sp.column = column(l)?;
+        let cells = sp.mesh_cells();
+        let s = sp.prepare()?;
+        harness::run_case(&s.case, &[])?;
+        check_mesh(&s.case, cells)?;
+        let rows = track(&s.case)?;
+        // after the explicit coupling's start-up (2 of the 5 ms at the default dt: 8 steps)
+        let from = (0.4 * end).max(8.0 * dt);
+        let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.t >= from - 1e-9).map(|r| (r.t, -r.v[2])).collect();
+        if pts.len() < 3 {
+            return Err(Failure::check(name, format!("only {} records after {from:e} s", pts.len())));
+        }
+        let a = slope(&pts);
+        let a0 = (rho_p - rho_f) * G / (rho_p + 0.5 * rho_f);
+        let share = history_share(mu_f, rho_f, end, 0.5 * d);
+        let reference = if share <= HISTORY_SHARE { a0 } else { f64::NAN };
+        if reference.is_nan() {
+            println!("{name}: no reference: the history force is {:.0} % of the added-mass force at {end:e} s (bound {:.0} %)", 100.0 * share, 100.0 * HISTORY_SHARE);
+        }
+        let wall = t0.elapsed().as_secs_f64();
+        return Ok(vec![fig(
+            name,
+            format!("initial_acceleration_m_s2({from:.1e}-{end:.1e}s, a0 = (rho_p - rho_f) g / (rho_p + rho_f/2), D/dx={dpd} {} {}^3{tag})", p.text("mesh"), cells[0]),
+            a,
+            reference,
+            10.0,
+            wall,
+        )]);
+    }
+    // the ten Cate box scaled with D: 100 x 100 x 160 mm, centre 127.5 mm up, at D 15 mm
+    let k = d / 0.015;
+    let (lx, lz) = (0.1 * k, 0.16 * k);
+    let column = column(lx)?;
+    let sp = Sphere {
+        box_m: [lx, lx, lz],
+        cells: [(lx / dx).round() as i64, (lx / dx).round() as i64, (lz / dx).round() as i64],
+        centre: [0.5 * lx, 0.5 * lx, 0.1275 * k],
+        d,
+        rho_p,
+        rho_f,
+        mu_f,
+        coupling_interval: dt,
+        end_time: end,
+        integrate: true,
+        samples: 4,
+        column,
+    };
+    let cells = sp.mesh_cells();
+    let s = sp.prepare()?;
+    harness::run_case(&s.case, &[])?;
+    check_mesh(&s.case, cells)?;
+    let rows = track(&s.case)?;
+    let wall = t0.elapsed().as_secs_f64();
+    // u_max after the explicit coupling's first steps (the sphere falls freely in the
+    // first, u = g dt), as the bench
+    let from = (0.1f64).min(0.5 * end).max(3.0 * dt);
+    let (t_max, u_max) = rows.iter().filter(|r| r.t >= from - 1e-9).map(|r| (r.t, -r.v[2])).fold((f64::NAN, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+    // the experiment is the reference only for its own fluid, sphere and a run long enough
+    // to reach the largest speed (E1 reaches it at 0.9 s in the bench's runs)
+    let same = |v: f64, r: f64| (v - r).abs() <= 1e-9 * r;
+    let reference = match u_case {
+        Some(u) if same(rho_f, rho_case) && same(mu_f, mu_case) && same(rho_p, RHO_P) && same(d, D) && end >= 1.0 - 1e-9 => u,
+        _ => {
+            println!(
+                "{name}: no reference: {}",
+                if u_case.is_none() {
+                    format!("{case}'s u_max is not in validation-targets.md")
+                } else if end < 1.0 {
+                    format!("end {end} s is before the experiment's largest speed (run to 1 s)")
+                } else {
+                    format!("only {case}'s own fluid ({rho_case} kg/m^3, {mu_case} Pa s), rho_p {RHO_P} and D {D} m have its u_max")
+                }
+            );
+            f64::NAN
+        }
+    };
+    Ok(vec![fig(
+        name,
+        format!(
+            "u_max_m_s({case} D/dx={dpd} {} cells={}x{}x{}={} dt={dt:e}s end={end}s, at t={t_max:.3}s{tag})",
+            p.text("mesh"),
+            cells[0],
+            cells[1],
+            cells[2],
+            cells[0] * cells[1] * cells[2]
+        ),
+        u_max,
+        reference,
+        10.0,
+        wall,
+    )])
 }
 
 trait Guard {

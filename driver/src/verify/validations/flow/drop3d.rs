@@ -7,6 +7,7 @@
 
 use crate::error::Failure;
 use crate::verify::harness::{Figure, Scratch};
+use crate::verify::harness::params::{print_cost_table, CostRow};
 use crate::verify::validations::Validation;
 use crate::verify::harness::cases::grid2d::curvature_override;
 use crate::verify::harness::fields::{read_list, times, write_field};
@@ -175,17 +176,15 @@ fn static_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
     // the capillary time sqrt(rho R^3 / sigma) is 0.28 ms: 2 ms is 7 of them
     let (meshes, end): (&[usize], f64) = if quick { (&[16], 1e-3) } else { (&[16, 24, 32], 2e-3) };
     let mut all = Vec::new();
-    let mut errors = Vec::new();
+    let mut rows = Vec::new();
     for &n in meshes {
+        let t0 = Instant::now();
         let (v, e) = one_mesh(n, end)?;
         all.extend(v);
-        errors.push(e);
+        rows.push(CostRow { mesh: format!("R/dx {:.0}", R * n as f64 / BOX), cells: n * n * n, errors: vec![("pressure jump".into(), 100.0 * e)], wall: t0.elapsed().as_secs_f64() });
     }
-    if errors.len() > 1 {
-        // what accuracy costs: the error per mesh, next to the wall times of the figures above
-        let e: Vec<String> = meshes.iter().zip(&errors).map(|(n, e)| format!("R/dx {:.0}: {:.2} %", R * *n as f64 / BOX, 100.0 * e)).collect();
-        println!("static-drop-3d error per mesh: {}", e.join(", "));
-    }
+    // what accuracy costs: the error and wall time per mesh
+    print_cost_table("static-drop-3d", &rows);
     Ok(all)
 }
 
@@ -217,7 +216,7 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
     let meshes: &[usize] = if quick { &[24] } else { &[16, 24, 32] };
     let end = if quick { 1.8 * period } else { 2.3 * period };
     let mut all = Vec::new();
-    let mut errors = Vec::new();
+    let mut rows = Vec::new();
     for &n in meshes {
         let t0 = Instant::now();
         let s = octant_case(n, eps, end, period / 50.0)?;
@@ -260,11 +259,8 @@ fn oscillating_drop_3d(quick: bool) -> Result<Vec<Figure>, Failure> {
             wall,
         });
         all.extend(stability("oscillating-drop-3d", &label, &log, &Bounds { t_max: 1e9, dt_floor: 1e-12 }, wall));
-        errors.push((got - period).abs() / period);
+        rows.push(CostRow { mesh: label, cells: n * n * n, errors: vec![("period".into(), 100.0 * (got - period).abs() / period)], wall });
     }
-    if errors.len() > 1 {
-        let e: Vec<String> = meshes.iter().zip(&errors).map(|(n, e)| format!("R/dx {:.0}: {:.2} %", R * *n as f64 / BOX, 100.0 * e)).collect();
-        println!("oscillating-drop-3d error per mesh: {}", e.join(", "));
-    }
+    print_cost_table("oscillating-drop-3d", &rows);
     Ok(all)
 }
