@@ -665,7 +665,7 @@ fn stefan_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let tag = p.set_text();
     Ok(vec![Figure {
         name: "stefan".into(),
-        metric: format!("front_at_{t_end}s(m) St={st:.4} lambda={lambda:.4} cells={n} dt={dt}s length={:.4}m{}{tag}", len, if tag.is_empty() { "" } else { " " }),
+        metric: format!("front_at_{t_end}s(m) St={st:.4} lambda={lambda:.4} cells={n} dt={dt:.4}s length={:.4}m{}{tag}", len, if tag.is_empty() { "" } else { " " }),
         value: front,
         reference: s_ref,
         tolerance_pct: 3.0,
