@@ -12,7 +12,7 @@ fn figures<'a>(name: &str, t: &'a str) -> Vec<&'a str> {
 /// The number after `key` (up to the next space) in a line.
 fn after(line: &str, key: &str) -> f64 {
     let i = line.find(key).unwrap_or_else(|| panic!("no '{key}' in '{line}'")) + key.len();
-    line[i..].split_whitespace().next().unwrap().trim_end_matches(',').parse().unwrap_or_else(|_| panic!("'{key}' in '{line}'"))
+    line[i..].split_whitespace().next().unwrap().trim_end_matches([',', '%']).parse().unwrap_or_else(|_| panic!("'{key}' in '{line}'"))
 }
 
 fn validate(args: &[&str]) -> (std::process::Output, String) {
