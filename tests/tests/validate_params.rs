@@ -121,7 +121,7 @@ fn settling_sphere_without_a_reference() {
 /// (d, long form) E1 at D/dx 8 on the graded mesh in the full ten Cate box to 1 s: u_max
 /// within 10 % of the experiment's 0.0360 m/s. Measured in docs/validate-params.md.
 #[test]
-#[ignore = "long form: about 7-20 min on 2 cores (docs/validate-params.md); run with --ignored"]
+#[ignore = "long form: 6.5 min on a quiet 2-core machine, 30 min loaded (docs/validate-params.md); run with --ignored"]
 fn settling_sphere_e1_at_8_cells_per_diameter() {
     let (o, t) = validate(&["settling-sphere", "--set", "case=E1", "--set", "dpd=8"]);
     assert!(o.status.success(), "{t}");
