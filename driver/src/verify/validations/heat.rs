@@ -302,9 +302,8 @@ pub const EAGAR_TSAI_PARAMS: &[Param] = &[
 /// How far the case's walls and track must reach for the pool it measures to be the
 /// steady half-space pool. The walls are adiabatic (zeroGradient T), so each acts as a
 /// mirror source: the image's rise at the pool's edge is what the wall adds there.
-/// IMAGE_SHARE bounds it as a share of Tm - T0: 0.5 % moves the pool's edge by about
-/// 0.3 % of the width at the default case's edge gradient (docs/validate-params.md has
-/// the domains it gives).
+/// IMAGE_SHARE bounds it as a share of Tm - T0, a tenth of the 5 % tolerance
+/// (docs/validate-params.md has the domains it gives).
 const IMAGE_SHARE: f64 = 0.005;
 /// The track is long enough when the pool the beam has after it equals the steady one
 /// to this share in each of width, depth and length (the truncated-history integral).
@@ -764,6 +763,29 @@ mod tests {
             let (wc, dc, _) = ti64_eagar_tsai(p, v).pool(1878.0);
             assert!((wc * 1e6 - w).abs() < 1.0, "{p} W {v} m/s: width {} um, table {w}", wc * 1e6);
             assert!((dc * 1e6 - d).abs() < 1.0, "{p} W {v} m/s: depth {} um, table {d}", dc * 1e6);
+        }
+    }
+
+    #[test]
+    fn track_long_enough_for_the_steady_pool() {
+        // 300 W, 1.2 m/s: the old fixed 0.45 mm track leaves the started pool short (the
+        // issue saw the length 12 % short in the runs); the sized track reaches the steady
+        // pool to STEADY_SHARE in width, depth and length
+        let et = ti64_eagar_tsai(300.0, 1.2);
+        let steady = et.pool_after(1878.0, f64::INFINITY);
+        let old = et.pool_after(1878.0, 0.45e-3 / 1.2);
+        let short = 100.0 * (steady.length - old.length) / steady.length;
+        println!("0.45 mm track: length {:.1} um against {:.1} um steady ({short:.1} % short)", old.length * 1e6, steady.length * 1e6);
+        assert!(short > 1.0, "{short} %");
+        let dom = et.domain(1878.0, 20e-6);
+        let p = et.pool_after(1878.0, dom.track / 1.2);
+        for (a, b) in [(p.length, steady.length), (p.width, steady.width), (p.depth, steady.depth)] {
+            assert!((a - b).abs() <= STEADY_SHARE * b, "{a} {b}");
+        }
+        assert!(dom.track > 0.45e-3 && dom.ylen > 0.5 * steady.width && dom.zlen > steady.depth, "{dom:?}");
+        // whole coarse cells
+        for l in [dom.xlen, dom.ylen, dom.zlen] {
+            assert!(((l / 20e-6) - (l / 20e-6).round()).abs() < 1e-9, "{l}");
         }
     }
 
