@@ -64,6 +64,21 @@ impl<'e> FoamDict<'e> {
         }
     }
 
+    /// The keywords of the sub-dictionary `entry` (`a/b` for a nested one); None if absent.
+    pub fn sub_keywords(&self, entry: &str) -> Result<Option<Vec<String>>, CaseError> {
+        match self.run(&["-entry", entry, "-keywords"])? {
+            Ok(s) => Ok(Some(
+                s.lines()
+                    .map(str::trim)
+                    .filter(|l| !l.is_empty() && !l.contains(char::is_whitespace) && !l.starts_with("-->"))
+                    .map(String::from)
+                    .collect(),
+            )),
+            Err(msg) if msg.contains("Cannot find entry") => Ok(None),
+            Err(msg) => Err(CaseError::entry(&self.path, entry, msg)),
+        }
+    }
+
     /// The whole file with every #include and $macro expanded (foamDictionary -expand).
     pub fn expanded(&self) -> Result<String, CaseError> {
         self.run(&["-expand"])?.map_err(|msg| CaseError::File { file: self.path.clone(), message: format!("OpenFOAM cannot read it: {msg}") })

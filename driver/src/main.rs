@@ -12,6 +12,7 @@ mod foamdict;
 mod liggghts_script;
 mod powder;
 mod pictures;
+mod plan;
 mod post;
 mod preprocess;
 mod results;
@@ -66,6 +67,17 @@ enum Cmd {
     /// (internal) one stand-in-driver session with slm-dem for the DEM validations
     #[command(hide = true)]
     DemProbe { kind: String, case: PathBuf, np: i32, n: Option<i64> },
+    /// Print which physical terms a case uses and why, from its own numbers (physics.auto,
+    /// docs/physics-auto.md): one line per term `TERM on|off|on-when(trigger)  reason`, plus
+    /// the estimated cells, steps and cost; nothing is run
+    Plan {
+        /// The case (a coupled case with CFD/, or a stand-alone slmFoam case)
+        case: PathBuf,
+        /// Also write CFD/constant/physicsPlan, what slmFoam reads with physics.auto yes
+        /// (`slm-couple run` writes it itself)
+        #[arg(long)]
+        write: bool,
+    },
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -98,6 +110,7 @@ fn main() {
                 report(verify::validations::run(&names, quick))
             }
         }
+        Cmd::Plan { case, write } => report(plan::plan_command(&case, write)),
         Cmd::Powder(o) => report(powder::powder(&o).map(|_| ())),
         Cmd::DemProbe { kind, case, np, n } => verify::validations::dem::probe_main(&kind, &case, np, n),
         Cmd::Bench { names, list } => {

@@ -5,6 +5,7 @@
 // the energy equation runs alone.
 
 #include "timeStep.H"
+#include "physicsTriggers.H"
 
 if (physics.on("energy"))
 {

@@ -5,6 +5,8 @@
 #include "physicsSwitches.H"
 #include "IOstreams.H"
 #include "error.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Local data  * * * * * * * * * * * * * * * * //
 
@@ -44,7 +46,10 @@ Foam::physicsSwitches::physicsSwitches()
 :
     source_("constant/slmProperties"),
     on_(),
-    order_()
+    order_(),
+    auto_(false),
+    waiting_(),
+    boilingTrigger_(0.9)
 {
     for (const termInfo& t : terms)
     {
@@ -68,16 +73,21 @@ Foam::physicsSwitches::physicsSwitches(const dictionary& slmDict)
     const dictionary& dict = *dictPtr;
     source_ = dict.name();
 
+    auto_ = dict.lookupOrDefault<Switch>("auto", false);
     for (const entry& e : dict)
     {
         const word& key = e.keyword();
+        if (key == "auto" || key == "boilingTrigger")
+        {
+            continue;
+        }
         if (!on_.found(key))
         {
             FatalIOErrorInFunction(dict)
                 << "unknown entry '" << key << "' in sub-dictionary physics of "
                 << slmDict.name() << nl
-                << "known switches: " << order_ << nl
-                << exit(FatalIOError);
+                << "known switches: " << order_ << " (and auto, boilingTrigger)"
+                << nl << exit(FatalIOError);
         }
         if (e.isDict())
         {
@@ -89,6 +99,100 @@ Foam::physicsSwitches::physicsSwitches(const dictionary& slmDict)
         on_.set(key, Switch(dict.get<Switch>(key)));
     }
 
+    if (auto_)
+    {
+        readPlan(dict, slmDict);
+    }
+    else if (dict.found("boilingTrigger"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "entry 'boilingTrigger' of physics in " << slmDict.name()
+            << " is set without physics.auto yes (the trigger belongs to the"
+            << " auto plan)" << exit(FatalIOError);
+    }
+
+    checkConsistency(dict, slmDict);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::physicsSwitches::readPlan
+(
+    const dictionary& physicsDict,
+    const dictionary& slmDict
+)
+{
+    // constant/physicsPlan next to constant/slmProperties
+    const fileName planFile(slmDict.name().path()/"physicsPlan");
+    if (!isFile(planFile))
+    {
+        FatalIOErrorInFunction(physicsDict)
+            << "physics.auto is yes in " << slmDict.name() << " but there is no "
+            << planFile << nl
+            << "(the plan is written by `slm-couple run` or `slm-couple plan"
+            << " CASE --write`, from the scene's numbers)" << exit(FatalIOError);
+    }
+    IFstream is(planFile);
+    const dictionary plan(is);
+    const dictionary& sw = plan.subDict("switches");
+    for (const word& t : order_)
+    {
+        const bool planned = sw.get<Switch>(t);
+        // an explicit switch beside auto is the user's: the plan took it
+        if (physicsDict.found(t) && physicsDict.get<Switch>(t) != planned)
+        {
+            FatalIOErrorInFunction(physicsDict)
+                << "physics." << t << " of " << slmDict.name() << " is "
+                << Switch(physicsDict.get<Switch>(t)) << " but " << planFile
+                << " says " << Switch(planned) << ": the plan is stale; rewrite"
+                << " it (slm-couple plan CASE --write, or slm-couple run)"
+                << exit(FatalIOError);
+        }
+        on_.set(t, planned);
+    }
+
+    boilingTrigger_ =
+        physicsDict.lookupOrDefault<scalar>("boilingTrigger", 0.9);
+    if (!(boilingTrigger_ >= 0.5 && boilingTrigger_ <= 1))
+    {
+        FatalIOErrorInFunction(physicsDict)
+            << "entry 'boilingTrigger' of physics in " << slmDict.name()
+            << ": " << boilingTrigger_ << ", expected a fraction of the boiling"
+            << " temperature in [0.5, 1]" << exit(FatalIOError);
+    }
+
+    if (const dictionary* tr = plan.findDict("triggers"))
+    {
+        for (const entry& e : *tr)
+        {
+            const word& t = e.keyword();
+            const word cond(e.stream());
+            if (cond != "boiling" || (t != "recoil" && t != "evaporation"))
+            {
+                FatalIOErrorInFunction(*tr)
+                    << "trigger '" << t << " " << cond << "' in " << planFile
+                    << ": only recoil and evaporation, on boiling, are"
+                    << " triggered" << exit(FatalIOError);
+            }
+            if (on_[t])
+            {
+                FatalIOErrorInFunction(*tr)
+                    << "trigger for " << t << " in " << planFile
+                    << " but the term is already on" << exit(FatalIOError);
+            }
+            waiting_.append(t);
+        }
+    }
+}
+
+
+void Foam::physicsSwitches::checkConsistency
+(
+    const dictionary& dict,
+    const dictionary& slmDict
+) const
+{
     // Consistency: the thermal terms need the energy equation
     for (const word& t : wordList({"laser", "latentHeat", "convection",
         "radiation", "evaporation", "viscousDissipation"}))
@@ -115,6 +219,17 @@ Foam::physicsSwitches::physicsSwitches(const dictionary& slmDict)
             FatalIOErrorInFunction(dict)
                 << "physics." << t << " is on in " << slmDict.name()
                 << " but physics.flow is off" << exit(FatalIOError);
+        }
+    }
+    // a triggered term must be buildable when it fires
+    for (const word& t : waiting_)
+    {
+        if ((t == "recoil" && !on_["flow"]) || (t == "evaporation" && !on_["energy"]))
+        {
+            FatalIOErrorInFunction(dict)
+                << "trigger for " << t << " (physicsPlan of " << slmDict.name()
+                << ") but " << (t == "recoil" ? "flow" : "energy") << " is off"
+                << exit(FatalIOError);
         }
     }
 }
@@ -149,16 +264,46 @@ const Foam::wordList& Foam::physicsSwitches::known()
 }
 
 
+Foam::wordList Foam::physicsSwitches::fireBoiling
+(
+    scalar TsurfMax,
+    scalar Tboil,
+    scalar t
+) const
+{
+    wordList fired;
+    const scalar limit = boilingTrigger_*Tboil;
+    if (waiting_.empty() || TsurfMax < limit)
+    {
+        return fired;
+    }
+    for (const word& term : waiting_)
+    {
+        on_.set(term, true);
+        fired.append(term);
+        // the driver reads this line into summary.json (plan.triggered)
+        Info<< "Physics trigger: " << term << " on at t = " << t
+            << " s: max metal surface T " << TsurfMax << " K >= "
+            << boilingTrigger_ << " x T_boil = " << limit << " K" << endl;
+    }
+    waiting_.clear();
+    return fired;
+}
+
+
 void Foam::physicsSwitches::report(Ostream& os) const
 {
-    os  << "Physics (" << source_ << "):" << nl;
+    os  << "Physics (" << source_ << (auto_ ? ", auto: constant/physicsPlan" : "")
+        << "):" << nl;
     wordList active, inactive;
     for (const termInfo& t : terms)
     {
         std::string n(t.name);
         n.resize(20, ' ');
-        os  << "    " << n.c_str() << (on_[t.name] ? "on " : "off") << "   "
-            << t.about << nl;
+        const bool waits = waiting_.found(t.name);
+        os  << "    " << n.c_str()
+            << (on_[t.name] ? "on " : (waits ? "off (on when boiling)" : "off"))
+            << "   " << t.about << nl;
         (on_[t.name] ? active : inactive).append(t.name);
     }
     os  << "Active terms: " << active << nl << endl;

@@ -30,6 +30,18 @@ Description
             darcy           on;
         }
 
+    Only the effects a scene calls for (issue 14, docs/physics-auto.md):
+
+        physics { auto yes; boilingTrigger 0.9; }
+
+    takes the switches from constant/physicsPlan, which the driver writes from
+    the scene's own numbers (`slm-couple plan CASE --write`, `slm-couple run`);
+    an explicit switch next to `auto` is the user's and the plan must agree
+    with it (else the plan is stale: a FatalIOError). The plan's `triggers`
+    are terms left off until the metal's surface reaches boilingTrigger x
+    T_boil (0.5 .. 1, default 0.9); fireBoiling() switches them on
+    (of-solver/slmFoam/physicsTriggers.H builds their sources then).
+
     Every entry is optional; the defaults are in the table of the .C file
     (flow, buoyancy and surfaceTension on -- the isothermal interIsoFoam
     scene --, energy and every thermal term off). A keyword that is not a known
@@ -71,11 +83,28 @@ class physicsSwitches
         //- Name of the file the switches came from (for messages)
         fileName source_;
 
-        //- Switch of every known term
-        HashTable<bool> on_;
+        //- Switch of every known term (mutable: a trigger switches a term
+        //  on during the run, fireBoiling)
+        mutable HashTable<bool> on_;
 
         //- Known terms, in the order of the log
         wordList order_;
+
+        //- physics.auto: the switches came from constant/physicsPlan
+        bool auto_;
+
+        //- Terms off until the surface reaches boilingTrigger_ x T_boil
+        //  (mutable: fireBoiling switches them on during the run)
+        mutable wordList waiting_;
+
+        //- Fraction of the boiling temperature that fires the triggers
+        scalar boilingTrigger_;
+
+        //- Read constant/physicsPlan (auto); check the user's switches
+        void readPlan(const dictionary& physicsDict, const dictionary& slmDict);
+
+        //- The consistency of the switches (a term and what it needs)
+        void checkConsistency(const dictionary& dict, const dictionary& slmDict) const;
 
 
 public:
@@ -94,6 +123,15 @@ public:
 
         //- Is the term on? (unknown term: FatalError)
         bool on(const word& term) const;
+
+        //- Whether a triggered term is still off (then the solver checks
+        //  the trigger each step)
+        bool waiting() const { return !waiting_.empty(); }
+
+        //- The waiting terms switched on now: those whose trigger the
+        //  surface temperature TsurfMax reaches (>= boilingTrigger x Tboil);
+        //  each is logged with the time and the value
+        wordList fireBoiling(scalar TsurfMax, scalar Tboil, scalar t) const;
 
         //- The known terms with their defaults (name, default, description)
         static const wordList& known();

@@ -88,6 +88,20 @@ Foam::energySourceList::energySourceList
 }
 
 
+void Foam::energySourceList::activate(const word& term)
+{
+    if (term != "convection" && term != "radiation" && term != "evaporation")
+    {
+        FatalErrorInFunction
+            << "no energy source '" << term << "' to switch on during a run"
+            << exit(FatalError);
+    }
+    add(term, term, ctx_.slmProperties.subDict("surfaceLosses"));
+    Info<< "energy source " << term << " built (switched on by its trigger)"
+        << endl;
+}
+
+
 void Foam::energySourceList::correct(const energyState& s)
 {
     if (needSurface_)

@@ -74,6 +74,11 @@ public:
     //- Once per step at T^n (after thermo->correct at T^n)
     void correct(const energyState& s);
 
+    //- Build the source of a switch a trigger turned on during the run
+    //  (physics.auto: evaporation; physicsTriggers.H), from the current
+    //  fields
+    void activate(const word& term);
+
     //- Every source's matrix added to TEqn, in order
     void addTo(fvScalarMatrix& TEqn, const energyIterate& it) const;
 

@@ -182,6 +182,22 @@ void Foam::momentumSourceList::maskBareParticleFaces
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::momentumSourceList::activate
+(
+    const word& term,
+    const dictionary& flowDict
+)
+{
+    if (find(term))
+    {
+        return;
+    }
+    append(momentumSource::New(term, flowDict, *this));
+    Info<< "momentum source " << term << " built (switched on by its trigger)"
+        << endl;
+}
+
+
 const Foam::wordList& Foam::momentumSourceList::order()
 {
     // marangoni follows surfaceTension (it takes the floor temperature of

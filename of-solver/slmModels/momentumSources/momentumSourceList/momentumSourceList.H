@@ -191,6 +191,11 @@ public:
         bool anySurfaceForce() const;
         bool variableViscosity() const { return viscosity_.valid(); }
 
+        //- Build the source of a switch a trigger turned on during the run
+        //  (physics.auto: recoil; physicsTriggers.H); it reads the current
+        //  fields from its first correct()
+        void activate(const word& term, const dictionary& flowDict);
+
         //- After the VoF advection: alpha', then curvature and normal
         void correct();
 

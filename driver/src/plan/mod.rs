@@ -1,0 +1,594 @@
+//! Only the effects a scene calls for (issue 14): with `physics { auto yes; }` in
+//! slmProperties the scene's own numbers decide each term before the run (estimate.rs,
+//! thresholds in docs/physics-auto.md); an explicit `TERM on|off` overrides and is reported
+//! as the user's choice. A term left off for boiling is `on-when(boiling)`: slmFoam switches
+//! it on at the step the metal's surface temperature reaches boilingTrigger x T_boil
+//! (physicsSwitches, of-solver/slmFoam/physicsTriggers.H).
+//!
+//! `slm-couple plan CASE` prints the plan; `slm-couple run` prints it at start, writes
+//! CFD/constant/physicsPlan for slmFoam (auto only) and puts it into summary.json.
+
+pub mod estimate;
+pub mod scene;
+
+use crate::env::Environment;
+use crate::error::{CaseError, Failure};
+use estimate::Estimate;
+use scene::{default_on, Scene, TERMS};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+// Thresholds (docs/physics-auto.md gives the estimate each rests on).
+/// Melting terms (latent heat, flow, Darcy) are on from an estimated peak of this fraction
+/// of the solidus: the constant-property Eagar-Tsai peak is an estimate (docs: within
+/// 5-10 % of slmFoam's on the bare plate), and there is no solidus trigger.
+pub const MELT_MARGIN: f64 = 0.9;
+/// Marangoni on from a surface Peclet number u_M L / a of 1 (its flow carries heat as fast
+/// as conduction does).
+pub const MARANGONI_PECLET: f64 = 1.0;
+/// Buoyancy off when both the Bond number and Ra / Ma are below this.
+pub const BUOYANCY_RATIO: f64 = 0.01;
+/// Convection, radiation off below this share of the absorbed power (issue 14: 0.1 %).
+pub const LOSS_SHARE: f64 = 1e-3;
+/// Viscous dissipation off below this Brinkman number.
+pub const BRINKMAN: f64 = 1e-3;
+/// Cost per cell and step, us: conduction with every thermal term (docs/heat.md, bench
+/// heat), the flow's factor over it (docs/heat.md) and the surface-force terms' factor
+/// (docs/flow.md, bench flow: all terms on over terms off).
+pub const US_PER_CELL_STEP: f64 = 2.09;
+pub const FLOW_FACTOR: f64 = 1.85;
+pub const FORCE_FACTOR: f64 = 1.07;
+
+const FLOW_TERMS: &[&str] = &["buoyancy", "surfaceTension", "marangoni", "recoil", "darcy", "viscousDissipation"];
+const ENERGY_TERMS: &[&str] = &["laser", "latentHeat", "convection", "radiation", "evaporation", "viscousDissipation"];
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    On,
+    Off,
+    /// Off at the start, switched on by slmFoam when the metal's surface reaches
+    /// boilingTrigger x T_boil.
+    OnWhenBoiling,
+}
+
+impl State {
+    pub fn text(&self) -> &'static str {
+        match self {
+            State::On => "on",
+            State::Off => "off",
+            State::OnWhenBoiling => "on-when(boiling)",
+        }
+    }
+    fn on(&self) -> bool {
+        *self == State::On
+    }
+}
+
+impl Serialize for State {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.text())
+    }
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TermPlan {
+    pub term: String,
+    pub state: State,
+    /// auto, user (an explicit switch in physics) or default (slmFoam's, without auto).
+    pub by: &'static str,
+    pub reason: String,
+}
+
+/// A term slmFoam switched on during the run (its log's `Physics trigger:` line).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Triggered {
+    pub term: String,
+    pub time: f64,
+    /// The triggering value: the metal's largest surface temperature, K, and the threshold.
+    pub value: f64,
+    pub threshold: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Plan {
+    pub auto: bool,
+    pub boiling_trigger: f64,
+    pub estimate: Estimate,
+    pub terms: Vec<TermPlan>,
+    /// The DEM program and the coupling (couplingProperties dem; not a physics switch).
+    pub dem: TermPlan,
+    pub cells: Option<i64>,
+    pub steps: Option<i64>,
+    pub time_step: Option<f64>,
+    /// Estimated CPU seconds of slmFoam, of this plan and with every term on.
+    pub cost_cpu_s: Option<f64>,
+    pub all_on_cost_cpu_s: Option<f64>,
+    pub warnings: Vec<String>,
+    pub triggered: Vec<Triggered>,
+}
+
+fn g(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if x.abs() >= 1e4 || x.abs() < 1e-2 {
+        format!("{x:.2e}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+impl Plan {
+    pub fn state(&self, term: &str) -> State {
+        self.terms.iter().find(|t| t.term == term).map_or(State::Off, |t| t.state)
+    }
+
+    /// The plan of a scene: auto's decisions, or (without auto) the switches as given.
+    pub fn of(s: &Scene) -> Result<Plan, CaseError> {
+        let e = Estimate::of(s);
+        let mut warnings = Vec::new();
+        let mut auto_terms: Vec<(State, String)> = TERMS.iter().map(|t| decide(t, s, &e, &mut warnings)).collect();
+        let mut terms: Vec<TermPlan> = TERMS
+            .iter()
+            .zip(auto_terms.drain(..))
+            .map(|(t, (st, why))| match s.user.get(*t) {
+                Some(&on) => TermPlan {
+                    term: t.to_string(),
+                    state: if on { State::On } else { State::Off },
+                    by: "user",
+                    reason: if s.auto { format!("physics.{t} in slmProperties (auto: {} - {why})", st.text()) } else { format!("physics.{t} in slmProperties") } ,
+                },
+                None if s.auto => TermPlan { term: t.to_string(), state: st, by: "auto", reason: why },
+                None => TermPlan {
+                    term: t.to_string(),
+                    state: if default_on(t) { State::On } else { State::Off },
+                    by: "default",
+                    reason: "slmFoam's default (no physics.auto)".into(),
+                },
+            })
+            .collect();
+        if !s.auto {
+            warnings.clear();
+        }
+
+        // What a term needs: the flow, the energy equation, the laser (as physicsSwitches)
+        let find = |terms: &Vec<TermPlan>, n: &str| terms.iter().position(|t| t.term == n).unwrap();
+        for (needs, dependants) in [("flow", FLOW_TERMS), ("energy", ENERGY_TERMS), ("laser", &["attenuation"][..])] {
+            if terms[find(&terms, needs)].state != State::Off {
+                continue;
+            }
+            for d in dependants {
+                let i = find(&terms, d);
+                if terms[i].state == State::Off {
+                    continue;
+                }
+                if terms[i].by == "user" {
+                    return Err(CaseError::entry(&s.slm_properties, &format!("physics/{d}"), format!("on, but physics.{needs} is off: the term needs it")));
+                }
+                terms[i].state = State::Off;
+                terms[i].reason = format!("{needs} is off");
+            }
+        }
+
+        let dem = TermPlan {
+            term: "dem".into(),
+            state: if s.particles { State::On } else { State::Off },
+            by: "user",
+            reason: if s.particles {
+                "couplingProperties dem yes: particles in DEM/ (slm-dem and the coupling)".into()
+            } else if s.cfd.ends_with("CFD") {
+                "couplingProperties dem no: no particles, no DEM program, no coupling".into()
+            } else {
+                "a stand-alone slmFoam case (no CFD/, no couplingProperties): no particles".into()
+            },
+        };
+
+        // Steps and cost (slmFoam's CPU; the DEM's is not estimated here)
+        let span = s.end_time - s.start_time;
+        let flow_dt = |s: &Scene| -> f64 {
+            if s.adjust_time_step && e.capillary_dt > 0.0 {
+                s.max_delta_t.min(e.capillary_dt)
+            } else {
+                s.delta_t
+            }
+        };
+        let cost = |flow: bool, forces: bool| -> Option<(i64, f64, f64)> {
+            let cells = s.cells? as f64;
+            let dt = if flow { flow_dt(s) } else { s.delta_t };
+            let steps = (span / dt).ceil().max(1.0);
+            let mut us = US_PER_CELL_STEP;
+            if flow {
+                us *= FLOW_FACTOR;
+            }
+            if forces {
+                us *= FORCE_FACTOR;
+            }
+            Some((steps as i64, dt, cells * steps * us * 1e-6))
+        };
+        let flow_on = terms[find(&terms, "flow")].state.on();
+        let forces = ["surfaceTension", "marangoni", "recoil", "darcy", "buoyancy"].iter().any(|t| terms[find(&terms, t)].state != State::Off);
+        let this = cost(flow_on, flow_on && forces);
+        let all_on = cost(true, true);
+        Ok(Plan {
+            auto: s.auto,
+            boiling_trigger: s.boiling_trigger,
+            estimate: e,
+            terms,
+            dem,
+            cells: s.cells,
+            steps: this.map(|c| c.0),
+            time_step: this.map(|c| c.1),
+            cost_cpu_s: this.map(|c| c.2),
+            all_on_cost_cpu_s: all_on.map(|c| c.2),
+            warnings,
+            triggered: Vec::new(),
+        })
+    }
+
+    /// The plan as `slm-couple plan` prints it: the estimate, one line per term, the cost.
+    pub fn render(&self, case: &Path) -> String {
+        let e = &self.estimate;
+        let mut out = format!(
+            "plan of {} ({})\n",
+            case.display(),
+            if self.auto { format!("physics.auto yes, boilingTrigger {}", self.boiling_trigger) } else { "no physics.auto: the switches as given".into() }
+        );
+        if e.absorbed_w > 0.0 {
+            out += &format!(
+                "estimate: Eagar-Tsai peak {:.0} K (solidus {:.0} K, boiling {:.0} K) at eta P {} W; pool w x d x l {:.0} x {:.0} x {:.0} um; Ma {}, Pe_M {}, Ra {}, Bo {}; losses/absorbed: convection {}, radiation {}\n",
+                e.peak_temperature,
+                e.solidus,
+                e.boiling,
+                g(e.absorbed_w),
+                e.pool[0] * 1e6,
+                e.pool[1] * 1e6,
+                e.pool[2] * 1e6,
+                g(e.marangoni_number),
+                g(e.marangoni_peclet),
+                g(e.rayleigh_number),
+                g(e.bond_number),
+                g(e.convection_share),
+                g(e.radiation_share)
+            );
+        } else {
+            out += "estimate: no laser absorbed (no laser or no metal): no Eagar-Tsai estimate\n";
+        }
+        for t in self.terms.iter().chain(std::iter::once(&self.dem)) {
+            out += &format!("{:<19}{:<18}{}: {}\n", t.term, t.state.text(), t.by, t.reason);
+        }
+        let opt = |v: Option<f64>| v.map_or("unknown".to_string(), g);
+        out += &format!(
+            "cells {}, steps {} (time step {} s), cost {} CPU-s (every term on: {} CPU-s; {} us per cell-step, docs/heat.md)\n",
+            self.cells.map_or("unknown".into(), |c| c.to_string()),
+            self.steps.map_or("unknown".into(), |c| c.to_string()),
+            opt(self.time_step),
+            opt(self.cost_cpu_s),
+            opt(self.all_on_cost_cpu_s),
+            US_PER_CELL_STEP
+        );
+        for w in &self.warnings {
+            out += &format!("warning: {w}\n");
+        }
+        out
+    }
+
+    /// CFD/constant/physicsPlan: what slmFoam reads with physics.auto yes (the switches at
+    /// the start and the triggered terms).
+    pub fn physics_plan_dict(&self) -> String {
+        let mut s = String::from(
+            "FoamFile { version 2.0; format ascii; class dictionary; location \"constant\"; object physicsPlan; }\n\
+             // Written by slm-couple (plan --write, run) from constant/slmProperties with\n\
+             // physics.auto yes; slmFoam reads it; rewritten at every run.\n\nswitches\n{\n",
+        );
+        for t in &self.terms {
+            s += &format!("    {:<20}{};\n", t.term, if t.state.on() { "on" } else { "off" });
+        }
+        s += "}\n\ntriggers\n{\n";
+        for t in self.terms.iter().filter(|t| t.state == State::OnWhenBoiling) {
+            s += &format!("    {:<20}boiling;\n", t.term);
+        }
+        s += &format!("}}\n\nboilingTrigger {};\n", self.boiling_trigger);
+        s
+    }
+}
+
+/// auto's decision for one term, with its reason (and the estimate it rests on).
+fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (State, String) {
+    use State::*;
+    let laser = s.laser.filter(|l| l.power > 0.0);
+    let heated = laser.is_some() && s.metal.is_some() && e.absorbed_w > 0.0;
+    let melts = heated && e.peak_temperature >= MELT_MARGIN * e.solidus;
+    let boils = heated && e.peak_temperature >= s.boiling_trigger * e.boiling;
+    let peak = format!("Eagar-Tsai peak {:.0} K", e.peak_temperature);
+    let flow_drive = s.free_surface || s.particles;
+    let flow = if heated { melts && flow_drive } else { flow_drive };
+    let no_losses_warning = |what: &str, share: f64| -> Option<String> {
+        (heated && s.losses.is_none() && share >= LOSS_SHARE)
+            .then(|| format!("{what} would be on ({} of the absorbed power) but slmProperties has no surfaceLosses dictionary", g(share)))
+    };
+    if let Some(w) = match term {
+        "convection" => no_losses_warning(term, e.convection_share),
+        "radiation" => no_losses_warning(term, e.radiation_share),
+        _ => None,
+    } {
+        warnings.push(w);
+    }
+    let losses = |_what: &str, share: f64| -> (State, String) {
+        if !heated {
+            return (Off, "no laser absorbed".into());
+        }
+        if s.losses.is_none() {
+            return (Off, "no surfaceLosses dictionary in slmProperties".into());
+        }
+        if share >= LOSS_SHARE {
+            (On, format!("{} of the absorbed power >= {LOSS_SHARE}", g(share)))
+        } else {
+            (Off, format!("{} of the absorbed power < {LOSS_SHARE}", g(share)))
+        }
+    };
+    let boiling_term = |needs: bool, why_not: &str| -> (State, String) {
+        if !needs {
+            return (Off, why_not.into());
+        }
+        let limit = s.boiling_trigger * e.boiling;
+        if boils {
+            (On, format!("{peak} >= {} x T_boil = {limit:.0} K", s.boiling_trigger))
+        } else {
+            (OnWhenBoiling, format!("{peak} < {} x T_boil = {limit:.0} K", s.boiling_trigger))
+        }
+    };
+    match term {
+        "energy" => {
+            if heated {
+                (On, format!("the laser absorbs eta P = {} W", g(e.absorbed_w)))
+            } else {
+                (Off, "no laser absorbed (no laser dictionary, power 0 or no metal)".into())
+            }
+        }
+        "laser" => {
+            if heated {
+                (On, format!("power {} W", g(laser.unwrap().power)))
+            } else {
+                (Off, "no laser absorbed".into())
+            }
+        }
+        // a model choice (Beer-Lambert or surface absorption), not an effect
+        "attenuation" => (Off, "a model choice, not an effect: slmFoam's default (surface absorption)".into()),
+        "latentHeat" => {
+            if melts {
+                (On, format!("{peak} >= {MELT_MARGIN} x T_solidus = {:.0} K", MELT_MARGIN * e.solidus))
+            } else if heated {
+                (Off, format!("{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melting", MELT_MARGIN * e.solidus))
+            } else {
+                (Off, "no laser absorbed".into())
+            }
+        }
+        "convection" => losses("convection", e.convection_share),
+        "radiation" => losses("radiation", e.radiation_share),
+        "evaporation" => {
+            if s.losses.is_none() {
+                if heated && e.peak_temperature >= 0.5 * e.boiling {
+                    warnings.push("evaporation cannot be on or triggered: slmProperties has no surfaceLosses dictionary".into());
+                }
+                return (Off, "no surfaceLosses dictionary in slmProperties".into());
+            }
+            boiling_term(heated, "no laser absorbed")
+        }
+        "viscousDissipation" => {
+            if flow && e.brinkman_number >= BRINKMAN {
+                (On, format!("Brinkman number {} >= {BRINKMAN}", g(e.brinkman_number)))
+            } else {
+                (Off, format!("Brinkman number {} < {BRINKMAN}", g(e.brinkman_number)))
+            }
+        }
+        "flow" => {
+            if !heated {
+                if flow_drive {
+                    (On, "no laser: the isothermal flow of the free surface (or the particles)".into())
+                } else {
+                    (Off, "no laser, no free surface, no particles: nothing moves".into())
+                }
+            } else if !melts {
+                (Off, format!("{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt, conduction only", MELT_MARGIN * e.solidus))
+            } else if !flow_drive {
+                (Off, format!("{peak} melts, but the metal fills the domain (no free surface) and there are no particles: nothing drives a flow (no thermal buoyancy in the metal's momentum), conduction only"))
+            } else {
+                (On, format!("{peak} >= {MELT_MARGIN} x T_solidus with a free surface{}", if s.particles { " and particles" } else { "" }))
+            }
+        }
+        "buoyancy" => {
+            let small = e.bond_number < BUOYANCY_RATIO && e.rayleigh_number < BUOYANCY_RATIO * e.marangoni_number.max(1.0);
+            if !heated {
+                (On, "no laser: slmFoam's default for the isothermal flow".into())
+            } else if small {
+                (Off, format!("Bond {} and Ra {} / Ma {} below {BUOYANCY_RATIO}", g(e.bond_number), g(e.rayleigh_number), g(e.marangoni_number)))
+            } else {
+                (On, format!("Bond {} or Ra {} / Ma {} >= {BUOYANCY_RATIO}", g(e.bond_number), g(e.rayleigh_number), g(e.marangoni_number)))
+            }
+        }
+        "surfaceTension" => {
+            if s.free_surface {
+                (On, "a free metal surface (gas in the initial fields)".into())
+            } else {
+                (Off, "no free surface: the metal fills the domain".into())
+            }
+        }
+        "marangoni" => {
+            if !s.free_surface {
+                (Off, "no free surface".into())
+            } else if e.marangoni_peclet >= MARANGONI_PECLET {
+                (On, format!("Pe_M {} >= {MARANGONI_PECLET} (Ma {}, u_M {} m/s)", g(e.marangoni_peclet), g(e.marangoni_number), g(e.marangoni_speed)))
+            } else {
+                (Off, format!("Pe_M {} < {MARANGONI_PECLET} (Ma {})", g(e.marangoni_peclet), g(e.marangoni_number)))
+            }
+        }
+        "recoil" => {
+            if !s.free_surface {
+                return (Off, "no free surface".into());
+            }
+            if !s.recoil_entries {
+                if heated && e.peak_temperature >= 0.5 * e.boiling {
+                    warnings.push("recoil cannot be on or triggered: the flow dictionary of slmProperties lacks Lv, molarMass or Tboil".into());
+                }
+                return (Off, "flow in slmProperties lacks Lv, molarMass or Tboil (what recoil reads)".into());
+            }
+            boiling_term(flow, "no flow")
+        }
+        "darcy" => {
+            if melts {
+                (On, "a melt next to solid metal: the mushy zone holds the solid still".into())
+            } else {
+                (Off, "no melt".into())
+            }
+        }
+        _ => (Off, "unknown".into()),
+    }
+}
+
+/// The plan of a case (coupled: CASE/CFD; stand-alone slmFoam: CASE).
+pub fn plan_of(env: &Environment, case: &Path) -> Result<Plan, CaseError> {
+    Plan::of(&Scene::read(env, case)?)
+}
+
+/// Write CFD/constant/physicsPlan (auto only); returns its path.
+pub fn write_physics_plan(plan: &Plan, cfd: &Path) -> Result<Option<PathBuf>, CaseError> {
+    if !plan.auto {
+        return Ok(None);
+    }
+    let p = cfd.join("constant/physicsPlan");
+    std::fs::write(&p, plan.physics_plan_dict()).map_err(|e| CaseError::File { file: p.clone(), message: format!("cannot write: {e}") })?;
+    Ok(Some(p))
+}
+
+/// The terms slmFoam switched on, from its log's lines
+/// `Physics trigger: TERM on at t = T s: max metal surface T V K >= F x T_boil = L K`.
+pub fn triggered_in(log: &str) -> Vec<Triggered> {
+    let num = |s: &str| s.trim().trim_end_matches(|c: char| c.is_alphabetic() || c == ':').trim().parse::<f64>().ok();
+    log.lines()
+        .filter_map(|l| {
+            let r = l.trim().strip_prefix("Physics trigger: ")?;
+            let term = r.split_whitespace().next()?.to_string();
+            let time = num(r.split("t = ").nth(1)?.split(" s").next()?)?;
+            let value = num(r.split("surface T ").nth(1)?.split(" K").next()?)?;
+            let threshold = num(r.rsplit("= ").next()?.split(" K").next()?)?;
+            Some(Triggered { term, time, value, threshold })
+        })
+        .collect()
+}
+
+/// `slm-couple plan CASE [--write]`.
+pub fn plan_command(case: &Path, write: bool) -> Result<(), Failure> {
+    let env = Environment::discover();
+    let p = plan_of(&env, case)?;
+    print!("{}", p.render(case));
+    if write {
+        let cfd = scene::cfd_dir(case)?;
+        match write_physics_plan(&p, &cfd)? {
+            Some(f) => println!("wrote {}", f.display()),
+            None => println!("nothing written: the case has no physics.auto yes"),
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::scene::{Laser, Losses, Metal, Table};
+    use super::*;
+    use std::collections::BTreeMap;
+
+    fn ti64() -> Metal {
+        Metal { name: "Ti64const".into(), rho: Table::constant(4420.0), c: Table::constant(800.0), k: Table::constant(28.8), solidus: 1878.0, liquidus: 1923.0, boiling: 3133.0 }
+    }
+
+    fn scene(power: f64, free_surface: bool) -> Scene {
+        Scene {
+            cfd: PathBuf::from("/x/CFD"),
+            slm_properties: PathBuf::from("/x/CFD/constant/slmProperties"),
+            auto: true,
+            user: BTreeMap::new(),
+            boiling_trigger: 0.9,
+            laser: Some(Laser { power, radius: 50e-6, absorptivity: 0.35, speed: 0.6 }),
+            metal: Some(ti64()),
+            t0: 298.0,
+            losses: Some(Losses { h: 19.0, emissivity: 0.4, t_ref: 298.0 }),
+            dsigma_dt: -2.6e-4,
+            sigma: 1.5,
+            mu_liquid: 0.005,
+            rho_gas: 1.0,
+            gravity: 9.81,
+            recoil_entries: true,
+            free_surface,
+            particles: false,
+            cells: Some(3500),
+            extent: Some([7e-4, 2e-4, 2e-4]),
+            dx: Some(2e-5),
+            start_time: 0.0,
+            end_time: 7.5e-4,
+            delta_t: 1e-6,
+            max_delta_t: 2e-6,
+            adjust_time_step: true,
+        }
+    }
+
+    #[test]
+    fn a_cold_plate_is_conduction_only() {
+        let p = Plan::of(&scene(20.0, true)).unwrap();
+        assert!(p.estimate.peak_temperature < MELT_MARGIN * 1878.0, "{}", p.estimate.peak_temperature);
+        for t in ["flow", "latentHeat", "marangoni", "recoil", "surfaceTension", "darcy"] {
+            assert_eq!(p.state(t), State::Off, "{t}: {}", p.render(Path::new("x")));
+        }
+        assert_eq!(p.state("energy"), State::On);
+        assert_eq!(p.state("evaporation"), State::OnWhenBoiling);
+        assert!(p.cost_cpu_s.unwrap() < p.all_on_cost_cpu_s.unwrap());
+    }
+
+    #[test]
+    fn a_melting_plate_has_flow_and_marangoni_and_waits_for_boiling() {
+        // 34 W x 0.35: Eagar-Tsai peak between solidus and 0.9 T_boil
+        let p = Plan::of(&scene(34.0, true)).unwrap();
+        let pk = p.estimate.peak_temperature;
+        assert!(pk > 1878.0 && pk < 0.9 * 3133.0, "{pk}");
+        assert_eq!(p.state("flow"), State::On);
+        assert_eq!(p.state("marangoni"), State::On);
+        assert_eq!(p.state("recoil"), State::OnWhenBoiling);
+        assert_eq!(p.state("buoyancy"), State::Off, "Bo {} Ra {}", p.estimate.bond_number, p.estimate.rayleigh_number);
+        assert!(p.physics_plan_dict().contains("recoil              boiling;"));
+    }
+
+    #[test]
+    fn a_boiling_pool_has_recoil_on() {
+        let p = Plan::of(&scene(400.0, true)).unwrap();
+        assert!(p.estimate.peak_temperature > 0.9 * 3133.0);
+        assert_eq!(p.state("recoil"), State::On);
+        assert_eq!(p.state("evaporation"), State::On);
+    }
+
+    #[test]
+    fn without_a_free_surface_a_melting_pool_is_conduction() {
+        let p = Plan::of(&scene(200.0, false)).unwrap();
+        assert_eq!(p.state("flow"), State::Off);
+        assert_eq!(p.state("latentHeat"), State::On);
+        for t in ["surfaceTension", "marangoni", "recoil"] {
+            assert_eq!(p.state(t), State::Off);
+        }
+    }
+
+    #[test]
+    fn the_user_overrides_and_a_flow_term_without_flow_is_refused() {
+        let mut s = scene(10.0, true);
+        s.user.insert("convection".into(), true);
+        let p = Plan::of(&s).unwrap();
+        let c = p.terms.iter().find(|t| t.term == "convection").unwrap();
+        assert_eq!((c.state, c.by), (State::On, "user"));
+        s.user.insert("marangoni".into(), true);
+        let e = Plan::of(&s).unwrap_err().to_string();
+        assert!(e.contains("physics/marangoni") && e.contains("flow is off"), "{e}");
+    }
+
+    #[test]
+    fn trigger_lines_are_read_from_the_log() {
+        let log = "x\nPhysics trigger: recoil on at t = 0.000123 s: max metal surface T 2830.5 K >= 0.9 x T_boil = 2819.7 K\n";
+        let t = triggered_in(log);
+        assert_eq!(t, vec![Triggered { term: "recoil".into(), time: 0.000123, value: 2830.5, threshold: 2819.7 }]);
+    }
+}
