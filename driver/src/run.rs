@@ -226,6 +226,12 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     if let Some(h) = &opts.hostfile {
         crate::solver::hostfile_hosts(h)?;
     }
+    // The physics plan (physics.auto: the scene's numbers decide the terms; slmFoam reads
+    // CFD/constant/physicsPlan, rewritten at every run)
+    let plan = crate::plan::plan_for_run(&env, &case.root, &mut |s: &str| eprintln!("slm-couple: {s}"))?;
+    if let Some(p) = &plan {
+        crate::plan::write_physics_plan(p, &case.cfd)?;
+    }
     crate::preprocess::check_case(&env, &case, &slm_foam)?;
     let mut manifest = results::prepare(&case, opts.overwrite)?;
     let quiet = opts.quiet;
@@ -243,6 +249,9 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         case.cfd_procs,
         if case.dem { format!("slm-dem on {} rank(s)", case.dem_procs) } else { "no DEM (dem no)".into() }
     ));
+    for line in plan.as_ref().map(|p| p.render(&case.root)).unwrap_or_default().lines() {
+        say(line);
+    }
     crate::preprocess::prepare_cfd(&env, &case, &mut manifest, &mut say)?;
 
     // Results the solvers write: time directories appear as they go; record them after.
@@ -324,7 +333,15 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         d
     });
     let mut summary = Summary::new(&case);
+    summary.plan = plan;
     let outcome = couple(&case, cfd, dem, opts, &mut summary, &mut say);
+    // the terms slmFoam switched on during the run (its log's trigger lines)
+    if let (Some(p), Ok(log)) = (summary.plan.as_mut(), std::fs::read_to_string(case.root.join("log.slmFoam"))) {
+        p.triggered = crate::plan::triggered_in(&log);
+        for t in &p.triggered {
+            say(&format!("physics trigger: {} switched on at t = {} s (max metal surface T {} K >= {} K)", t.term, t.time, t.value, t.threshold));
+        }
+    }
     match outcome {
         Ok((mut cfd, dem)) => {
             summary.wall_seconds = t_start.elapsed().as_secs_f64();

@@ -197,6 +197,9 @@ pub struct Summary {
     pub interrupted: Option<String>,
     pub steps: Vec<StepRecord>,
     pub error: Option<String>,
+    /// The physics plan of the run (physics.auto, driver/src/plan) and the terms its
+    /// triggers switched on.
+    pub plan: Option<crate::plan::Plan>,
 }
 
 impl Summary {

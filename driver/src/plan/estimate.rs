@@ -15,6 +15,8 @@ const STEFAN_BOLTZMANN: f64 = 5.670374419e-8;
 /// The numbers the decisions rest on (printed by `plan`, written to summary.json).
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct Estimate {
+    /// The metal of slmProperties (materialProperties entry).
+    pub metal: String,
     /// Absorbed laser power eta P, W.
     pub absorbed_w: f64,
     /// Eagar-Tsai (constant properties: the means over [T0, T_solidus]) peak surface
@@ -28,7 +30,7 @@ pub struct Estimate {
     pub diffusivity: f64,
     /// Pool length scale L = half the pool width (or the beam's sigma without a pool), m.
     pub length_scale: f64,
-    /// Marangoni number |dsigma/dT| (T_peak - T_s) L / (mu a).
+    /// Marangoni number |dsigma/dT| (min(T_peak, T_boil) - T_s) L / (mu a).
     pub marangoni_number: f64,
     /// Surface velocity of the Marangoni flow, m/s: the smaller of the viscous scale
     /// tau / mu and the boundary-layer scale tau^(2/3) (rho mu L)^(-1/3), with the stress
@@ -36,7 +38,7 @@ pub struct Estimate {
     pub marangoni_speed: f64,
     /// Peclet number of that flow, u L / a: above 1 it carries heat faster than conduction.
     pub marangoni_peclet: f64,
-    /// Rayleigh number g beta (T_peak - T_s) L^3 / (nu a), beta from the metal's rho(T).
+    /// Rayleigh number g beta (min(T_peak, T_boil) - T_s) L^3 / (nu a), beta from the metal's rho(T).
     pub rayleigh_number: f64,
     /// Static Bond number rho g L^2 / sigma (gravity against capillarity at the pool scale).
     pub bond_number: f64,
@@ -45,7 +47,7 @@ pub struct Estimate {
     pub radiation_share: f64,
     /// Brinkman number mu u^2 / (k (T_peak - T_s)) of the Marangoni flow.
     pub brinkman_number: f64,
-    /// Brackbill's capillary time step sqrt(rho_avg dx^3 / (2 pi sigma)), s.
+    /// Brackbill's capillary time step sqrt((rho_metal + rho_gas) dx^3 / (2 pi sigma)), s.
     pub capillary_dt: f64,
 }
 
@@ -55,6 +57,7 @@ impl Estimate {
         let (Some(m), Some(l)) = (&s.metal, &s.laser) else {
             return e;
         };
+        e.metal = m.name.clone();
         e.solidus = m.solidus;
         e.boiling = m.boiling;
         e.absorbed_w = l.power * l.absorptivity;
@@ -72,8 +75,12 @@ impl Estimate {
         }
         e.length_scale = if e.pool[0] > 0.0 { 0.5 * e.pool[0] } else { sigma_beam };
         let len = e.length_scale;
-        let dt_melt = (e.peak_temperature - ts).max(0.0);
-        let rho_l = m.rho.at(m.liquidus.max(0.5 * (m.liquidus + e.peak_temperature)));
+        // The melt's temperatures are taken up to T_boil: above it evaporation (and recoil)
+        // hold the surface, which the linear Eagar-Tsai field does not know
+        let t_top = e.peak_temperature.min(m.boiling);
+        let dt_melt = (t_top - ts).max(0.0);
+        let tm = 0.5 * (m.liquidus + t_top.max(m.liquidus));
+        let rho_l = m.rho.at(tm);
         let a = e.diffusivity;
         if s.mu_liquid > 0.0 && dt_melt > 0.0 {
             let tau = s.dsigma_dt.abs() * dt_melt;
@@ -84,7 +91,6 @@ impl Estimate {
             e.marangoni_peclet = e.marangoni_speed * len / a;
             e.brinkman_number = s.mu_liquid * e.marangoni_speed.powi(2) / (k * dt_melt);
             // beta of the liquid at the mean pool temperature
-            let tm = 0.5 * (m.liquidus + e.peak_temperature);
             let drho = (m.rho.at(tm + 1.0) - m.rho.at(tm - 1.0)) / 2.0;
             let beta = (-drho / rho_l).max(0.0);
             let nu = s.mu_liquid / rho_l;
@@ -93,12 +99,12 @@ impl Estimate {
         if s.sigma > 0.0 {
             e.bond_number = rho_l * s.gravity * len * len / s.sigma;
             if let Some(dx) = s.dx {
-                let rho_avg = 0.5 * (rho_l + s.rho_gas);
-                e.capillary_dt = (rho_avg * dx.powi(3) / (2.0 * std::f64::consts::PI * s.sigma)).sqrt();
+                // slmFoam's limit (setDeltaT.H), maxCapillaryCo 1
+                e.capillary_dt = ((rho_l + s.rho_gas) * dx.powi(3) / (2.0 * std::f64::consts::PI * s.sigma)).sqrt();
             }
         }
         if let Some(loss) = &s.losses {
-            let (conv, rad) = surface_integrals(&et, s.extent, loss.t_ref);
+            let (conv, rad) = surface_integrals(&et, s.extent, loss.t_ref, m.boiling);
             if e.absorbed_w > 0.0 {
                 e.convection_share = loss.h * conv / e.absorbed_w;
                 e.radiation_share = loss.emissivity * STEFAN_BOLTZMANN * rad / e.absorbed_w;
@@ -141,8 +147,8 @@ fn peak(et: &EagarTsai) -> f64 {
 /// Integrals over the top surface of (T - T_ref) and (T^4 - T_ref^4), m^2 K and m^2 K^4, of
 /// the Eagar-Tsai field in the beam's frame: the domain's length behind the beam, a quarter
 /// of it ahead, its width to either side (both sides: a symmetry plane halves the power and
-/// the area alike). Without the mesh, 40 sigma behind and 10 sigma to a side.
-fn surface_integrals(et: &EagarTsai, extent: Option<[f64; 3]>, t_ref: f64) -> (f64, f64) {
+/// the area alike), T capped at t_max (T_boil: see Estimate::of). Without the mesh, 40 sigma behind and 10 sigma to a side.
+fn surface_integrals(et: &EagarTsai, extent: Option<[f64; 3]>, t_ref: f64, t_max: f64) -> (f64, f64) {
     let (lx, ly) = extent.map_or((40.0 * et.sigma, 10.0 * et.sigma), |e| (e[0], e[1]));
     let (nx, ny) = (60, 24);
     let (x0, x1, y0, y1) = (-lx, 0.25 * lx, -ly, ly);
@@ -150,7 +156,7 @@ fn surface_integrals(et: &EagarTsai, extent: Option<[f64; 3]>, t_ref: f64) -> (f
     let (mut conv, mut rad) = (0.0, 0.0);
     for i in 0..nx {
         for j in 0..ny {
-            let t = et.temperature(x0 + (i as f64 + 0.5) * hx, y0 + (j as f64 + 0.5) * hy, 0.0);
+            let t = et.temperature(x0 + (i as f64 + 0.5) * hx, y0 + (j as f64 + 0.5) * hy, 0.0).min(t_max);
             conv += (t - t_ref) * hx * hy;
             rad += (t.powi(4) - t_ref.powi(4)) * hx * hy;
         }
@@ -180,8 +186,8 @@ mod tests {
         // power doubles it (the solution is linear in the power)
         let a = EagarTsai { power: 10.0, speed: 0.5, sigma: 25e-6, rho: 4420.0, c: 800.0, k: 28.8, t0: 300.0 };
         let b = EagarTsai { power: 20.0, ..a };
-        let (ca, _) = surface_integrals(&a, Some([7e-4, 2e-4, 2e-4]), 300.0);
-        let (cb, _) = surface_integrals(&b, Some([7e-4, 2e-4, 2e-4]), 300.0);
+        let (ca, _) = surface_integrals(&a, Some([7e-4, 2e-4, 2e-4]), 300.0, f64::INFINITY);
+        let (cb, _) = surface_integrals(&b, Some([7e-4, 2e-4, 2e-4]), 300.0, f64::INFINITY);
         assert!((cb / ca - 2.0).abs() < 1e-9, "{ca} {cb}");
     }
 }

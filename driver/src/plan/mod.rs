@@ -118,6 +118,7 @@ fn g(x: f64) -> String {
 }
 
 impl Plan {
+    #[cfg(test)]
     pub fn state(&self, term: &str) -> State {
         self.terms.iter().find(|t| t.term == term).map_or(State::Off, |t| t.state)
     }
@@ -193,7 +194,14 @@ impl Plan {
         };
         let cost = |flow: bool, forces: bool| -> Option<(i64, f64, f64)> {
             let cells = s.cells? as f64;
-            let dt = if flow { flow_dt(s) } else { s.delta_t };
+            // conduction: slmFoam grows the step to maxDeltaT (timeStep.H)
+            let dt = if flow {
+                flow_dt(s)
+            } else if s.adjust_time_step && s.max_delta_t.is_finite() {
+                s.max_delta_t
+            } else {
+                s.delta_t
+            };
             let steps = (span / dt).ceil().max(1.0);
             let mut us = US_PER_CELL_STEP;
             if flow {
@@ -234,7 +242,8 @@ impl Plan {
         );
         if e.absorbed_w > 0.0 {
             out += &format!(
-                "estimate: Eagar-Tsai peak {:.0} K (solidus {:.0} K, boiling {:.0} K) at eta P {} W; pool w x d x l {:.0} x {:.0} x {:.0} um; Ma {}, Pe_M {}, Ra {}, Bo {}; losses/absorbed: convection {}, radiation {}\n",
+                "estimate ({}): Eagar-Tsai peak {:.0} K (solidus {:.0} K, boiling {:.0} K) at eta P {} W; pool w x d x l {:.0} x {:.0} x {:.0} um; Ma {}, Pe_M {}, Ra {}, Bo {}; losses/absorbed: convection {}, radiation {}\n",
+                e.metal,
                 e.peak_temperature,
                 e.solidus,
                 e.boiling,
@@ -447,6 +456,27 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
 /// The plan of a case (coupled: CASE/CFD; stand-alone slmFoam: CASE).
 pub fn plan_of(env: &Environment, case: &Path) -> Result<Plan, CaseError> {
     Plan::of(&Scene::read(env, case)?)
+}
+
+/// The plan for `slm-couple run`: an error only under physics.auto (or for an unknown
+/// physics entry); without auto a scene the estimate cannot read runs as before, its plan
+/// None (the reason is printed).
+pub fn plan_for_run(env: &Environment, root: &Path, say: &mut dyn FnMut(&str)) -> Result<Option<Plan>, CaseError> {
+    match plan_of(env, root) {
+        Ok(p) => Ok(Some(p)),
+        Err(e) => {
+            let cfd = scene::cfd_dir(root)?;
+            let slm = crate::foamdict::FoamDict::open(env, &cfd.join("constant/slmProperties"))?;
+            let auto = slm.switch("physics/auto").unwrap_or(Some(true)).unwrap_or(false);
+            let unknown = matches!(&e, CaseError::Entry { entry, .. } if entry.starts_with("physics/"));
+            if auto || unknown {
+                Err(e)
+            } else {
+                say(&format!("plan: no estimate ({e}); the switches of slmProperties as given"));
+                Ok(None)
+            }
+        }
+    }
 }
 
 /// Write CFD/constant/physicsPlan (auto only); returns its path.

@@ -171,7 +171,8 @@ pub fn cfd_dir(root: &Path) -> Result<PathBuf, CaseError> {
     if !root.is_dir() {
         return Err(CaseError::NoCase(root.to_path_buf()));
     }
-    let cfd = if root.join("CFD").is_dir() { root.join("CFD") } else { root.to_path_buf() };
+    let root = root.canonicalize().map_err(|_| CaseError::NoCase(root.to_path_buf()))?;
+    let cfd = if root.join("CFD").is_dir() { root.join("CFD") } else { root.clone() };
     if !cfd.join("constant/slmProperties").is_file() {
         return Err(CaseError::Missing { path: cfd, what: "constant/slmProperties (the scene's physics, laser and metal)".into() });
     }
@@ -307,7 +308,7 @@ impl Scene {
 
         let free_surface = free_surface(env, &cfd)?;
         let coupling = cfd.join("constant/couplingProperties");
-        let particles = root.join("CFD").is_dir() && coupling.is_file() && FoamDict::open(env, &coupling)?.switch("dem")?.unwrap_or(true);
+        let particles = cfd.ends_with("CFD") && coupling.is_file() && FoamDict::open(env, &coupling)?.switch("dem")?.unwrap_or(true);
 
         let cells = mesh_cells(env, &cfd)?.map(|(n, _)| n);
         let (extent, dx) = match block_geometry(env, &cfd)? {

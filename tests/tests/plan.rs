@@ -1,0 +1,223 @@
+//! Issue 14: only the effects a scene calls for. `slm-couple plan` decides each term from
+//! the scene's numbers under `physics { auto yes; }` (docs/physics-auto.md); a term left
+//! off for boiling is switched on by slmFoam when the metal's surface reaches it.
+
+use slm_tests::*;
+use std::path::{Path, PathBuf};
+use std::process::Output;
+
+/// `slm-couple plan CASE` (and its text).
+fn plan(case: &Path) -> (Output, String) {
+    let o = run(&["plan", case.to_str().unwrap()]);
+    let t = text(&o);
+    (o, t)
+}
+
+/// The state column of a term's line (`TERM  on|off|on-when(boiling)  by: reason`).
+fn state<'a>(plan: &'a str, term: &str) -> &'a str {
+    plan.lines()
+        .find_map(|l| {
+            let mut w = l.split_whitespace();
+            (w.next() == Some(term)).then(|| w.next()).flatten()
+        })
+        .unwrap_or_else(|| panic!("no line for {term} in the plan:\n{plan}"))
+}
+
+fn auto_only(slm_properties: &Path) {
+    set_entry(slm_properties, "physics", "{ auto yes; }");
+}
+
+#[test]
+fn the_eagar_tsai_scene_is_conduction_only() {
+    // the metal fills the domain (no free surface), no particles: the pool melts (latent
+    // heat) but nothing drives a flow
+    let (_d, case) = scratch_case("validation/eagarTsai");
+    auto_only(&case.join("constant/slmProperties"));
+    let (o, t) = plan(&case);
+    assert!(o.status.success(), "{t}");
+    for term in ["flow", "surfaceTension", "marangoni", "recoil", "darcy", "buoyancy", "dem"] {
+        assert_eq!(state(&t, term), "off", "{term}:\n{t}");
+    }
+    assert_eq!(state(&t, "energy"), "on", "{t}");
+    assert_eq!(state(&t, "latentHeat"), "on", "the estimated pool melts:\n{t}");
+    assert!(t.contains("no free surface"), "the reason is not given:\n{t}");
+}
+
+#[test]
+fn the_300_w_paper_track_has_flow_marangoni_and_recoil() {
+    let (_d, case) = scratch_case("paper/singleTrack");
+    auto_only(&case.join("CFD/constant/slmProperties"));
+    let (o, t) = plan(&case);
+    assert!(o.status.success(), "{t}");
+    assert_eq!(state(&t, "flow"), "on", "{t}");
+    assert_eq!(state(&t, "marangoni"), "on", "{t}");
+    assert!(matches!(state(&t, "recoil"), "on" | "on-when(boiling)"), "{t}");
+    assert_eq!(state(&t, "dem"), "on", "{t}");
+    // the estimate behind it: 300 W x 0.27 on a 70 um beam boils (docs/physics-auto.md)
+    assert!(t.contains("eta P 81"), "{t}");
+}
+
+#[test]
+fn an_explicit_switch_beside_auto_is_the_users() {
+    let (_d, case) = scratch_case("validation/eagarTsai");
+    set_entry(&case.join("constant/slmProperties"), "physics", "{ auto yes; latentHeat off; }");
+    let (o, t) = plan(&case);
+    assert!(o.status.success(), "{t}");
+    let line = t.lines().find(|l| l.starts_with("latentHeat")).unwrap();
+    assert!(line.contains("off") && line.contains("user") && line.contains("auto: on"), "{line}");
+}
+
+#[test]
+fn auto_with_an_unknown_term_is_refused() {
+    let (_d, case) = scratch_case("validation/eagarTsai");
+    set_entry(&case.join("constant/slmProperties"), "physics", "{ auto yes; recoill on; }");
+    let (o, t) = plan(&case);
+    assert_eq!(o.status.code(), Some(2), "{t}");
+    assert!(t.contains("slmProperties") && t.contains("physics/recoill") && t.contains("did you mean 'recoil'"), "{t}");
+}
+
+#[test]
+fn a_boiling_trigger_out_of_range_is_refused() {
+    let (_d, case) = scratch_case("validation/eagarTsai");
+    set_entry(&case.join("constant/slmProperties"), "physics", "{ auto yes; boilingTrigger 1.5; }");
+    let (o, t) = plan(&case);
+    assert_eq!(o.status.code(), Some(2), "{t}");
+    assert!(t.contains("slmProperties") && t.contains("physics/boilingTrigger") && t.contains("[0.5, 1]"), "{t}");
+}
+
+/// A coupled case without particles (dem no) made of the bare-plate scene, `edit` applied.
+fn bare_plate_run_case(dir: &Path, name: &str, edit: impl Fn(&Path)) -> PathBuf {
+    let root = dir.join(name);
+    let cfd = root.join("CFD");
+    copy_tree(&repo().join("tutorials/validation/barePlate"), &cfd);
+    std::fs::remove_file(cfd.join("Allpre")).ok();
+    let cp = cfd.join("constant/couplingProperties");
+    std::fs::write(
+        &cp,
+        "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\ncouplingInterval 5e-5;\ndem no;\n",
+    )
+    .unwrap();
+    edit(&cfd);
+    root
+}
+
+/// Set `name value;` of a blockMeshDict macro line (foamDictionary -set would write the
+/// expanded vertices back and freeze them).
+fn set_macro(file: &Path, name: &str, value: &str) {
+    let text = std::fs::read_to_string(file).unwrap();
+    let mut found = false;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if !found && l.split_whitespace().next() == Some(name) && l.trim_end().ends_with(';') {
+                found = true;
+                format!("{name} {value};")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    assert!(found, "no macro {name} in {}", file.display());
+    std::fs::write(file, out.join("\n") + "\n").unwrap();
+}
+
+fn run_case(root: &Path) -> (Output, String) {
+    let o = run(&["run", root.to_str().unwrap()]);
+    let t = text(&o);
+    (o, t)
+}
+
+/// A 30 um Ti-6Al-4V foil on an insulated bottom (10 um cells, 20 um of gas above), 22 W
+/// at 0.3 m/s: the Eagar-Tsai half-space says 2631 K (below 0.9 T_boil = 2820 K), but the
+/// foil keeps the heat the half-space would conduct down.
+fn foil_case(dir: &Path) -> PathBuf {
+    bare_plate_run_case(dir, "foil", |cfd| {
+        let b = cfd.join("system/blockMeshDict");
+        for (k, v) in [("nx", "40"), ("ny", "12"), ("nz", "5"), ("xmax", "0.4"), ("ymax", "0.12"), ("zmin", "-0.03"), ("zmax", "0.02")] {
+            set_macro(&b, k, v);
+        }
+        let s = cfd.join("constant/slmProperties");
+        auto_only(&s);
+        set_entry(&s, "laser/power", "22");
+        set_entry(&s, "laser/path/start", "(5e-5 0)");
+        set_entry(&s, "laser/path/end", "(3.5e-4 0)");
+        set_entry(&s, "laser/path/speed", "0.3");
+        // what recoil reads (Table 1; materialProperties Ti6Al4V)
+        for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
+            set_entry(&s, &format!("flow/{k}"), v);
+        }
+        let c = cfd.join("system/controlDict");
+        set_entry(&c, "endTime", "1e-3");
+        set_entry(&c, "writeInterval", "1e-3");
+    })
+}
+
+#[test]
+fn recoil_left_off_by_the_estimate_switches_on_when_the_foil_boils() {
+    let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let root = foil_case(d.path());
+    let (o, p) = plan(&root);
+    assert!(o.status.success(), "{p}");
+    assert_eq!(state(&p, "recoil"), "on-when(boiling)", "the estimate must leave recoil off:\n{p}");
+    assert_eq!(state(&p, "evaporation"), "on-when(boiling)", "{p}");
+
+    let (o, t) = run_case(&root);
+    assert!(o.status.success(), "{t}");
+    let log = std::fs::read_to_string(root.join("log.slmFoam")).unwrap();
+    let line = log.lines().find(|l| l.starts_with("Physics trigger: recoil on at t = ")).unwrap_or_else(|| panic!("recoil never triggered; the run:\n{t}"));
+    let s = summary(&root);
+    let trig = s["plan"]["triggered"].as_array().unwrap();
+    let r = trig.iter().find(|x| x["term"] == "recoil").unwrap_or_else(|| panic!("summary.json has no triggered recoil: {trig:?}"));
+    let (time, value, threshold) = (r["time"].as_f64().unwrap(), r["value"].as_f64().unwrap(), r["threshold"].as_f64().unwrap());
+    assert!(time > 0.0 && time < 1e-3, "{line}");
+    assert!((threshold - 0.9 * 3133.0).abs() < 0.5, "{line}");
+    assert!(value >= threshold, "{line}");
+    assert!(trig.iter().any(|x| x["term"] == "evaporation"), "{trig:?}");
+    assert!(t.contains("physics trigger: recoil switched on at t ="), "the driver does not say it:\n{t}");
+    // the ledger closes over the switch (evaporation booked from its first step)
+    let ledger = s["steps"].as_array().unwrap().last().unwrap()["ledger_error"].as_f64().unwrap();
+    eprintln!("{line}; ledger error {ledger:e}");
+    assert!(ledger.abs() < 0.01, "ledger error {ledger} after the trigger");
+}
+
+/// The bare plate at 12 W (Eagar-Tsai peak 1375 K: below the solidus), a coupled case
+/// without particles: under auto, and with every term on.
+fn cold_plate_case(dir: &Path, name: &str, physics: &str) -> PathBuf {
+    bare_plate_run_case(dir, name, |cfd| {
+        let s = cfd.join("constant/slmProperties");
+        set_entry(&s, "physics", physics);
+        set_entry(&s, "laser/power", "12");
+        for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
+            set_entry(&s, &format!("flow/{k}"), v);
+        }
+    })
+}
+
+#[test]
+fn a_cold_plate_under_auto_gives_the_peak_of_every_term_on() {
+    let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let auto = cold_plate_case(d.path(), "auto", "{ auto yes; }");
+    let all = cold_plate_case(
+        d.path(),
+        "allOn",
+        "{ energy on; laser on; attenuation off; latentHeat on; convection on; radiation on; evaporation on; flow on; buoyancy on; surfaceTension on; marangoni on; recoil on; darcy on; }",
+    );
+    let (o, p) = plan(&auto);
+    assert!(o.status.success(), "{p}");
+    assert_eq!(state(&p, "flow"), "off", "{p}");
+    let mut peak = Vec::new();
+    let mut cpu = Vec::new();
+    for root in [&auto, &all] {
+        let (o, t) = run_case(root);
+        assert!(o.status.success(), "{t}");
+        let s = summary(root);
+        peak.push(s["scene"]["run"]["peak_metal_temperature"].as_f64().unwrap());
+        let c: f64 = s["programs"]["slmFoam"]["user_cpu_seconds"].as_array().unwrap().iter().filter_map(|v| v.as_f64()).sum();
+        cpu.push(c);
+    }
+    let ratio = cpu[1] / cpu[0];
+    println!("cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}", peak[0], peak[1], cpu[0], cpu[1]);
+    eprintln!("cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}", peak[0], peak[1], cpu[0], cpu[1]);
+    assert!(peak[1] < 1878.0, "the all-on run melts ({} K): not a conduction scene", peak[1]);
+    assert!((peak[0] - peak[1]).abs() <= 0.01 * peak[1], "peak {} K under auto against {} K all on", peak[0], peak[1]);
+}
