@@ -127,21 +127,20 @@ fn run_case(root: &Path) -> (Output, String) {
     (o, t)
 }
 
-/// A 30 um Ti-6Al-4V foil on an insulated bottom (10 um cells, 20 um of gas above), 22 W
-/// at 0.3 m/s: the Eagar-Tsai half-space says 2631 K (below 0.9 T_boil = 2820 K), but the
-/// foil keeps the heat the half-space would conduct down.
+/// A 30 um Ti-6Al-4V foil on an insulated bottom (0.25 x 0.1 mm, 10 um cells, 20 um of gas
+/// above), 22 W at 0.3 m/s, two passes 20 um apart: the Eagar-Tsai estimate (one pass on a
+/// half-space at T0) says 2631 K, below 0.9 T_boil = 2820 K, but the foil keeps the heat
+/// of the first pass, which the half-space would conduct away.
 fn foil_case(dir: &Path) -> PathBuf {
     bare_plate_run_case(dir, "foil", |cfd| {
         let b = cfd.join("system/blockMeshDict");
-        for (k, v) in [("nx", "40"), ("ny", "12"), ("nz", "5"), ("xmax", "0.4"), ("ymax", "0.12"), ("zmin", "-0.03"), ("zmax", "0.02")] {
+        for (k, v) in [("nx", "25"), ("ny", "10"), ("nz", "5"), ("xmax", "0.25"), ("ymax", "0.1"), ("zmin", "-0.03"), ("zmax", "0.02")] {
             set_macro(&b, k, v);
         }
         let s = cfd.join("constant/slmProperties");
         auto_only(&s);
         set_entry(&s, "laser/power", "22");
-        set_entry(&s, "laser/path/start", "(5e-5 0)");
-        set_entry(&s, "laser/path/end", "(3.5e-4 0)");
-        set_entry(&s, "laser/path/speed", "0.3");
+        set_entry(&s, "laser/path", "{ type tracks; start (5e-5 0); end (2e-4 0); speed 0.3; nTracks 2; hatch 2e-5; bidirectional yes; }");
         // what recoil reads (Table 1; materialProperties Ti6Al4V)
         for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
             set_entry(&s, &format!("flow/{k}"), v);
@@ -211,7 +210,7 @@ fn a_cold_plate_under_auto_gives_the_peak_of_every_term_on() {
         let (o, t) = run_case(root);
         assert!(o.status.success(), "{t}");
         let s = summary(root);
-        peak.push(s["scene"]["run"]["peak_metal_temperature"].as_f64().unwrap());
+        peak.push(s["scene"]["peak_metal_temperature"].as_f64().unwrap());
         let c: f64 = s["programs"]["slmFoam"]["user_cpu_seconds"].as_array().unwrap().iter().filter_map(|v| v.as_f64()).sum();
         cpu.push(c);
     }
