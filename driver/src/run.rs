@@ -228,7 +228,11 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     }
     // The physics plan (physics.auto: the scene's numbers decide the terms; slmFoam reads
     // CFD/constant/physicsPlan, rewritten at every run)
-    let plan = crate::plan::plan_for_run(&env, &case.root, &mut |s: &str| eprintln!("slm-couple: {s}"))?;
+    let plan = crate::plan::plan_for_run(&env, &case.root, &mut |s: &str| {
+        if !opts.quiet {
+            eprintln!("slm-couple: {s}")
+        }
+    })?;
     if let Some(p) = &plan {
         crate::plan::write_physics_plan(p, &case.cfd)?;
     }

@@ -458,9 +458,9 @@ pub fn plan_of(env: &Environment, case: &Path) -> Result<Plan, CaseError> {
     Plan::of(&Scene::read(env, case)?)
 }
 
-/// The plan for `slm-couple run`: an error only under physics.auto (or for an unknown
-/// physics entry); without auto a scene the estimate cannot read runs as before, its plan
-/// None (the reason is printed).
+/// The plan for `slm-couple run`: an error only under physics.auto; without auto a scene
+/// the estimate cannot read runs as before (slmFoam -checkCase judges its dictionaries),
+/// its plan None (the reason is printed).
 pub fn plan_for_run(env: &Environment, root: &Path, say: &mut dyn FnMut(&str)) -> Result<Option<Plan>, CaseError> {
     match plan_of(env, root) {
         Ok(p) => Ok(Some(p)),
@@ -468,8 +468,8 @@ pub fn plan_for_run(env: &Environment, root: &Path, say: &mut dyn FnMut(&str)) -
             let cfd = scene::cfd_dir(root)?;
             let slm = crate::foamdict::FoamDict::open(env, &cfd.join("constant/slmProperties"))?;
             let auto = slm.switch("physics/auto").unwrap_or(Some(true)).unwrap_or(false);
-            let unknown = matches!(&e, CaseError::Entry { entry, .. } if entry.starts_with("physics/"));
-            if auto || unknown {
+            // without auto slmFoam -checkCase reports a bad physics entry, as before
+            if auto {
                 Err(e)
             } else {
                 say(&format!("plan: no estimate ({e}); the switches of slmProperties as given"));
