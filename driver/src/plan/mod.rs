@@ -360,8 +360,12 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
                 (Off, "no laser absorbed".into())
             }
         }
-        // a model choice (Beer-Lambert or surface absorption), not an effect
-        "attenuation" => (Off, "a model choice, not an effect: slmFoam's default (surface absorption)".into()),
+        // a model choice (Beer-Lambert or surface absorption), not an effect: the laser's
+        // `absorption` entry says which, and slmFoam wants the switch to agree with it
+        "attenuation" => match laser {
+            Some(l) if l.beer_lambert => (On, "a model choice, not an effect: laser.absorption paperBeerLambert".into()),
+            _ => (Off, "a model choice, not an effect: surface absorption (laser.absorption, or slmFoam's default)".into()),
+        },
         "latentHeat" => {
             if melts {
                 (On, format!("{peak} >= {MELT_MARGIN} x T_solidus = {:.0} K", MELT_MARGIN * e.solidus))
@@ -537,7 +541,7 @@ mod tests {
             auto: true,
             user: BTreeMap::new(),
             boiling_trigger: 0.9,
-            laser: Some(Laser { power, radius: 50e-6, absorptivity: 0.35, speed: 0.6 }),
+            laser: Some(Laser { power, radius: 50e-6, absorptivity: 0.35, speed: 0.6, beer_lambert: false }),
             metal: Some(ti64()),
             t0: 298.0,
             losses: Some(Losses { h: 19.0, emissivity: 0.4, t_ref: 298.0 }),

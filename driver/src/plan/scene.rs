@@ -113,6 +113,8 @@ pub struct Laser {
     pub absorptivity: f64,
     /// Slowest scan speed of the path, m/s (a table path: its slowest segment).
     pub speed: f64,
+    /// laser.absorption paperBeerLambert (needs physics.attenuation on).
+    pub beer_lambert: bool,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -264,7 +266,8 @@ impl Scene {
                     Some("table") => table_speed(&slm.value("laser/path/points")?.unwrap_or_default()),
                     _ => 0.0,
                 };
-                Some(Laser { power, radius, absorptivity, speed })
+                let beer_lambert = slm.value("laser/absorption")?.as_deref() == Some("paperBeerLambert");
+                Some(Laser { power, radius, absorptivity, speed, beer_lambert })
             }
         };
 
