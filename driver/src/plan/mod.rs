@@ -412,6 +412,10 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
             let small = e.bond_number < BUOYANCY_RATIO && e.rayleigh_number < BUOYANCY_RATIO * e.marangoni_number.max(1.0);
             if !heated {
                 (On, "no laser: slmFoam's default for the isothermal flow".into())
+            } else if s.particles {
+                // the fluids' hydrostatic pressure is the particles' Archimedes force
+                // against the DEM's gravity (a powder particle in the melt nearly floats)
+                (On, format!("particles: the fluids' hydrostatic pressure carries them against the DEM's gravity (Bond {} alone would say off)", g(e.bond_number)))
             } else if small {
                 (Off, format!("Bond {} and Ra {} / Ma {} below {BUOYANCY_RATIO}", g(e.bond_number), g(e.rayleigh_number), g(e.marangoni_number)))
             } else {
@@ -595,6 +599,14 @@ mod tests {
         assert!(p.estimate.peak_temperature > 0.9 * 3133.0);
         assert_eq!(p.state("recoil"), State::On);
         assert_eq!(p.state("evaporation"), State::On);
+    }
+
+    #[test]
+    fn particles_keep_the_buoyancy() {
+        let mut s = scene(34.0, true);
+        s.particles = true;
+        let p = Plan::of(&s).unwrap();
+        assert_eq!(p.state("buoyancy"), State::On, "{}", p.render(Path::new("x")));
     }
 
     #[test]
