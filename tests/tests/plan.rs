@@ -220,3 +220,23 @@ fn a_cold_plate_under_auto_gives_the_peak_of_every_term_on() {
     assert!(peak[1] < 1878.0, "the all-on run melts ({} K): not a conduction scene", peak[1]);
     assert!((peak[0] - peak[1]).abs() <= 0.01 * peak[1], "peak {} K under auto against {} K all on", peak[0], peak[1]);
 }
+
+#[test]
+fn slm_foam_under_auto_without_a_plan_says_how_to_write_one() {
+    // stand-alone slmFoam reads constant/physicsPlan under auto; `plan --write` makes it
+    let (_d, case) = scratch_case("validation/eagarTsai");
+    let o = foam_in(&case, Path::new("sh"), &["./Allpre"]);
+    assert!(o.status.success(), "Allpre: {}", text(&o));
+    auto_only(&case.join("constant/slmProperties"));
+    set_entry(&case.join("system/controlDict"), "endTime", "1.25e-5");
+    let o = foam_in(&case, &slm_foam(), &[]);
+    let t = text(&o);
+    assert!(!o.status.success(), "slmFoam ran without a plan:\n{t}");
+    assert!(t.contains("physicsPlan") && t.contains("slm-couple plan CASE --write") && t.contains("slmProperties"), "{t}");
+    let o = run(&["plan", case.to_str().unwrap(), "--write"]);
+    assert!(o.status.success(), "{}", text(&o));
+    let o = foam_in(&case, &slm_foam(), &[]);
+    let t = text(&o);
+    assert!(o.status.success(), "slmFoam with the plan:\n{t}");
+    assert!(t.contains("auto: constant/physicsPlan") && t.contains("Active terms: 3(energy laser latentHeat)"), "{t}");
+}
