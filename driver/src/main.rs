@@ -12,6 +12,7 @@ mod foamdict;
 mod liggghts_script;
 mod powder;
 mod pictures;
+mod plan;
 mod post;
 mod preprocess;
 mod results;
@@ -78,6 +79,17 @@ enum Cmd {
     /// What accuracy costs: run a copy of the case for each combination of --vary values,
     /// tabulate the metrics against wall and core-seconds (study.json, study.md, study.png)
     Study(study::StudyOptions),
+    /// Print which physical terms a case uses and why, from its own numbers (physics.auto,
+    /// docs/physics-auto.md): one line per term `TERM on|off|on-when(trigger)  reason`, plus
+    /// the estimated cells, steps and cost; nothing is run
+    Plan {
+        /// The case (a coupled case with CFD/, or a stand-alone slmFoam case)
+        case: PathBuf,
+        /// Also write CFD/constant/physicsPlan, what slmFoam reads with physics.auto yes
+        /// (`slm-couple run` writes it itself)
+        #[arg(long)]
+        write: bool,
+    },
     /// Run benchmarks; one line per figure
     Bench {
         /// Names (default: all); see --list
@@ -112,6 +124,7 @@ fn main() {
                 report(verify::validations::run(&names, quick, &set))
             }
         }
+        Cmd::Plan { case, write } => report(plan::plan_command(&case, write)),
         Cmd::Powder(o) => report(powder::powder(&o).map(|_| ())),
         Cmd::Study(o) => report(study::study(&o)),
         Cmd::DemProbe { kind, case, np, n } => verify::validations::dem::probe_main(&kind, &case, np, n),
