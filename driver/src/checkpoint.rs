@@ -14,7 +14,7 @@
 
 use crate::case::Case;
 use crate::error::Failure;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fs::{self, File};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -28,7 +28,7 @@ pub fn dir(case_root: &Path) -> PathBuf {
 }
 
 /// One particle deleted by melting, as the driver passed it to the DEM.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MeltRecord {
     pub step: i64,
     pub id: i64,
@@ -37,18 +37,63 @@ pub struct MeltRecord {
     pub x: [f64; 3],
 }
 
-/// The driver's part of a checkpoint (state.json).
+/// The hydrodynamic load of one particle as the DEM got it at the last step (a LIGGGHTS
+/// restart does not hold it; the continued run sends it before its first ADVANCE).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+pub struct LoadRecord {
+    pub id: i64,
+    pub force: [f64; 3],
+    pub torque: [f64; 3],
+}
+
+/// The driver's part of a checkpoint (state.json). A field added later must be optional
+/// (`#[serde(default)]` in SavedState), so that older checkpoints still read.
 #[derive(Debug, Serialize)]
 pub struct DriverState<'a> {
     /// Coupling steps completed; the restart continues with this step index.
     pub steps_completed: i64,
     /// Simulated time at the end of the last completed step, s.
     pub t_completed: f64,
+    /// The coupling interval the next step would take, s (fixed today; the place for an
+    /// adaptive one).
+    pub coupling_interval: f64,
+    /// slmFoam's time directory of the checkpoint (under CFD/ or CFD/processorN/).
+    pub cfd_time: &'a str,
     /// The LIGGGHTS ids of the particles at the end of the last step (melted ones removed).
     pub particle_ids: Vec<i64>,
+    /// Their loads, as the DEM applies them from the next DEM step on.
+    pub loads: Vec<LoadRecord>,
     pub melt_events: &'a [MeltRecord],
     /// The summary so far, as summary.json would have it.
     pub summary: &'a crate::summary::Summary,
+}
+
+/// state.json as a continued run reads it.
+#[derive(Debug, Deserialize)]
+pub struct SavedState {
+    pub steps_completed: i64,
+    pub t_completed: f64,
+    #[serde(default)]
+    pub coupling_interval: Option<f64>,
+    pub cfd_time: String,
+    pub particle_ids: Vec<i64>,
+    pub loads: Vec<LoadRecord>,
+    pub melt_events: Vec<MeltRecord>,
+    pub summary: crate::summary::SavedSummary,
+}
+
+impl SavedState {
+    pub fn read(dir: &Path) -> Result<SavedState, Failure> {
+        let file = dir.join("state.json");
+        let text = fs::read_to_string(&file).map_err(|e| Failure::from(crate::error::CaseError::File { file: file.clone(), message: format!("cannot read: {e}") }))?;
+        serde_json::from_str(&text).map_err(|e| {
+            crate::error::CaseError::File {
+                file,
+                message: format!("not the driver state of a checkpoint: {e} (expected steps_completed, t_completed, cfd_time, particle_ids, loads, melt_events, summary)"),
+            }
+            .into()
+        })
+    }
 }
 
 /// Complete checkpoints of a case as (steps, folder), oldest first.
@@ -141,7 +186,7 @@ impl Pending {
 
 /// The time directory in `dir` that slmFoam wrote for the time `t`: the one nearest to `t`,
 /// and nearer than half a coupling step (a name has only timePrecision digits, default 6).
-fn time_dir_at(dir: &Path, t: f64, coupling_interval: f64) -> Option<String> {
+pub fn time_dir_at(dir: &Path, t: f64, coupling_interval: f64) -> Option<String> {
     fs::read_dir(dir)
         .ok()?
         .flatten()
@@ -156,7 +201,7 @@ fn time_dir_at(dir: &Path, t: f64, coupling_interval: f64) -> Option<String> {
         .map(|(_, n)| n)
 }
 
-fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
+pub fn copy_tree(from: &Path, to: &Path) -> std::io::Result<()> {
     fs::create_dir_all(to)?;
     for e in fs::read_dir(from)? {
         let e = e?;

@@ -90,6 +90,44 @@ pub fn restart_files(script: &Path) -> Result<Vec<(usize, String)>, CaseError> {
         .collect())
 }
 
+/// Can a run with this script be continued from a LIGGGHTS restart? Its particles must
+/// come from `read_restart` (slm-dem reads the checkpoint's restart there instead); a
+/// script that creates particles itself would create them again.
+pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
+    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
+        file: script.to_path_buf(),
+        message: format!("cannot read: {e}"),
+    })?;
+    let lines = logical_lines(&text);
+    let creates: Vec<String> = lines
+        .iter()
+        .filter_map(|(n, l)| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            let what = match w.as_slice() {
+                ["create_atoms", ..] => "create_atoms",
+                ["read_data", ..] => "read_data",
+                ["read_dump", ..] => "read_dump",
+                ["fix", _, _, style, ..] if style.starts_with("insert/") => "an insertion fix",
+                _ => return None,
+            };
+            Some(format!("line {n}: {what}"))
+        })
+        .collect();
+    let reads = lines.iter().any(|(_, l)| l.split_whitespace().next() == Some("read_restart"));
+    if !creates.is_empty() || !reads {
+        return Err(CaseError::File {
+            file: script.to_path_buf(),
+            message: format!(
+                "--restart: this DEM script cannot be continued from a checkpoint: {}; a continued run reads the \
+                 checkpoint's LIGGGHTS restart where the script says read_restart, so its particles must come from \
+                 read_restart alone (docs/run-control.md)",
+                if creates.is_empty() { "it has no read_restart".to_string() } else { format!("it creates particles ({})", creates.join(", ")) }
+            ),
+        });
+    }
+    Ok(())
+}
+
 fn expand(value: &str, vars: &HashMap<String, String>) -> String {
     let name = value
         .strip_prefix("${")
@@ -115,5 +153,18 @@ mod tests {
         assert_eq!(timestep(&p).unwrap(), 2e-7);
         std::fs::write(&p, "run 10\n").unwrap();
         assert!(timestep(&p).is_err());
+    }
+
+    #[test]
+    fn only_a_script_whose_particles_come_from_read_restart_can_be_continued() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("in");
+        std::fs::write(&p, "read_restart bed/restart.bed # the bed\nfix cfd all couple/cfd couple_every 0 mpi\n").unwrap();
+        assert!(check_continuable(&p).is_ok());
+        std::fs::write(&p, "create_box 1 domain\nfix ins all insert/pack seed 1\n").unwrap();
+        let e = check_continuable(&p).unwrap_err().to_string();
+        assert!(e.contains("line 2: an insertion fix") && e.contains("read_restart"), "{e}");
+        std::fs::write(&p, "read_restart a\ncreate_atoms 1 single 0 0 0\n").unwrap();
+        assert!(check_continuable(&p).unwrap_err().to_string().contains("line 2: create_atoms"));
     }
 }

@@ -99,8 +99,10 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     out
 }
 
-/// Check the case may be written to; with `overwrite`, remove what an earlier run wrote.
-pub fn prepare(case: &Case, overwrite: bool) -> Result<Manifest, CaseError> {
+/// Check the case may be written to; with `overwrite`, remove what an earlier run wrote;
+/// `continuing` (run --restart): the earlier run's results are those of the run being
+/// continued, and stay.
+pub fn prepare(case: &Case, overwrite: bool, continuing: bool) -> Result<Manifest, CaseError> {
     let manifest = Manifest::load(&case.root);
     let existing = existing_outputs(case);
     let foreign: Vec<&String> = existing.iter().filter(|p| !manifest.written.contains(*p)).collect();
@@ -110,6 +112,9 @@ pub fn prepare(case: &Case, overwrite: bool) -> Result<Manifest, CaseError> {
             case.root.display(),
             foreign.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
         )));
+    }
+    if continuing {
+        return Ok(manifest);
     }
     if !existing.is_empty() && !overwrite {
         return Err(CaseError::Results(format!(

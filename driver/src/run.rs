@@ -210,9 +210,12 @@ fn indent(s: &str) -> String {
 pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     let env = Environment::discover();
     let case = Case::load(&env, &opts.case, &opts.overrides)?;
-    if opts.restart {
-        restart_checkpoint(&case)?;
+    if opts.restart && opts.overwrite {
+        return Err(Failure::Environment(
+            "--restart continues the run whose results are in the case; --overwrite would remove them (and its checkpoints): pass one of them".into(),
+        ));
     }
+    let resume = if opts.restart { Some(restart_checkpoint(&case)?) } else { None };
     let slm_foam = env.slm_foam.clone().ok_or_else(|| {
         Failure::Environment("slmFoam is not built; run scripts/setup.sh (see slm-couple doctor)".into())
     })?;
@@ -227,7 +230,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         crate::solver::hostfile_hosts(h)?;
     }
     crate::preprocess::check_case(&env, &case, &slm_foam)?;
-    let mut manifest = results::prepare(&case, opts.overwrite)?;
+    let mut manifest = results::prepare(&case, opts.overwrite, resume.is_some())?;
     let quiet = opts.quiet;
     let mut say = |s: &str| {
         if !quiet {
@@ -243,7 +246,24 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         case.cfd_procs,
         if case.dem { format!("slm-dem on {} rank(s)", case.dem_procs) } else { "no DEM (dem no)".into() }
     ));
-    crate::preprocess::prepare_cfd(&env, &case, &mut manifest, &mut say)?;
+    match &resume {
+        // the mesh and the decomposition of the run being continued stay; its time
+        // directory comes from the checkpoint
+        Some(r) => {
+            if case.cfd_procs > 1 && !case.cfd.join("processor0/constant").is_dir() {
+                crate::preprocess::prepare_cfd(&env, &case, &mut manifest, &mut say)?;
+            }
+            restore_cfd_time(&case, r)?;
+            say(&format!(
+                "continuing from {} (after coupling step {}, t = {:.6e} s, CFD time {})",
+                r.dir.display(),
+                r.state.steps_completed,
+                r.state.t_completed,
+                r.state.cfd_time
+            ));
+        }
+        None => crate::preprocess::prepare_cfd(&env, &case, &mut manifest, &mut say)?,
+    }
 
     // Results the solvers write: time directories appear as they go; record them after.
     manifest.record("log.slmFoam")?;
@@ -256,7 +276,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         for p in results::RUN_PICTURES {
             manifest.record(format!("pictures/{p}"))?;
         }
-        manifest.record(format!("DEM/log.{}", case.dem_script.file_name().unwrap().to_string_lossy()))?;
+        manifest.record(format!("DEM/{}", dem_log_name(&case, resume.as_ref())))?;
     }
     for r in 1..case.cfd_procs.max(case.dem_procs) {
         manifest.record(format!("log.slmFoam.{r}"))?;
@@ -281,6 +301,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             pid_dir: pid_dir.clone(),
             map_by: opts.map_by.clone(),
             hostfile: opts.hostfile.clone(),
+            append_log: resume.is_some(),
         };
         let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;
         s.read_pids(Duration::from_secs(5));
@@ -290,6 +311,9 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     let mut cfd_args = vec!["-case".to_string(), case.cfd.to_string_lossy().to_string()];
     if case.cfd_procs > 1 {
         cfd_args.push("-parallel".into());
+    }
+    if let Some(r) = &resume {
+        cfd_args.extend(["-restartFrom".to_string(), r.state.cfd_time.clone()]);
     }
     let cfd = Link {
         solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs, case.cfd.clone())?,
@@ -305,6 +329,21 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
                 "--script".to_string(),
                 case.dem_script.file_name().unwrap().to_string_lossy().to_string(),
             ];
+            let args = match &resume {
+                // LIGGGHTS reads the checkpoint's restart where the script says read_restart;
+                // its log of the first part stays
+                Some(r) => {
+                    let mut a = args;
+                    a.extend([
+                        "--restart".to_string(),
+                        r.dir.join("DEM/restart.dem").to_string_lossy().to_string(),
+                        "--log".to_string(),
+                        dem_log_name(&case, Some(r)),
+                    ]);
+                    a
+                }
+                None => args,
+            };
             Some(Link {
                 solver: spawn("slm-dem", p.clone(), args, case.dem_procs, case.root.clone())?,
                 host: &host,
@@ -324,10 +363,11 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         d
     });
     let mut summary = Summary::new(&case);
-    let outcome = couple(&case, cfd, dem, opts, &mut summary, &mut say);
+    let wall_before = resume.as_ref().map_or(0.0, |r| r.state.summary.wall_seconds);
+    let outcome = couple(&case, cfd, dem, opts, resume.as_ref(), t_start, &mut summary, &mut say);
     match outcome {
         Ok((mut cfd, dem)) => {
-            summary.wall_seconds = t_start.elapsed().as_secs_f64();
+            summary.wall_seconds = wall_before + t_start.elapsed().as_secs_f64();
             summary.programs.insert(
                 "driver".into(),
                 ProgramCost { ranks: 1, user_cpu_seconds: vec![Some(own_user_cpu() - cpu_start)], ..Default::default() },
@@ -355,7 +395,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         Err(e) => {
             let msg = e.to_string();
             record_time_dirs(&case, &mut manifest).ok();
-            summary.wall_seconds = t_start.elapsed().as_secs_f64();
+            summary.wall_seconds = wall_before + t_start.elapsed().as_secs_f64();
             summary.error = Some(msg.clone());
             // the run-control figures of the steps that ran (the paper scene's envelope
             // and a watchdog stop read them)
@@ -441,11 +481,14 @@ fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Fail
 
 type Links<'a> = (Link<'a>, Option<Link<'a>>);
 
+#[allow(clippy::too_many_arguments)]
 fn couple<'a>(
     case: &Case,
     mut cfd: Link<'a>,
     mut dem: Option<Link<'a>>,
     opts: &RunOptions,
+    resume: Option<&Resume>,
+    t_start: Instant,
     summary: &mut Summary,
     say: &mut dyn FnMut(&str),
 ) -> Result<Links<'a>, Failure> {
@@ -467,17 +510,48 @@ fn couple<'a>(
     }
 
     let mut particles: Vec<slm_particle> = Vec::new();
+    // the steps already run (a continued run: those of its checkpoint)
+    let first_step = resume.map_or(0, |r| r.state.steps_completed);
+    let csv = case.root.join("particles.csv");
     let mut tracks = match (&dem, case.track_interval) {
         (Some(_), n) if n > 0 => Some(
-            crate::tracks::Tracks::create(&case.root.join("particles.csv"), n)
-                .map_err(|e| Failure::output(&case.root.join("particles.csv"), format!("cannot write it: {e}")))?,
+            if resume.is_some() { crate::tracks::Tracks::resume(&csv, n, first_step) } else { crate::tracks::Tracks::create(&csv, n) }
+                .map_err(|e| Failure::output(&csv, format!("cannot write it: {e}")))?,
         ),
         _ => None,
     };
     let mut melt_events: Vec<crate::checkpoint::MeltRecord> = Vec::new();
+    if let Some(r) = resume {
+        let st = &r.state;
+        summary.steps = st.summary.steps.clone();
+        summary.first_exchange = st.summary.first_exchange.clone();
+        summary.continued = st.summary.continued.clone();
+        summary.steps_completed = st.steps_completed;
+        summary.t_completed = st.t_completed;
+        melt_events = st.melt_events.clone();
+        // The last step's loads are not in the LIGGGHTS restart: the DEM applies them
+        // from its first step on, as it would have without the stop
+        if let Some(d) = &dem {
+            let loads: Vec<slm_ffi::wire::slm_particle_force> = st
+                .loads
+                .iter()
+                .map(|l| slm_ffi::wire::slm_particle_force { id: l.id, force: l.force, torque: l.torque, ..Default::default() })
+                .collect();
+            d.send(Stamp::step(first_step - 1), &Message::Forces(loads), "the particle forces of the checkpoint")?;
+        }
+    }
     let mut progress = Progress::new(opts.progress_every, case.n_coupling_steps);
+    progress.first = first_step;
     catch_stop_signals();
-    for k in 0..case.n_coupling_steps {
+    for k in first_step..case.n_coupling_steps {
+        if let (Some(r), true) = (resume, k == first_step) {
+            summary.continued.push(crate::summary::Continued {
+                from_step: k,
+                t: r.state.t_completed,
+                checkpoint: r.dir.to_string_lossy().to_string(),
+                startup_seconds: t_start.elapsed().as_secs_f64(),
+            });
+        }
         let t0 = case.start_time + k as f64 * case.coupling_interval;
         let t1 = if k + 1 == case.n_coupling_steps { case.end_time } else { t0 + case.coupling_interval };
         let step_start = Instant::now();
@@ -489,6 +563,9 @@ fn couple<'a>(
             let advance = Stamp { step: k, nsteps: case.dem_steps_per_coupling, t0, t1, flags: 0 };
             d.send(advance, &Message::Advance, "ADVANCE")?;
             particles = d.expect("particle states", Message::into_particles)?.1;
+            if let (Some(r), true) = (resume, k == first_step) {
+                check_continued_particles(d, &r.state.particle_ids, &particles)?;
+            }
             let (_, r) = d.expect("the end of the DEM step", Message::into_done)?;
             rec.dem_wall = r.wall_seconds;
             rec.dem_cpu = r.cpu_seconds;
@@ -583,6 +660,7 @@ fn couple<'a>(
         summary.steps.push(rec);
         summary.steps_completed = k + 1;
         summary.t_completed = t1;
+        summary.wall_seconds = resume.map_or(0.0, |r| r.state.summary.wall_seconds) + t_start.elapsed().as_secs_f64();
         let signal = stop_signal();
         if signal != 0 && k + 1 < case.n_coupling_steps {
             let name = if signal == libc::SIGINT { "SIGINT" } else { "SIGTERM" };
@@ -590,7 +668,7 @@ fn couple<'a>(
             summary.interrupted = Some(name.into());
             // A checkpoint that cannot be written (a full disk) must not cost the clean stop:
             // the solvers still write their state on STOP. A solver that failed fails the run.
-            match write_checkpoint(case, &cfd, dem.as_ref(), &particles, &melts, &melt_events, summary, say) {
+            match write_checkpoint(case, &cfd, dem.as_ref(), &particles, &forces, &melts, &melt_events, summary, say) {
                 Err(Failure::Output { file, message }) => {
                     eprintln!("slm-couple: warning: no checkpoint of the stop: {}: {message}", file.display())
                 }
@@ -599,7 +677,7 @@ fn couple<'a>(
             break;
         }
         if case.checkpoint_interval > 0 && (k + 1) % case.checkpoint_interval == 0 && k + 1 < case.n_coupling_steps {
-            write_checkpoint(case, &cfd, dem.as_ref(), &particles, &melts, &melt_events, summary, say)?;
+            write_checkpoint(case, &cfd, dem.as_ref(), &particles, &forces, &melts, &melt_events, summary, say)?;
         }
         if progress.due(k + 1, case.n_coupling_steps) {
             say(&progress.line(k + 1, case, t1, particles.len(), melts.len(), &rec));
@@ -618,29 +696,131 @@ fn couple<'a>(
     Ok((cfd, dem))
 }
 
-/// `--restart`: the checkpoint to continue from, or why there is none (before anything is
-/// spawned or changed).
-fn restart_checkpoint(case: &Case) -> Result<(), Failure> {
+/// A run continued from its newest complete checkpoint (`--restart`).
+pub struct Resume {
+    pub dir: PathBuf,
+    pub state: crate::checkpoint::SavedState,
+}
+
+/// `--restart`: the checkpoint to continue from, or why there is none or it does not fit
+/// the case (before anything is spawned or changed).
+fn restart_checkpoint(case: &Case) -> Result<Resume, Failure> {
+    use crate::error::CaseError;
     let dir = crate::checkpoint::dir(&case.root);
-    match crate::checkpoint::latest(&case.root) {
-        None => Err(crate::error::CaseError::Missing {
+    let Some((steps, path)) = crate::checkpoint::latest(&case.root) else {
+        return Err(CaseError::Missing {
             path: dir,
             what: "a complete checkpoint for --restart (a folder checkpoints/<steps>/ with its 'complete' marker); \
                    a run writes them every checkpointInterval coupling steps (CFD/constant/couplingProperties) and when stopped by SIGTERM or SIGINT"
                 .into(),
         }
-        .into()),
-        // What a checkpoint holds is written (docs/run-control.md); starting the solvers
-        // from it is not done yet, so the run is refused before it changes anything.
-        Some((steps, path)) => Err(crate::error::CaseError::File {
-            file: path,
-            message: format!(
-                "--restart: this checkpoint after {steps} coupling steps is complete, but continuing a run from a checkpoint \
-                 is not implemented yet (issue 11 item 4; docs/run-control.md)"
-            ),
-        }
-        .into()),
+        .into());
+    };
+    let state = crate::checkpoint::SavedState::read(&path)?;
+    let refuse = |message: String| -> Failure { CaseError::File { file: path.clone(), message: format!("--restart: {message}") }.into() };
+    if state.steps_completed != steps {
+        return Err(refuse(format!("state.json says {} coupling steps, the folder's name {steps}", state.steps_completed)));
     }
+    if steps >= case.n_coupling_steps {
+        return Err(refuse(format!(
+            "the checkpoint is after {steps} coupling steps and the case has {} (controlDict endTime): nothing is left to run",
+            case.n_coupling_steps
+        )));
+    }
+    let props = case.cfd.join("constant/couplingProperties");
+    if let Some(ci) = state.coupling_interval {
+        if (ci - case.coupling_interval).abs() > 1e-9 * ci {
+            return Err(Failure::Entry {
+                file: props,
+                entry: "couplingInterval".into(),
+                message: format!("{} s, but the checkpoint {} was written with {ci} s; a run is continued with its own coupling interval", case.coupling_interval, path.display()),
+            });
+        }
+    }
+    let t = case.start_time + steps as f64 * case.coupling_interval;
+    if (t - state.t_completed).abs() > 1e-6 * case.coupling_interval {
+        return Err(refuse(format!(
+            "the checkpoint is at t = {:e} s, but {steps} coupling steps from the case's startTime end at {t:e} s (CFD/system/controlDict startTime changed?)",
+            state.t_completed
+        )));
+    }
+    for base in cfd_time_bases(case, &path.join("CFD")) {
+        if !base.join(&state.cfd_time).is_dir() {
+            return Err(refuse(format!(
+                "no slmFoam time directory {} for slmFoam on {} rank(s) (cfdProcs); a run is continued on the CFD ranks it was written on",
+                base.join(&state.cfd_time).display(),
+                case.cfd_procs
+            )));
+        }
+    }
+    if case.dem {
+        crate::liggghts_script::check_continuable(&case.dem_script).map_err(|e| refuse(e.to_string()))?;
+        if !path.join("DEM/restart.dem").is_file() {
+            return Err(refuse("no DEM/restart.dem (LIGGGHTS writes none without particles): this checkpoint cannot continue the DEM".into()));
+        }
+    }
+    Ok(Resume { dir: path, state })
+}
+
+/// The folders that hold slmFoam's time directories under `cfd` (CFD/ or a checkpoint's
+/// CFD/): the case's processorN/ when decomposed.
+fn cfd_time_bases(case: &Case, cfd: &std::path::Path) -> Vec<PathBuf> {
+    if case.cfd_procs > 1 {
+        (0..case.cfd_procs).map(|r| cfd.join(format!("processor{r}"))).collect()
+    } else {
+        vec![cfd.to_path_buf()]
+    }
+}
+
+/// slmFoam continues from the checkpoint's copy of its time directory (put back in place
+/// of the case's, which may be gone); later time directories of the run being continued
+/// are superseded by the checkpoint and removed.
+fn restore_cfd_time(case: &Case, r: &Resume) -> Result<(), Failure> {
+    let t = r.state.t_completed;
+    for (from, to) in cfd_time_bases(case, &r.dir.join("CFD")).into_iter().zip(cfd_time_bases(case, &case.cfd)) {
+        for e in std::fs::read_dir(&to).map_err(|e| Failure::output(&to, format!("cannot read it: {e}")))?.flatten() {
+            let later = e.file_name().to_str().and_then(|n| n.parse::<f64>().ok()).is_some_and(|v| v > t + 0.5 * case.coupling_interval);
+            if later && e.path().is_dir() {
+                std::fs::remove_dir_all(e.path()).map_err(|err| Failure::output(&e.path(), format!("cannot remove this time directory after the checkpoint: {err}")))?;
+            }
+        }
+        let target = to.join(&r.state.cfd_time);
+        if target.exists() {
+            std::fs::remove_dir_all(&target).map_err(|e| Failure::output(&target, format!("cannot replace it with the checkpoint's: {e}")))?;
+        }
+        crate::checkpoint::copy_tree(&from.join(&r.state.cfd_time), &target)
+            .map_err(|e| Failure::output(&target, format!("cannot copy the checkpoint's time directory: {e}")))?;
+    }
+    Ok(())
+}
+
+/// LIGGGHTS's log (in DEM/): log.<script>; a continued part writes its own,
+/// log.<script>.from-<steps>, since LIGGGHTS truncates its log.
+fn dem_log_name(case: &Case, resume: Option<&Resume>) -> String {
+    let base = format!("log.{}", case.dem_script.file_name().unwrap().to_string_lossy());
+    match resume {
+        Some(r) => format!("{base}.from-{}", r.state.steps_completed),
+        None => base,
+    }
+}
+
+/// The DEM of a continued run holds the checkpoint's particles, no other: a script that
+/// made particles of its own besides its read_restart would double them.
+fn check_continued_particles(dem: &Link, saved: &[i64], particles: &[slm_particle]) -> Result<(), Failure> {
+    let known: std::collections::HashSet<i64> = saved.iter().copied().collect();
+    let extra: Vec<String> = particles.iter().filter(|p| !known.contains(&p.id)).take(10).map(|p| p.id.to_string()).collect();
+    if extra.is_empty() {
+        return Ok(());
+    }
+    Err(Failure::Solver {
+        program: "slm-dem".into(),
+        rank: None,
+        message: format!(
+            "the continued DEM has particles the checkpoint does not (ids {}): the script made particles besides its read_restart\n  log: {}",
+            extra.join(", "),
+            dem.solver.log.display()
+        ),
+    })
 }
 
 /// A checkpoint after the step just completed: each solver writes its state on CHECKPOINT
@@ -652,6 +832,7 @@ fn write_checkpoint(
     cfd: &Link,
     dem: Option<&Link>,
     particles: &[slm_particle],
+    forces: &[slm_ffi::wire::slm_particle_force],
     melts: &[slm_ffi::wire::slm_melt_event],
     melt_events: &[crate::checkpoint::MeltRecord],
     summary: &Summary,
@@ -674,7 +855,14 @@ fn write_checkpoint(
     let state = crate::checkpoint::DriverState {
         steps_completed: steps,
         t_completed: t,
+        coupling_interval: case.coupling_interval,
+        cfd_time: &time_name,
         particle_ids: particles.iter().map(|p| p.id).filter(|id| !gone.contains(id)).collect(),
+        loads: forces
+            .iter()
+            .filter(|f| !gone.contains(&f.id))
+            .map(|f| crate::checkpoint::LoadRecord { id: f.id, force: f.force, torque: f.torque })
+            .collect(),
         melt_events,
         summary,
     };
@@ -745,6 +933,8 @@ struct Progress {
     start: Instant,
     last: Instant,
     every: Option<i64>,
+    /// Steps done before this process started (a continued run's checkpoint)
+    first: i64,
 }
 
 impl Progress {
@@ -755,13 +945,13 @@ impl Progress {
             None if std::io::stderr().is_terminal() => None,
             None => Some((n_steps / 20).max(1)),
         };
-        Progress { start: Instant::now(), last: Instant::now() - Duration::from_secs(10), every }
+        Progress { start: Instant::now(), last: Instant::now() - Duration::from_secs(10), every, first: 0 }
     }
 
     /// A line after `done` of `n` steps?
     fn due(&mut self, done: i64, n: i64) -> bool {
         let due = done == n
-            || done == 1
+            || done == self.first + 1
             || match self.every {
                 Some(e) => done % e == 0,
                 None => self.last.elapsed() >= Duration::from_secs(1),
@@ -774,7 +964,7 @@ impl Progress {
 
     fn line(&self, done: i64, case: &Case, t1: f64, particles: usize, melted: usize, rec: &StepRecord) -> String {
         let minutes = self.start.elapsed().as_secs_f64() / 60.0;
-        let rate = if minutes > 0.0 { done as f64 / minutes } else { 0.0 };
+        let rate = if minutes > 0.0 { (done - self.first) as f64 / minutes } else { 0.0 };
         let left = (case.n_coupling_steps - done).max(0) as f64;
         let eta = if rate > 0.0 { format_duration(left / rate * 60.0) } else { "?".into() };
         format!(

@@ -24,6 +24,8 @@ pub struct SpawnSpec {
     /// Open MPI's mapping for the spawned ranks (MPI_Info key map_by).
     pub map_by: Option<String>,
     pub hostfile: Option<PathBuf>,
+    /// Append to the logs (a run continued from a checkpoint keeps the first part's).
+    pub append_log: bool,
 }
 
 pub struct Solver {
@@ -69,9 +71,10 @@ impl Solver {
         let pidf = spec.pid_dir.join(spec.name).to_string_lossy().to_string();
         script.push_str(&format!(
             "r=${{OMPI_COMM_WORLD_RANK:-0}}; echo \"$(uname -n) $$\" > {pid}.$r; \
-             if [ \"$r\" = 0 ]; then l={log}; else l={log}.$r; fi; exec \"$0\" \"$@\" > \"$l\" 2>&1",
+             if [ \"$r\" = 0 ]; then l={log}; else l={log}.$r; fi; exec \"$0\" \"$@\" {redirect} \"$l\" 2>&1",
             pid = sh_quote(&pidf),
-            log = sh_quote(&log)
+            log = sh_quote(&log),
+            redirect = if spec.append_log { ">>" } else { ">" }
         ));
         let mut args = vec!["-c".to_string(), script, spec.program.to_string_lossy().to_string()];
         args.extend(spec.args.iter().cloned());

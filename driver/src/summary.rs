@@ -2,12 +2,13 @@
 //! last particle exchange (what went from LIGGGHTS into slmFoam and what came back).
 
 use crate::case::Case;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use slm_ffi::wire::{slm_particle, slm_particle_force};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-#[derive(Debug, Default, Clone, Copy, Serialize)]
+#[derive(Debug, Default, Clone, Copy, Serialize, Deserialize)]
+#[serde(default)]
 pub struct StepRecord {
     pub step: i64,
     pub t1: f64,
@@ -139,7 +140,7 @@ pub struct ProgramCost {
     pub hosts: Vec<String>,
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ParticleExchange {
     pub id: i64,
     pub x: [f64; 3],
@@ -151,7 +152,7 @@ pub struct ParticleExchange {
     pub torque: [f64; 3],
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Exchange {
     pub step: i64,
     pub particles: Vec<ParticleExchange>,
@@ -195,8 +196,34 @@ pub struct Summary {
     pub watchdog: Option<WatchdogReport>,
     /// The signal that stopped the run after the step under way ("SIGTERM", "SIGINT").
     pub interrupted: Option<String>,
+    /// Each time the run was continued from a checkpoint (`run --restart`), in order.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub continued: Vec<Continued>,
     pub steps: Vec<StepRecord>,
     pub error: Option<String>,
+}
+
+/// One continuation of a run from its checkpoint.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Continued {
+    /// Coupling steps the checkpoint held; the continued part ran the steps from here.
+    pub from_step: i64,
+    pub t: f64,
+    pub checkpoint: String,
+    /// Wall time from the driver's start to the first continued coupling step (spawning,
+    /// LIGGGHTS reading its restart, slmFoam reading the time directory), s.
+    pub startup_seconds: f64,
+}
+
+/// The part of the summary a checkpoint's state.json gives back to a continued run (the
+/// rest is redone at its end from all the steps).
+#[derive(Debug, Default, Deserialize)]
+#[serde(default)]
+pub struct SavedSummary {
+    pub steps: Vec<StepRecord>,
+    pub first_exchange: Option<Exchange>,
+    pub wall_seconds: f64,
+    pub continued: Vec<Continued>,
 }
 
 impl Summary {

@@ -21,6 +21,30 @@ impl Tracks {
         Ok(Tracks { file, every })
     }
 
+    /// Continue the file of a run continued after `steps` coupling steps: its rows of the
+    /// steps before stay, later ones (written after the checkpoint) are superseded and go.
+    /// No file yet: a new one.
+    pub fn resume(path: &Path, every: i64, steps: i64) -> std::io::Result<Tracks> {
+        let Ok(old) = std::fs::read_to_string(path) else { return Tracks::create(path, every) };
+        let mut kept = String::from(HEADER);
+        for l in old.lines().skip(1) {
+            match l.split(',').next().and_then(|s| s.parse::<i64>().ok()) {
+                Some(k) if k < steps => {
+                    kept.push_str(l);
+                    kept.push('\n');
+                }
+                _ => {}
+            }
+        }
+        if kept.len() != old.len() {
+            let tmp = path.with_extension("csv.tmp");
+            std::fs::write(&tmp, &kept)?;
+            std::fs::rename(&tmp, path)?;
+        }
+        let file = std::fs::OpenOptions::new().append(true).open(path)?;
+        Ok(Tracks { file, every })
+    }
+
     pub fn record(&mut self, step: i64, t: f64, p: &[slm_particle], f: &[slm_particle_force]) -> std::io::Result<()> {
         if self.every <= 0 || step % self.every != 0 {
             return Ok(());

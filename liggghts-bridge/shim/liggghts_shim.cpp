@@ -177,6 +177,8 @@ struct slm_lig
     bool needSetup = true;  // next run must be a full `run N` (first run, after deletion)
     bool dead = false;      // LIGGGHTS hit Error::all / one
     bool scriptHasRestart = false;  // the script has a `restart` command (Output's flag is private)
+    std::string restartFrom;        // read_restart reads this file instead (slm_lig_restart_from)
+    std::string scriptText;         // the script with that substitution (read through fmemopen)
 };
 
 namespace
@@ -332,6 +334,51 @@ int slm_lig_open(int32_t comm_f, const char *log_file, int screen_to_stdout, slm
     return SLM_LIG_OK;
 }
 
+int slm_lig_restart_from(slm_lig *h, const char *file)
+{
+    if (!h) return guarded(h, "", []() {});
+    h->restartFrom = file ? file : "";
+    return SLM_LIG_OK;
+}
+
+namespace
+{
+
+// The script with every `read_restart ...` line replaced by `read_restart <file>` (the
+// newlines kept); "" in err if it has none.
+std::string substituteRestart(FILE *fp, const std::string &file, const char *path, std::string &err)
+{
+    std::string out;
+    char buf[4096];
+    std::string line;
+    int n = 0;
+    while (fgets(buf, sizeof(buf), fp))
+    {
+        line += buf;
+        if (line.empty() || line.back() != '\n')
+        {
+            if (!feof(fp)) continue;
+        }
+        char word[16] = {0};
+        if (sscanf(line.c_str(), " %15s", word) == 1 && strcmp(word, "read_restart") == 0)
+        {
+            const bool nl = !line.empty() && line.back() == '\n';
+            line = "read_restart " + file + (nl ? "\n" : "");
+            ++n;
+        }
+        out += line;
+        line.clear();
+    }
+    if (n == 0)
+    {
+        err = std::string(path) + ": has no read_restart line, so it cannot be continued from the restart "
+            + file + " (a script that creates its particles itself cannot)";
+    }
+    return out;
+}
+
+} // namespace
+
 int slm_lig_file(slm_lig *h, const char *path)
 {
     std::string err;
@@ -342,6 +389,19 @@ int slm_lig_file(slm_lig *h, const char *path)
         if (!h->script.fp)
         {
             err = std::string("cannot open input script ") + path + ": " + strerror(errno);
+        }
+        else if (!h->restartFrom.empty())
+        {
+            // LIGGGHTS then reads the substituted text; seeking (jump SELF) works on it
+            h->scriptText = substituteRestart(h->script.fp, h->restartFrom, path, err);
+            fclose(h->script.fp);
+            h->script.fp = err.empty()
+                ? fmemopen(&h->scriptText[0], h->scriptText.size(), "r")
+                : nullptr;
+            if (err.empty() && !h->script.fp)
+            {
+                err = std::string("cannot read the script ") + path + " from memory: " + strerror(errno);
+            }
         }
     }
     if (!h) return guarded(h, "", []() {});

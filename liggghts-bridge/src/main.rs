@@ -25,18 +25,22 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to case/DEM> [--log <file>] [--var NAME VALUE ...]\n\
+const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to case/DEM> [--log <file>] [--var NAME VALUE ...] [--restart FILE]\n\
   Runs a LIGGGHTS 3.8 input script in <case>/DEM. Stand-alone it behaves like\n\
   `liggghts -in <script>`; spawned by slm-couple it speaks the slm_couple protocol.\n\
   --log  LIGGGHTS log file, relative to case/DEM (default log.<script>)\n\
   --var  defines `variable NAME index VALUE` before the script (like liggghts -var):\n\
-         the script's own `variable NAME index ...` then keeps VALUE";
+         the script's own `variable NAME index ...` then keeps VALUE\n\
+  --restart  continue from the LIGGGHTS restart FILE (a coupled checkpoint's): every\n\
+         `read_restart` line of the script reads FILE instead; a script without one\n\
+         is refused";
 
 struct Args {
     case: PathBuf,
     script: String,
     log: Option<String>,
     vars: Vec<(String, String)>,
+    restart: Option<String>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -44,6 +48,7 @@ fn parse_args() -> Result<Args, String> {
     let mut script = None;
     let mut log = None;
     let mut vars = Vec::new();
+    let mut restart = None;
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
         let mut val = |name: &str| it.next().ok_or_else(|| format!("{name} needs a value"));
@@ -51,6 +56,7 @@ fn parse_args() -> Result<Args, String> {
             "--case" => case = Some(PathBuf::from(val("--case")?)),
             "--script" => script = Some(val("--script")?),
             "--log" => log = Some(val("--log")?),
+            "--restart" => restart = Some(val("--restart")?),
             "--var" => {
                 let name = val("--var")?;
                 let value = it.next().ok_or("--var needs a name and a value")?;
@@ -68,6 +74,7 @@ fn parse_args() -> Result<Args, String> {
         script: script.ok_or("--script is required")?,
         log,
         vars,
+        restart,
     })
 }
 
@@ -112,6 +119,11 @@ impl Dem {
     fn file(&self, path: &str) -> Result<(), Failure> {
         let p = CString::new(path).map_err(|_| Failure::bridge("script name has a NUL"))?;
         check(unsafe { shim::slm_lig_file(self.h, p.as_ptr()) })
+    }
+    /// Every `read_restart` of the next script reads `file` instead.
+    fn restart_from(&self, file: &str) -> Result<(), Failure> {
+        let p = CString::new(file).map_err(|_| Failure::bridge("restart name has a NUL"))?;
+        check(unsafe { shim::slm_lig_restart_from(self.h, p.as_ptr()) })
     }
     fn command(&self, cmd: &str) -> Result<(), Failure> {
         let c = CString::new(cmd).map_err(|_| Failure::bridge("command has a NUL"))?;
@@ -475,6 +487,11 @@ fn main() -> ExitCode {
             // Lets a script tell the coupled run from a stand-alone one
             // (`variable slm_coupled index 0` in the script keeps this value).
             if let Err(f) = dem.command("variable slm_coupled index 1") {
+                return Err((f, Some(dem)));
+            }
+        }
+        if let Some(r) = &args.restart {
+            if let Err(f) = dem.restart_from(r) {
                 return Err((f, Some(dem)));
             }
         }

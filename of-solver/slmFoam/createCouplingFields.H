@@ -23,7 +23,8 @@ volScalarField voidfraction
         "voidfraction",
         runTime.timeName(),
         mesh,
-        IOobject::NO_READ,
+        // a continued run starts from the checkpoint's painting
+        restart.active() ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
         IOobject::AUTO_WRITE
     ),
     mesh,

@@ -42,6 +42,7 @@ Description
 #include "metalFraction.H"
 #include "momentumSourceList.H"
 #include "checkCase.H"
+#include "restartFromCheckpoint.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -63,9 +64,12 @@ int main(int argc, char *argv[])
     );
 
     slmCheckCase::addOption();
+    restartFromCheckpoint::addOption();
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    // -restartFrom: the clock of the checkpoint, before the fields are read
+    restartFromCheckpoint restart(args, runTime);
 
     #include "dumpProperties.H"
 
@@ -94,6 +98,7 @@ int main(int argc, char *argv[])
             mesh, couplingProperties,
             thermo.valid() ? thermo->metal().Tlv() : 0, coupling.active()
         );
+        restart.restore(runTime, thermo.valid(), ledger, flowTerms, watch, firstPainting);
 
         if (slmCheckCase::requested(args))
         {
@@ -108,24 +113,15 @@ int main(int argc, char *argv[])
 
         if (coupling.active())
         {
-            // A checkpoint holds the ledger's cumulative totals beside the
-            // fields, so that the ledger can close over a continued run
+            // A checkpoint holds the run's cumulative figures beside the
+            // fields (the ledger's totals, the clipped counts), so that a
+            // run continued from it reports over the whole run
             coupling.onCheckpoint([&]()
             {
-                if (!thermo.valid())
-                {
-                    return;
-                }
-                IOdictionary totals
+                restartFromCheckpoint::write
                 (
-                    IOobject
-                    (
-                        "energyLedger", runTime.timeName(), "uniform", runTime,
-                        IOobject::NO_READ, IOobject::NO_WRITE, false
-                    )
+                    runTime, thermo.valid(), ledger, flowTerms, watch
                 );
-                ledger.writeTotals(totals);
-                totals.regIOobject::write();
             });
 
             // One coupling step: paint the particles (and melt them), run

@@ -1,11 +1,13 @@
-//! Coupled checkpoints (docs/run-control.md, issue 11 item 4): `checkpointInterval` and
-//! `--restart` refused when wrong, before anything is spawned; a checkpoint every
-//! checkpointInterval steps and at SIGTERM, each complete (slmFoam's time directory,
-//! LIGGGHTS's restart, the driver's state), the last two kept, a half-written one never
-//! taken. Continuing a run from a checkpoint is not done yet (the run refuses it).
+//! Coupled checkpoints and continuing a run from them (docs/run-control.md, issue 11 item
+//! 4): `checkpointInterval` and `--restart` refused when wrong, before anything is spawned;
+//! a checkpoint every checkpointInterval steps and at SIGTERM, each complete (slmFoam's time
+//! directory, LIGGGHTS's restart, the driver's state), the last two kept, a half-written one
+//! never taken; the main job stopped by SIGTERM twice and continued each time ends as the
+//! uninterrupted run.
 //!
-//! The coupled runs use the ib-melt case (24^3 cells of 10 um, a Ti-6Al-4V bath at 2100 K
-//! around a 300 K particle, energy on, flow off; coupling steps of 1e-5 s).
+//! The checkpoint tests use the ib-melt case (24^3 cells of 10 um, a Ti-6Al-4V bath at
+//! 2100 K around a 300 K particle, energy on, flow off; coupling steps of 1e-5 s). Its DEM
+//! script makes its particles with create_atoms, so it cannot be continued (refused).
 
 use slm_tests::*;
 use std::path::{Path, PathBuf};
@@ -169,6 +171,160 @@ fn sigterm_writes_a_checkpoint_and_a_half_written_one_is_not_taken() {
     std::fs::create_dir_all(case.join("checkpoints/99/CFD")).unwrap();
     std::fs::create_dir_all(case.join("checkpoints/.tmp-100")).unwrap();
     std::fs::write(case.join("checkpoints/.tmp-100/complete"), "100\n").unwrap();
-    let t = expect_refused(&case, &["--restart"], &[&format!("checkpoints/{done}"), "not implemented yet"]);
+    // ib-melt's DEM script makes its particles itself: refused, naming the complete checkpoint
+    let t = expect_refused(&case, &["--restart"], &[&format!("checkpoints/{done}"), "create_atoms", "read_restart"]);
     assert!(!t.contains("checkpoints/99") && !t.contains(".tmp-100"), "a half-written checkpoint was taken:\n{t}");
+    // --restart with --overwrite would remove what it continues
+    expect_refused(&case, &["--restart", "--overwrite"], &["--restart", "--overwrite"]);
+}
+
+/// Every particle still there at the last recorded step of particles.csv: id -> (centre,
+/// radius); and the step numbers of its rows, in file order.
+fn final_positions(case: &Path) -> (std::collections::BTreeMap<i64, ([f64; 3], f64)>, Vec<i64>) {
+    let text = std::fs::read_to_string(case.join("particles.csv")).unwrap();
+    let mut rows: Vec<(i64, i64, [f64; 3], f64)> = Vec::new();
+    for l in text.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        let v = |i: usize| f[i].parse::<f64>().unwrap();
+        rows.push((f[0].parse().unwrap(), f[2].parse().unwrap(), [v(3), v(4), v(5)], v(9)));
+    }
+    let mut steps: Vec<i64> = rows.iter().map(|r| r.0).collect();
+    steps.dedup();
+    let last = *steps.last().unwrap();
+    (rows.into_iter().filter(|r| r.0 == last).map(|r| (r.1, (r.2, r.3))).collect(), steps)
+}
+
+fn scene(s: &serde_json::Value, k: &str) -> f64 {
+    s["scene"][k].as_f64().unwrap_or_else(|| panic!("summary scene.{k} missing: {}", s["scene"]))
+}
+
+/// `slm-couple run CASE --restart`, stopped by SIGTERM at coupling step `stop` (None: to
+/// the end); its exit code must be `code`.
+fn continue_run(case: &Path, stop: Option<u32>, code: i32) -> serde_json::Value {
+    let o = match stop {
+        Some(k) => {
+            // run_stopped_by_sigterm_at_step with --restart: the log is appended, the step
+            // marker of this part is new (the earlier parts stopped before it)
+            let mut c = std::process::Command::new(slm_couple());
+            foam_env(&mut c).args(["run", case.to_str().unwrap(), "--restart", "--progress-every", "1"]);
+            c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
+            let mut child = c.spawn().unwrap();
+            let marker = format!("Coupling: step {k} ");
+            let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+            while !std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().contains(&marker) {
+                assert!(std::time::Instant::now() < deadline, "slmFoam did not reach coupling step {k}");
+                assert!(child.try_wait().unwrap().is_none(), "the continued run ended before the signal");
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+            unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+            child.wait_with_output().unwrap()
+        }
+        None => run(&["run", case.to_str().unwrap(), "--restart", "--quiet"]),
+    };
+    assert_eq!(o.status.code(), Some(code), "continued run: expected exit {code}:\n{}", text(&o));
+    summary(case)
+}
+
+/// The main job's first 14 of 28 coupling steps (1.4e-4 s; melt events at steps 9 to 13,
+/// as in parallel.rs), once straight through and once stopped by SIGTERM at step 10,
+/// continued with --restart, stopped again at step 12 and continued to the end. The parted
+/// run must end as the whole one: step count and time equal, melted count equal, melt pool
+/// within one cell, the ledger closing over the whole run, the unmelted particles where the
+/// whole run has them (1 % of a diameter; what it is is printed). Before the continued part
+/// a cut-short checkpoint after more steps is planted: the complete one is taken.
+#[test]
+fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
+    let (_d, whole) = scratch_case("singleTrack");
+    let o = run(&["powder", whole.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "powder failed:\n{}", text(&o));
+    let (_d2, parted) = scratch_case("singleTrack");
+    copy_tree(&whole.join("DEM/bed"), &parted.join("DEM/bed"));
+    for case in [&whole, &parted] {
+        for e in ["endTime", "writeInterval"] {
+            set_entry(&case.join("CFD/system/controlDict"), e, "1.4e-4");
+        }
+    }
+    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
+    let s0 = summary(&whole);
+
+    // part 1: stopped while step 10 runs
+    let o = run_stopped_by_sigterm_at_step(&parted, 10);
+    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
+    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    assert!((11..13).contains(&first), "part 1 completed {first} steps");
+    std::fs::create_dir_all(parted.join("checkpoints/99/CFD")).unwrap();
+    std::fs::create_dir_all(parted.join("checkpoints/.tmp-100")).unwrap();
+    std::fs::write(parted.join("checkpoints/.tmp-100/complete"), "100\n").unwrap();
+
+    // part 2: continued, stopped again at step 12 (part 1 did not reach it)
+    let s = continue_run(&parted, Some(12), 5);
+    let second = s["steps_completed"].as_i64().unwrap();
+    assert_eq!(s["continued"][0]["from_step"].as_i64(), Some(first), "part 2 did not continue from the complete checkpoint");
+    assert!(second > first && second < 14, "part 2 ended after {second} steps");
+    std::fs::remove_dir_all(parted.join("checkpoints/99")).unwrap();
+    std::fs::remove_dir_all(parted.join("checkpoints/.tmp-100")).unwrap();
+
+    // part 3: to the end
+    let s = continue_run(&parted, None, 0);
+    assert_eq!(s["continued"].as_array().unwrap().len(), 2);
+    assert_eq!(s["continued"][1]["from_step"].as_i64(), Some(second));
+    assert!(s["interrupted"].is_null(), "the finished run still says interrupted: {}", s["interrupted"]);
+
+    assert_eq!(s["steps_completed"], s0["steps_completed"]);
+    assert_eq!(s["t_completed"].as_f64(), s0["t_completed"].as_f64());
+    let steps: Vec<i64> = s["steps"].as_array().unwrap().iter().map(|r| r["step"].as_i64().unwrap()).collect();
+    assert_eq!(steps, (0..14).collect::<Vec<_>>(), "one step record per step");
+    let (m0, m) = (scene(&s0, "particles_melted"), scene(&s, "particles_melted"));
+    assert!(m0 > 0.0, "no melt event in the uninterrupted run");
+    let melted_at = |s: &serde_json::Value, a: i64, b: i64| -> i64 {
+        s["steps"].as_array().unwrap()[a as usize..b as usize].iter().map(|r| r["n_melted"].as_i64().unwrap()).sum()
+    };
+    assert!(melted_at(&s0, 0, first) > 0 && melted_at(&s0, first, 14) > 0, "melt events are not on both sides of the stop");
+    assert_eq!(m, m0, "melted: {m} continued, {m0} uninterrupted");
+    let cell = 0.5e-3 / 40.0;
+    let pool = |s: &serde_json::Value| -> Vec<f64> { s["scene"]["melt_pool"].as_array().expect("a melt pool").iter().map(|v| v.as_f64().unwrap()).collect() };
+    let (pool0, pool1) = (pool(&s0), pool(&s));
+    for k in 0..3 {
+        assert!((pool1[k] - pool0[k]).abs() <= cell * (1.0 + 1e-9), "melt pool {pool1:?} continued, {pool0:?} uninterrupted (cell {cell} m)");
+    }
+    let e = scene(&s, "energy_ledger_error");
+    assert!(e.abs() <= 0.01, "ledger error {e} over the continued run");
+    let (a0, a) = (scene(&s0, "laser_energy_absorbed_j"), scene(&s, "laser_energy_absorbed_j"));
+    assert!((a - a0).abs() <= 0.01 * a0, "absorbed {a} J continued, {a0} J uninterrupted");
+    // the steps before the first stop are the same run
+    for k in 0..first as usize {
+        for key in ["n_particles", "n_melted", "cfd_sub_steps", "peak_metal_temperature", "ledger_error"] {
+            assert_eq!(s["steps"][k][key], s0["steps"][k][key], "step {k}: {key}");
+        }
+    }
+
+    let (p0, steps0) = final_positions(&whole);
+    let (p, steps1) = final_positions(&parted);
+    assert_eq!(steps1, steps0, "particles.csv: the continued run's rows are not one per recorded step");
+    let (mut worst, mut equal, mut both) = ((0.0f64, 0i64), 0, 0);
+    for (id, (x0, r)) in &p0 {
+        let Some((x, _)) = p.get(id) else { continue };
+        both += 1;
+        equal += (x == x0) as i32;
+        let d = ((0..3).map(|i| (x[i] - x0[i]).powi(2)).sum::<f64>()).sqrt() / (2.0 * r);
+        if d > worst.0 {
+            worst = (d, *id);
+        }
+    }
+    assert_eq!(both, p0.len(), "particles in both runs");
+    let figures = format!(
+        "stops after steps {first} and {second}; melted {m} / {m0}; pool {pool1:?} / {pool0:?}; absorbed {a} / {a0} J; ledger {e} / {}; \
+         unmelted particles {both}, {equal} at the same position to the digit, worst {:.3e} % of a diameter (particle {}); \
+         startup of the continued parts {} s and {} s (wall: parted {} s, whole {} s)",
+        scene(&s0, "energy_ledger_error"),
+        100.0 * worst.0,
+        worst.1,
+        s["continued"][0]["startup_seconds"],
+        s["continued"][1]["startup_seconds"],
+        s["wall_seconds"],
+        s0["wall_seconds"]
+    );
+    eprintln!("{figures}");
+    assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run's position\n{figures}", worst.1, 100.0 * worst.0);
 }

@@ -236,7 +236,13 @@ bool Foam::couplingInterface::receiveStep()
     {
         const double w0 = wallNow();
         Info<< "Coupling: CHECKPOINT at time " << runTime_.timeName() << nl << endl;
-        runTime_.writeNow();
+        {
+            // every digit (17), so that a run continued from it starts from
+            // the state it left, not from one rounded to writePrecision
+            const unsigned int prec = IOstream::defaultPrecision(17);
+            runTime_.writeNow();
+            IOstream::defaultPrecision(prec);
+        }
         if (onCheckpoint_)
         {
             onCheckpoint_();

@@ -131,6 +131,11 @@ public:
 
         scalar maxTemperature() const { return maxTemperature_; }
         scalar maxSpeed() const { return maxSpeed_; }
+
+        //- Cumulative cell-steps; restored by a run continued from a
+        //  checkpoint (restartFromCheckpoint.H)
+        label cellSteps() const { return cellSteps_; }
+        void restoreCellSteps(label n) { cellSteps_ = n; }
 };
 
 

@@ -84,6 +84,9 @@ public:
     label nClipped() const { return nClipped_; }
     label nClippedTotal() const { return nClippedTotal_; }
 
+    //- A run continued from a checkpoint counts on from its total
+    void restoreClippedTotal(label n) { nClippedTotal_ = n; }
+
     virtual void report(Ostream& os) const;
 };
 

@@ -406,6 +406,31 @@ Foam::label Foam::momentumSourceList::nMarangoniClippedTotal() const
 }
 
 
+void Foam::momentumSourceList::restoreCounts
+(
+    label sigmaFloored,
+    label marangoniClipped,
+    label deltaTFloored
+)
+{
+    // the terms are owned here; their lookups hand out const pointers
+    const momentumSources::surfaceTension* st = surfaceTension();
+    if (st)
+    {
+        const_cast<momentumSources::surfaceTension*>(st)
+            ->restoreFlooredTotal(sigmaFloored);
+    }
+    const momentumSources::marangoni* m =
+        findType<momentumSources::marangoni>();
+    if (m)
+    {
+        const_cast<momentumSources::marangoni*>(m)
+            ->restoreClippedTotal(marangoniClipped);
+    }
+    nDeltaTFloored_ = deltaTFloored;
+}
+
+
 void Foam::momentumSourceList::report(Ostream& os) const
 {
     os  << nl << "Momentum terms (Eq. 3):" << nl;

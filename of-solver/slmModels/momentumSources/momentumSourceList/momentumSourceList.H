@@ -233,6 +233,10 @@ public:
         //  floored sigma (cell evaluations summed over the run)
         label nMarangoniClippedTotal() const;
 
+        //- The run totals above (sigma floored, Marangoni clipped, deltaT
+        //  floored) of a checkpoint, so that a continued run counts on
+        void restoreCounts(label sigmaFloored, label marangoniClipped, label deltaTFloored);
+
         void report(Ostream& os) const;
 };
 

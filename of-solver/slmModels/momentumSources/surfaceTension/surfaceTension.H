@@ -161,6 +161,9 @@ public:
         label nFloored() const { return nFloored_; }
         label nFlooredTotal() const { return nFlooredTotal_; }
 
+        //- A run continued from a checkpoint counts on from its total
+        void restoreFlooredTotal(label n) { nFlooredTotal_ = n; }
+
         virtual void report(Ostream& os) const;
 };
 
