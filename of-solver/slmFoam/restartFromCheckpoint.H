@@ -35,6 +35,9 @@ Description
 #include "energyLedger.H"
 #include "momentumSourceList.H"
 #include "runWatch.H"
+#include "particlePainter.H"
+#include "slm_couple.h"
+#include <vector>
 
 namespace Foam
 {
@@ -130,7 +133,8 @@ public:
         return !timeName_.empty();
     }
 
-    //- After the fields: the run's cumulative figures from the checkpoint
+    //- After the fields: the run's cumulative figures and its last painting
+    //  from the checkpoint
     void restore
     (
         const Time& runTime,
@@ -138,6 +142,8 @@ public:
         energyLedger& ledger,
         momentumSourceList& flowTerms,
         runWatch& watch,
+        particlePainter& painter,
+        std::vector<int64_t>& paintedIds,
         bool& firstPainting
     ) const
     {
@@ -164,19 +170,57 @@ public:
             counts.get<label>("deltaTFloored")
         );
         watch.restoreCellSteps(counts.get<label>("cellSteps"));
+
+        IOdictionary painted
+        (
+            uniformObject(runTime, "paintedParticles", timeName_, IOobject::MUST_READ)
+        );
+        const labelList ids(painted.get<labelList>("ids"));
+        const List<vector> x(painted.get<List<vector>>("centres"));
+        const scalarList r(painted.get<scalarList>("radii"));
+        if (x.size() != ids.size() || r.size() != ids.size())
+        {
+            FatalIOErrorInFunction(painted)
+                << "ids, centres and radii have " << ids.size() << ", "
+                << x.size() << " and " << r.size() << " entries; expected one"
+                << " per painted particle" << exit(FatalIOError);
+        }
+        std::vector<slm_particle> ps(ids.size());
+        paintedIds.resize(ids.size());
+        forAll(ids, i)
+        {
+            slm_particle p;
+            std::memset(&p, 0, sizeof(p));
+            p.id = ids[i];
+            for (int k = 0; k < 3; ++k)
+            {
+                p.x[k] = x[i][k];
+            }
+            p.radius = r[i];
+            ps[i] = p;
+            paintedIds[i] = ids[i];
+        }
+        painter.paint(ps);
+        Info<< "Continued run: painted the checkpoint's " << ps.size()
+            << " particles of the last step again" << nl << endl;
+
         firstPainting = false;
     }
 
-    //- The checkpoint's cumulative figures into <time>/uniform/
+    //- The checkpoint's cumulative figures and the particles of its last
+    //  painting into <time>/uniform/
     static void write
     (
         const Time& runTime,
         bool energyOn,
         const energyLedger& ledger,
         const momentumSourceList& flowTerms,
-        const runWatch& watch
+        const runWatch& watch,
+        const std::vector<slm_particle>& painted
     )
     {
+        // every digit: the continued run starts from these values
+        const unsigned int prec = IOstream::defaultPrecision(17);
         if (energyOn)
         {
             IOdictionary totals
@@ -195,6 +239,25 @@ public:
         counts.set("deltaTFloored", flowTerms.nDeltaTFloored());
         counts.set("cellSteps", watch.cellSteps());
         counts.regIOobject::write();
+
+        labelList ids(label(painted.size()));
+        List<vector> x(ids.size());
+        scalarList r(ids.size());
+        forAll(ids, i)
+        {
+            ids[i] = label(painted[i].id);
+            x[i] = vector(painted[i].x[0], painted[i].x[1], painted[i].x[2]);
+            r[i] = painted[i].radius;
+        }
+        IOdictionary particles
+        (
+            uniformObject(runTime, "paintedParticles", runTime.timeName(), IOobject::NO_READ)
+        );
+        particles.set("ids", ids);
+        particles.set("centres", x);
+        particles.set("radii", r);
+        particles.regIOobject::write();
+        IOstream::defaultPrecision(prec);
     }
 };
 

@@ -98,7 +98,11 @@ int main(int argc, char *argv[])
             mesh, couplingProperties,
             thermo.valid() ? thermo->metal().Tlv() : 0, coupling.active()
         );
-        restart.restore(runTime, thermo.valid(), ledger, flowTerms, watch, firstPainting);
+        restart.restore
+        (
+            runTime, thermo.valid(), ledger, flowTerms, watch, painter,
+            paintedIds, firstPainting
+        );
 
         if (slmCheckCase::requested(args))
         {
@@ -120,7 +124,8 @@ int main(int argc, char *argv[])
             {
                 restartFromCheckpoint::write
                 (
-                    runTime, thermo.valid(), ledger, flowTerms, watch
+                    runTime, thermo.valid(), ledger, flowTerms, watch,
+                    coupling.particles()
                 );
             });
 
