@@ -23,8 +23,7 @@ volScalarField voidfraction
         "voidfraction",
         runTime.timeName(),
         mesh,
-        // a continued run starts from the checkpoint's painting
-        restart.active() ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+        IOobject::NO_READ,
         IOobject::AUTO_WRITE
     ),
     mesh,

@@ -117,9 +117,9 @@ int main(int argc, char *argv[])
 
         if (coupling.active())
         {
-            // A checkpoint holds the run's cumulative figures beside the
-            // fields (the ledger's totals, the clipped counts), so that a
-            // run continued from it reports over the whole run
+            // A checkpoint holds the run's cumulative figures and its last
+            // painting beside the fields, so that a run continued from it
+            // goes on as the run would have (restartFromCheckpoint.H)
             coupling.onCheckpoint([&]()
             {
                 restartFromCheckpoint::write
