@@ -211,9 +211,11 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     let env = Environment::discover();
     let case = Case::load(&env, &opts.case, &opts.overrides)?;
     if opts.restart && opts.overwrite {
-        return Err(Failure::Environment(
-            "--restart continues the run whose results are in the case; --overwrite would remove them (and its checkpoints): pass one of them".into(),
-        ));
+        return Err(crate::error::CaseError::File {
+            file: case.root.clone(),
+            message: "--restart continues the run whose results are in the case; --overwrite would remove them (and its checkpoints): pass one of them".into(),
+        }
+        .into());
     }
     let resume = if opts.restart { Some(restart_checkpoint(&case)?) } else { None };
     let slm_foam = env.slm_foam.clone().ok_or_else(|| {
