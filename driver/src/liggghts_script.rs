@@ -118,7 +118,7 @@ pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
         return Err(CaseError::File {
             file: script.to_path_buf(),
             message: format!(
-                "--restart: this DEM script cannot be continued from a checkpoint: {}; a continued run reads the \
+                "this DEM script cannot be continued from a checkpoint: {}; a continued run reads the \
                  checkpoint's LIGGGHTS restart where the script says read_restart, so its particles must come from \
                  read_restart alone (docs/run-control.md)",
                 if creates.is_empty() { "it has no read_restart".to_string() } else { format!("it creates particles ({})", creates.join(", ")) }

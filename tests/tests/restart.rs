@@ -203,15 +203,17 @@ fn scene(s: &serde_json::Value, k: &str) -> f64 {
 fn continue_run(case: &Path, stop: Option<u32>, code: i32) -> serde_json::Value {
     let o = match stop {
         Some(k) => {
-            // run_stopped_by_sigterm_at_step with --restart: the log is appended, the step
-            // marker of this part is new (the earlier parts stopped before it)
+            // run_stopped_by_sigterm_at_step with --restart: the log is appended, so the
+            // signal waits for this part's own marker of the step
             let mut c = std::process::Command::new(slm_couple());
             foam_env(&mut c).args(["run", case.to_str().unwrap(), "--restart", "--progress-every", "1"]);
             c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
             let mut child = c.spawn().unwrap();
             let marker = format!("Coupling: step {k} ");
+            let seen = |case: &Path| std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
+            let before = seen(case);
             let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
-            while !std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().contains(&marker) {
+            while seen(case) <= before {
                 assert!(std::time::Instant::now() < deadline, "slmFoam did not reach coupling step {k}");
                 assert!(child.try_wait().unwrap().is_none(), "the continued run ended before the signal");
                 std::thread::sleep(std::time::Duration::from_millis(100));
@@ -225,13 +227,14 @@ fn continue_run(case: &Path, stop: Option<u32>, code: i32) -> serde_json::Value 
     summary(case)
 }
 
-/// The main job's first 14 of 28 coupling steps (1.4e-4 s; melt events at steps 9 to 13,
-/// as in parallel.rs), once straight through and once stopped by SIGTERM at step 10,
-/// continued with --restart, stopped again at step 12 and continued to the end. The parted
-/// run must end as the whole one: step count and time equal, melted count equal, melt pool
-/// within one cell, the ledger closing over the whole run, the unmelted particles where the
-/// whole run has them (1 % of a diameter; what it is is printed). Before the continued part
-/// a cut-short checkpoint after more steps is planted: the complete one is taken.
+/// The main job's first 12 of 28 coupling steps (1.2e-4 s; melt events at steps 6, 7 and
+/// 10 on the bed `slm-couple powder` makes here), once straight through and once stopped by
+/// SIGTERM at step 8, continued with --restart, stopped again at step 9 and continued to the
+/// end. The parted run must end as the whole one: step count and time equal, melted count
+/// equal, melt pool within one cell, the ledger closing over the whole run, the unmelted
+/// particles where the whole run has them (1 % of a diameter; how close is printed). Before
+/// the first continued part a cut-short checkpoint after more steps is planted: the complete
+/// one is taken.
 #[test]
 fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
     let (_d, whole) = scratch_case("singleTrack");
@@ -241,27 +244,27 @@ fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
     copy_tree(&whole.join("DEM/bed"), &parted.join("DEM/bed"));
     for case in [&whole, &parted] {
         for e in ["endTime", "writeInterval"] {
-            set_entry(&case.join("CFD/system/controlDict"), e, "1.4e-4");
+            set_entry(&case.join("CFD/system/controlDict"), e, "1.2e-4");
         }
     }
     let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
     assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
     let s0 = summary(&whole);
 
-    // part 1: stopped while step 10 runs
-    let o = run_stopped_by_sigterm_at_step(&parted, 10);
+    // part 1: stopped while step 8 runs
+    let o = run_stopped_by_sigterm_at_step(&parted, 8);
     assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
     let first = summary(&parted)["steps_completed"].as_i64().unwrap();
-    assert!((11..13).contains(&first), "part 1 completed {first} steps");
+    assert!((9..11).contains(&first), "part 1 completed {first} steps");
     std::fs::create_dir_all(parted.join("checkpoints/99/CFD")).unwrap();
     std::fs::create_dir_all(parted.join("checkpoints/.tmp-100")).unwrap();
     std::fs::write(parted.join("checkpoints/.tmp-100/complete"), "100\n").unwrap();
 
-    // part 2: continued, stopped again at step 12 (part 1 did not reach it)
-    let s = continue_run(&parted, Some(12), 5);
+    // part 2: continued, stopped again at step 9 (or at once, should part 1 have run it)
+    let s = continue_run(&parted, Some(first as u32), 5);
     let second = s["steps_completed"].as_i64().unwrap();
     assert_eq!(s["continued"][0]["from_step"].as_i64(), Some(first), "part 2 did not continue from the complete checkpoint");
-    assert!(second > first && second < 14, "part 2 ended after {second} steps");
+    assert!(second > first && second < 12, "part 2 ended after {second} steps");
     std::fs::remove_dir_all(parted.join("checkpoints/99")).unwrap();
     std::fs::remove_dir_all(parted.join("checkpoints/.tmp-100")).unwrap();
 
@@ -274,13 +277,13 @@ fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
     assert_eq!(s["steps_completed"], s0["steps_completed"]);
     assert_eq!(s["t_completed"].as_f64(), s0["t_completed"].as_f64());
     let steps: Vec<i64> = s["steps"].as_array().unwrap().iter().map(|r| r["step"].as_i64().unwrap()).collect();
-    assert_eq!(steps, (0..14).collect::<Vec<_>>(), "one step record per step");
+    assert_eq!(steps, (0..12).collect::<Vec<_>>(), "one step record per step");
     let (m0, m) = (scene(&s0, "particles_melted"), scene(&s, "particles_melted"));
     assert!(m0 > 0.0, "no melt event in the uninterrupted run");
     let melted_at = |s: &serde_json::Value, a: i64, b: i64| -> i64 {
         s["steps"].as_array().unwrap()[a as usize..b as usize].iter().map(|r| r["n_melted"].as_i64().unwrap()).sum()
     };
-    assert!(melted_at(&s0, 0, first) > 0 && melted_at(&s0, first, 14) > 0, "melt events are not on both sides of the stop");
+    assert!(melted_at(&s0, 0, first) > 0 && melted_at(&s0, first, 12) > 0, "melt events are not on both sides of the stop");
     assert_eq!(m, m0, "melted: {m} continued, {m0} uninterrupted");
     let cell = 0.5e-3 / 40.0;
     let pool = |s: &serde_json::Value| -> Vec<f64> { s["scene"]["melt_pool"].as_array().expect("a melt pool").iter().map(|v| v.as_f64().unwrap()).collect() };
