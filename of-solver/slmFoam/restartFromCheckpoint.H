@@ -16,9 +16,14 @@ Description
     are restored, so that the continued run reports over the whole run: the
     energy ledger's totals (<time>/uniform/energyLedger) in place of its
     start, and <time>/uniform/slmCounts: the momentum terms' clipped counts,
-    the deltaT floor count and the run watch's cell-steps. The first painting
-    of a continued run does not displace the melt again (it did at the start
-    of the run).
+    the deltaT floor count and the run watch's cell-steps; and
+    <time>/uniform/paintedParticles, the particles of the last painting
+    (melted ones included: the void fraction still holds them), painted again
+    here on the unpainted void fraction: the void fraction and the painter's
+    cells per particle are then those the run had, so that the next painting
+    undoes the last one and carries each particle's enthalpy as it would have.
+    The first painting of a continued run does not displace the melt again
+    (it did at the start of the run).
 
     write() is the checkpoint's part of slmFoam beyond the fields: called on
     every rank after the CHECKPOINT's writeNow (each rank writes its own
