@@ -77,6 +77,9 @@ public:
 
     scalar thetaDeg() const;
 
+    //- Where the angle came from (the entry)
+    const word& source() const { return source_; }
+
     //- Turn the cell normals nCell (unit) in the contact cells and set the
     //  face normals nFace of those cells' faces from them. eps: the void
     //  fraction, alpha1: the melt. Returns the faces changed (a marker per

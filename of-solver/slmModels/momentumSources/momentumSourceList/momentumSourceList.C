@@ -6,6 +6,7 @@
 #include "surfaceTension.H"
 #include "marangoni.H"
 #include "sharpSurface.H"
+#include "particleContactAngle.H"
 #include "fvMatrices.H"
 #include "mathematicalConstants.H"
 
@@ -37,6 +38,7 @@ Foam::momentumSourceList::momentumSourceList
       ? voidfraction : nullptr
     ),
     alphaSurface_(IOobject("alphaSurface", alpha1.time().timeName(), alpha1.mesh()), alpha1),
+    ghost_(),
     bareTol_(dict.lookupOrDefault<scalar>("bareSurfaceTol", 1e-3)),
     rho_(rho),
     rho1_(rho1),
@@ -53,6 +55,35 @@ Foam::momentumSourceList::momentumSourceList
     const surfaceScalarField& dc = mesh_.deltaCoeffs();
     const scalar dcMax = gMax(dc.primitiveField());
     dxMin_ = dcMax > 0 ? 1/dcMax : GREAT;
+
+    // How the particles enter the metal's surface: ghost (default; the melt
+    // extended into them at the contact angle) or union (alpha1 + (1 - eps),
+    // the normal turned at the contact line: particleContactAngle)
+    if (eps_)
+    {
+        const word model =
+            dict.lookupOrDefault<word>("particleSurface", "ghost");
+        if (model == "ghost")
+        {
+            autoPtr<particleContactAngle> ca =
+                particleContactAngle::New(dict, mesh_);
+            ghost_.reset
+            (
+                new ghostMetalIndicator
+                (
+                    mesh_, dict,
+                    ca.valid() ? ca->thetaDeg() : 90,
+                    ca.valid() ? ca->source() : word("default: no contactAngle")
+                )
+            );
+        }
+        else if (model != "union")
+        {
+            FatalIOErrorInFunction(dict)
+                << "particleSurface " << model << ": expected ghost or union"
+                << exit(FatalIOError);
+        }
+    }
 
     // The sources read alpha' when they are built
     updateSurfaceAlpha();
@@ -116,6 +147,11 @@ Foam::momentumSourceList::momentumSourceList
 
 void Foam::momentumSourceList::updateSurfaceAlpha()
 {
+    if (ghost_.valid())
+    {
+        ghost_->update(alpha1_, *eps_, alphaSurface_);
+        return;
+    }
     alphaSurface_ == alpha1_;
     if (!eps_)
     {
@@ -177,6 +213,61 @@ void Foam::momentumSourceList::maskBareParticleFaces
             }
         }
     }
+}
+
+
+void Foam::momentumSourceList::maskParticleInterior
+(
+    surfaceScalarField& fs
+) const
+{
+    const scalarField& eps = eps_->primitiveField();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    scalarField& f = fs.primitiveFieldRef();
+    forAll(f, facei)
+    {
+        if (eps[own[facei]] <= 0.5 && eps[nei[facei]] <= 0.5)
+        {
+            f[facei] = 0;
+        }
+    }
+    forAll(fs.boundaryField(), pi)
+    {
+        fvsPatchScalarField& fp = fs.boundaryFieldRef()[pi];
+        if (fp.empty()) continue;
+        const labelUList& fc = mesh_.boundary()[pi].faceCells();
+        const fvPatch& p = mesh_.boundary()[pi];
+        const scalarField en
+        (
+            p.coupled()
+          ? eps_->boundaryField()[pi].patchNeighbourField()()
+          : scalarField(eps_->boundaryField()[pi])
+        );
+        forAll(fp, fi)
+        {
+            if (eps[fc[fi]] <= 0.5 && en[fi] <= 0.5)
+            {
+                fp[fi] = 0;
+            }
+        }
+    }
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::momentumSourceList::surfaceForceSum() const
+{
+    tmp<surfaceScalarField> surf;
+    forAll(*this, i)
+    {
+        const momentumSource& s = operator[](i);
+        if (!s.surfaceForce()) continue;
+        tmp<surfaceScalarField> fi(s.faceForce());
+        if (!fi.valid()) continue;
+        surf = surf.valid() ? tmp<surfaceScalarField>(surf() + fi()) : fi;
+    }
+    return surf;
 }
 
 
@@ -270,15 +361,7 @@ Foam::momentumSourceList::faceForces() const
     f.setOriented();
 
     // The surface forces summed first, then one sharp-surface factor
-    tmp<surfaceScalarField> surf;
-    forAll(*this, i)
-    {
-        const momentumSource& s = operator[](i);
-        if (!s.surfaceForce()) continue;
-        tmp<surfaceScalarField> fi(s.faceForce());
-        if (!fi.valid()) continue;
-        surf = surf.valid() ? tmp<surfaceScalarField>(surf() + fi()) : fi;
-    }
+    tmp<surfaceScalarField> surf(surfaceForceSum());
     if (surf.valid())
     {
         // The fluid's density, not that of alpha': inside a particle the
@@ -287,7 +370,13 @@ Foam::momentumSourceList::faceForces() const
         // 275 m/s in the first 1e-8 s step of particle-on-melt). So the
         // forces sit on the melt's side of the metal surface, and the bare
         // surface of a particle (solid) carries ~ rho2/rho1 of them
-        if (eps_)
+        if (ghost_.valid())
+        {
+            // The ghost surface inside a particle pulls on the particle
+            // (particleLoadFaceForces), not on the fictitious fluid there
+            maskParticleInterior(surf.ref());
+        }
+        else if (eps_)
         {
             // No surface force on the faces of a particle's bare surface
             // (solid: no melt on either side): its curvature is the
@@ -321,6 +410,28 @@ Foam::momentumSourceList::particleLoadFaceForces
 ) const
 {
     tmp<surfaceScalarField> tfs(new surfaceScalarField(faceForces));
+    if (ghost_.valid())
+    {
+        // The surface forces on the particle are those of the whole metal
+        // surface through it, the ghost part inside included: over the
+        // ghost patch they sum to the pull of the melt surface along the
+        // contact line (sigma times the line, by the surface divergence
+        // theorem), which balances the melt's pressure on the wetted part.
+        // Their sharp factor is that of the ghost-extended metal (the
+        // fluid's, where no particle is)
+        tmp<surfaceScalarField> surf(surfaceForceSum());
+        if (surf.valid())
+        {
+            surfaceScalarField masked(surf());
+            maskParticleInterior(masked);
+            const volScalarField rhoG
+            (
+                "rhoGhost", alphaSurface_*rho1_ + (1 - alphaSurface_)*rho2_
+            );
+            tfs.ref() += sharpFactorf(rhoG, rho1_, rho2_)*surf()
+              - sharpFactorf(rho_, rho1_, rho2_)*masked;
+        }
+    }
     forAll(*this, i)
     {
         const momentumSource& s = operator[](i);
@@ -431,8 +542,11 @@ void Foam::momentumSourceList::report(Ostream& os) const
     if (viscosity_.valid()) viscosity_->report(os);
     else os << "    viscosity: constant per phase (transportProperties)" << nl;
     os  << "    free surface of the surface forces: "
-        << (eps_ ? "alpha1 + (1 - voidfraction), the particles are metal"
-                 : "alpha1 (the melt; particles not in it)") << nl;
+        << (ghost_.valid()
+          ? "alpha1 + (1 - voidfraction) q, the melt extended into the particles"
+          : eps_ ? "alpha1 + (1 - voidfraction), the particles are metal"
+          : "alpha1 (the melt; particles not in it)") << nl;
+    if (ghost_.valid()) ghost_->report(os);
     os  << "    surface forces carry 2 rho/(rho1 + rho2) = 2 rho/"
         << (rho1_ + rho2_).value() << nl
         << "    time step: Courant, interface Courant";

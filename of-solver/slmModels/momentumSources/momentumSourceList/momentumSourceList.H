@@ -57,6 +57,7 @@ SourceFiles
 #include "momentumSource.H"
 #include "metalViscosity.H"
 #include "physicsSwitches.H"
+#include "ghostMetalIndicator.H"
 #include "PtrList.H"
 #include "autoPtr.H"
 
@@ -81,8 +82,14 @@ class momentumSourceList
         //  free surface: none painted, or particlesInSurface no)
         const volScalarField* eps_;
 
-        //- alpha' = alpha1 + (1 - eps) clipped to 1 (alpha1 without eps_)
+        //- The metal indicator of the surface forces: alpha1 + (1 - eps) q
+        //  (ghost: q the melt extended into the particles; union: q = 1,
+        //  clipped to 1); alpha1 without eps_
         volScalarField alphaSurface_;
+
+        //- The melt extended into the particles (particleSurface ghost),
+        //  or null (union, or no particles in the surface)
+        autoPtr<ghostMetalIndicator> ghost_;
 
         //- alpha1 below which a face of a painted cell is bare particle
         //  surface (flow.bareSurfaceTol, default 1e-3)
@@ -122,6 +129,14 @@ class momentumSourceList
         //  surface: a painted cell on a side, no melt on either side
         void maskBareParticleFaces(surfaceScalarField& fs) const;
 
+        //- Zero the surface forces on the faces inside the particles (both
+        //  cells mostly solid): the ghost surface there acts on the
+        //  particle (its load), not on the fictitious fluid
+        void maskParticleInterior(surfaceScalarField& fs) const;
+
+        //- The sum of the surface forces (no sharp factor), or invalid
+        tmp<surfaceScalarField> surfaceForceSum() const;
+
 
 public:
 
@@ -160,6 +175,9 @@ public:
             //- The void fraction when the particles are in the free
             //  surface, else nullptr
             const volScalarField* voidfraction() const { return eps_; }
+
+            //- Whether the melt is extended into the particles (ghost)
+            bool ghostSurface() const { return ghost_.valid(); }
             const volScalarField& rho() const { return rho_; }
             const dimensionedScalar& rho1() const { return rho1_; }
             const dimensionedScalar& rho2() const { return rho2_; }

@@ -28,6 +28,7 @@ Foam::momentumSources::surfaceTension::surfaceTension
     alpha1_(sources.surfaceAlpha()),
     melt_(sources.alpha1()),
     eps_(sources.voidfraction()),
+    ghostSurface_(sources.ghostSurface()),
     contact_(),
     T_(nullptr),
     sigma0_(dict.lookupOrDefault<scalar>("sigma", sources.sigmaTransport())),
@@ -78,7 +79,9 @@ Foam::momentumSources::surfaceTension::surfaceTension
 
     curvature_ = curvatureModel::New(dict, alpha1_.mesh(), deltaN_);
 
-    if (eps_)
+    // The union surface turns the normal at the contact line; the ghost
+    // surface has the angle in its field (ghostMetalIndicator)
+    if (eps_ && !sources.ghostSurface())
     {
         contact_ = particleContactAngle::New(dict, alpha1_.mesh());
     }
@@ -250,7 +253,7 @@ void Foam::momentumSources::surfaceTension::report(Ostream& os) const
     {
         contact_->report(os);
     }
-    else if (eps_)
+    else if (eps_ && !ghostSurface_)
     {
         os  << "    wetting on the particles: none (no contactAngle in flow or"
             << " in the metal's materialProperties)" << endl;

@@ -71,6 +71,9 @@ class surfaceTension
         const volScalarField& melt_;
         const volScalarField* eps_;
 
+        //- The particles' wetting is in alpha1_ (ghost-extended melt)
+        bool ghostSurface_;
+
         //- Wetting on the particles (contactAngle), or null
         autoPtr<particleContactAngle> contact_;
 
