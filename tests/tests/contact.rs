@@ -4,16 +4,20 @@
 use slm_tests::*;
 
 #[test]
-#[ignore = "target missed (docs/contact.md): particle 0.42 m/s against 1e-3, melt 7.3 m/s against 0.05"]
 fn particle_resting_half_immersed_on_melt_stays_at_rest() {
     // One particle (R 15 um) with its equator in a flat pool, one temperature, gravity on:
-    // particle speed < 1e-3 m/s and melt speed < 0.05 m/s over the run.
+    // particle speed < 1e-3 m/s and melt speed < 0.05 m/s over the run (--quick: 40 us).
+    // With the melt extended into the particle (ghostMetalIndicator) measured 5.2e-5 and
+    // 2.2e-4 m/s; the union alpha1 + (1 - eps) gave 0.42 and 7.3 m/s (docs/contact.md).
     let lines = validate_quick("particle-on-melt", 3);
-    assert!(lines.iter().any(|l| l.contains("particle_speed_max")), "{lines:?}");
+    let speed = lines.iter().find(|l| l.contains("particle_speed_max")).map(|l| figure_value(l));
+    let melt = lines.iter().find(|l| l.contains("melt_speed_max")).map(|l| figure_value(l));
+    assert!(speed.is_some_and(|v| v < 1e-3), "{lines:?}");
+    assert!(melt.is_some_and(|v| v < 0.05), "{lines:?}");
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md): 34 deg against 60 +- 10, particle pushed 1.02 R against 0.01 R"]
+#[ignore = "target missed (docs/contact.md): 42 deg against 60 +- 10, particle pulled 1.70 R against 0.01 R (the ghost surface books the pull along the set angle, 4.9e-5 N against a melt pressure push of 1.3e-5 N)"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a particle spreads to the contact angle set (within 10 deg)
     // and does not push the particle (displacement < 1 % of R).

@@ -27,18 +27,26 @@ Description
     viscosity of Eq. 9.
 
     The free surface of the surface forces (issue 10 item 1; docs/contact.md)
-    is that of the metal, melt and particles together:
-        alpha' = alpha1 + (1 - eps)     (clipped to 1; eps the void fraction),
+    is that of the metal, melt and particles together, with the entry
+    particlesInSurface (flow sub-dictionary, default no: the melt alone,
+    alpha1, as before: the particles are gas for the surface forces) and,
+    when yes, particleSurface:
+        ghost (default): alpha_g = alpha1 + (1 - eps) q, q the melt extended
+            into the particles at the contact angle (ghostMetalIndicator);
+            the surface forces act on the fluid except on faces between two
+            mostly solid cells, and the whole surface's forces, the ghost
+            part inside included, are booked on the particles
+            (particleLoadFaceForces);
+        union: alpha' = alpha1 + (1 - eps) clipped to 1, the normal turned
+            at the contact line (particleContactAngle), no force on a
+            particle's bare faces.
     surfaceAlpha(): its curvature, normal and gradient drive CSF, Marangoni
     and recoil; the sharp-surface factor keeps the fluid's density (the
     particle's interior is the fictitious gas of the momentum equation).
-    A melt-particle contact is inside the metal, not a surface. Where no
-    particle is painted (eps = 1) alpha' is alpha1 to the last digit. Entry
-    particlesInSurface (flow sub-dictionary, default no: the melt alone,
-    alpha1, as before: the particles are gas for the surface forces; yes:
-    alpha'). Opt-in because with it the main job's load after the first melt
-    is 80 % of its pressure part (the bound of tests/single_track is 15 %)
-    and particle-on-melt / melt-wets-particle still fail (docs/contact.md).
+    Where no particle is painted (eps = 1) it is alpha1 to the last digit.
+    Opt-in because with the ghost surface the main job's load after the
+    first melt is 11x its pressure part (the bound of tests/single_track is
+    15 %) and melt-wets-particle fails (docs/contact.md).
 
     The time step: capillaryDeltaT() = sqrt((rho1 + rho2) dx^3/(2 pi sigma))
     with dx the smallest distance between cell centres (surfaceTension), a
