@@ -17,10 +17,11 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md): 42 deg against 60 +- 10, particle pulled 1.70 R against 0.01 R (the ghost surface books the pull along the set angle, 4.9e-5 N against a melt pressure push of 1.3e-5 N)"]
+#[ignore = "target missed (docs/contact.md): 42 deg against 60 +- 10, particle pulled 1.70 R against 0.01 R, drop + particle centre of mass drift 1.38 R against 0.01 R (the ghost surface books the pull along the set angle, 4.9e-5 N against a melt pressure push of 1.3e-5 N)"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a particle spreads to the contact angle set (within 10 deg)
-    // and does not push the particle (displacement < 1 % of R).
+    // and does not push the particle (displacement < 1 % of R; the drop + particle
+    // centre of mass moves < 1 % of R).
     let lines = validate_quick("melt-wets-particle", 3);
     assert!(lines.iter().any(|l| l.contains("contact_angle_deg")), "{lines:?}");
 }

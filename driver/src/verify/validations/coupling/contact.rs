@@ -22,7 +22,7 @@ pub const VALIDATIONS: &[Validation] = &[
     },
     Validation {
         name: "melt-wets-particle",
-        about: "melt droplet set touching a particle (R 15 um) spreads to the contact angle set (within 10 deg), particle displacement < 1 % of R",
+        about: "melt droplet set touching a particle (R 15 um) spreads to the contact angle set (within 10 deg), particle displacement < 1 % of R, drop + particle centre of mass drift < 1 % of R",
         run: melt_wets_particle,
     },
 ];
@@ -93,8 +93,8 @@ fn speeds(dir: &Path, n: usize) -> Result<Vec<f64>, Failure> {
 /// gravity on, 0.2 ms (--quick: the first 40 us, 40 exchanges; the old model threw the
 /// particle out at 1.9 m/s within 5 us). The contact angle is 90 deg: a sphere whose equator lies in a flat
 /// surface meeting it at 90 deg is the capillary equilibrium, and gravity moves it by only
-/// (weight - buoyancy) / (2 pi sigma) ~ 3e-11 m. The case takes surfaceForcesOnParticles no
-/// (measured, docs/contact.md). So nothing may move: the bounds are the
+/// (weight - buoyancy) / (2 pi sigma) ~ 3e-11 m. The case takes surfaceForcesOnParticles yes
+/// (the ghost surface inside the particle is booked on it, docs/contact.md). So nothing may move: the bounds are the
 /// brief's (issue 10), particle speed < 1e-3 m/s and melt speed < 0.05 m/s (the melt: cells
 /// with alpha1 > 0.5 of the fluid, eps = 1, in the written time folders every 20 us).
 fn particle_on_melt(quick: bool) -> Result<Vec<Figure>, Failure> {
@@ -208,7 +208,9 @@ fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Resu
 /// cells away from the particle (drop_angle) and taking the angle between the two spheres
 /// where they meet; the figure is the mean over the last two snapshots (the capillary
 /// oscillation, period ~ sqrt(rho R_d^3/sigma) ~ 3 us, is damped on rho R_d^2/mu ~ 0.1 ms).
-/// Tolerance 10 deg (the brief's). The particle must not be pushed: displacement < 1 % R.
+/// Tolerance 10 deg (the brief's). The particle must not be pushed: displacement < 1 % R
+/// (the issue's bound; momentum conservation alone moves a free particle ~0.15 R here), and
+/// the drop + particle centre of mass must not move: drift < 1 % R.
 /// --quick: the first 20 us (about six capillary periods), snapshots every 5 us.
 fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
@@ -238,6 +240,37 @@ fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
             angles.push((*t, th, rd));
         }
     }
+    // The drop + particle centre of mass: with no gravity and nothing else on them it must
+    // stay where it was (momentum conservation: the physical "no spurious push"; a free
+    // particle that the drop wets is pulled in by ~0.15 R here, docs/contact.md). At the
+    // start the drop's melt inside the particle (the painting displaces it) is left out
+    let m_p = 4420.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let cell_v = dx * (l[1] / n[1] as f64) * (l[2] / n[2] as f64);
+    let centre_of_mass = |dir: &Path, xp: [f64; 3], skip_inside: bool| -> Result<[f64; 3], Failure> {
+        let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
+        let (mut m, mut mx) = (m_p, [m_p * xp[0], m_p * xp[1], m_p * xp[2]]);
+        for (x, &al) in c.iter().zip(&a) {
+            if skip_inside && norm([x[0] - xp[0], x[1] - xp[1], x[2] - xp[2]]) < r {
+                continue;
+            }
+            let dm = 4420.0 * al.clamp(0.0, 1.0) * cell_v;
+            m += dm;
+            for k in 0..3 {
+                mx[k] += dm * x[k];
+            }
+        }
+        Ok([mx[0] / m, mx[1] / m, mx[2] / m])
+    };
+    let com0 = centre_of_mass(&cfd.join("0"), x0, true)?;
+    let mut com_drift: f64 = 0.0;
+    for (t, dir) in &times {
+        if *t > track.last().unwrap().t + 1e-12 {
+            continue;
+        }
+        let xp = track.iter().min_by(|a, b| (a.t - t).abs().partial_cmp(&(b.t - t).abs()).unwrap()).unwrap().x;
+        let com = centre_of_mass(dir, xp, false)?;
+        com_drift = com_drift.max(norm([com[0] - com0[0], com[1] - com0[1], com[2] - com0[2]]));
+    }
     // Only the snapshots while the particle is still in the box (a pushed particle leaves
     // it, and LIGGGHTS drops it): a fit with no particle to meet means nothing
     let t_last = track.last().unwrap().t;
@@ -260,6 +293,7 @@ fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
             wall,
         ),
         fig("melt-wets-particle", format!("particle_displacement_over_R(bound 0.01; tracked to {t_last:.1e}s)"), disp / r, 0.0, 0.01, wall),
+        fig("melt-wets-particle", "drop_and_particle_centre_of_mass_drift_over_R(bound 0.01)", com_drift / r, 0.0, 0.01, wall),
     ])
 }
 
