@@ -10,10 +10,12 @@ mod error;
 mod fields;
 mod foamdict;
 mod liggghts_script;
+mod metrics;
 mod powder;
 mod pictures;
 mod post;
 mod preprocess;
+mod resize;
 mod results;
 mod run;
 mod solver;
@@ -63,6 +65,13 @@ enum Cmd {
     /// Make a case's powder bed: run DEM/in.liggghts_init with slm-dem (rain, settle, cut
     /// to the layer, settle), write DEM/bed/, report packing fraction and size distribution
     Powder(powder::PowderOptions),
+    /// Track metrics of a finished run (docs/track-metrics.md): print them, add them to
+    /// summary.json (`track_metrics`), write CASE/report.md with pictures and costs
+    Report(metrics::report::ReportOptions),
+    /// Write a copy of a case at another cell size (the paper's 4 um): mesh, time-step
+    /// limits, coupling interval, bed extent and decomposition scaled together; prints
+    /// cells, memory and core-hours
+    Resize(resize::ResizeOptions),
     /// (internal) one stand-in-driver session with slm-dem for the DEM validations
     #[command(hide = true)]
     DemProbe { kind: String, case: PathBuf, np: i32, n: Option<i64> },
@@ -99,6 +108,8 @@ fn main() {
             }
         }
         Cmd::Powder(o) => report(powder::powder(&o).map(|_| ())),
+        Cmd::Report(o) => report(metrics::report::report(&o)),
+        Cmd::Resize(o) => report(resize::resize(&o)),
         Cmd::DemProbe { kind, case, np, n } => verify::validations::dem::probe_main(&kind, &case, np, n),
         Cmd::Bench { names, list } => {
             if list {

@@ -49,7 +49,7 @@ fn is_time_name(name: &str) -> Option<f64> {
 }
 
 /// The pictures a run draws into case/pictures/.
-pub const RUN_PICTURES: &[&str] = &["particle_paths.png", "surface_height.png"];
+pub const RUN_PICTURES: &[&str] = &["particle_paths.png", "surface_height.png", "track_top_view.png", "track_profile.png", "particle_classes.png"];
 
 /// Outputs a run would write that are already in the case, relative to its root.
 pub fn existing_outputs(case: &Case) -> Vec<String> {

@@ -405,6 +405,15 @@ fn describe_scene(env: &Environment, case: &Case, summary: &mut Summary, say: &m
         Ok(None) => {}
         Err(e) => eprintln!("slm-couple: warning: no surface height map: {e}"),
     }
+    // Track metrics (driver/src/metrics, docs/track-metrics.md).
+    match crate::metrics::for_case(env, case, &dir) {
+        Ok(Some((m, pics))) => {
+            pics.iter().for_each(|p| say(&format!("picture: {}", p.display())));
+            summary.track_metrics = Some(m);
+        }
+        Ok(None) => {}
+        Err(e) => eprintln!("slm-couple: warning: no track metrics: {e}"),
+    }
     summary.scene = Some(SceneSummary { scene: Some(scene), run });
 }
 

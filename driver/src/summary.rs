@@ -193,6 +193,9 @@ pub struct Summary {
     pub last_exchange: Option<Exchange>,
     pub scene: Option<SceneSummary>,
     pub watchdog: Option<WatchdogReport>,
+    /// Track metrics from the fields at the end (docs/track-metrics.md; `slm-couple report`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub track_metrics: Option<crate::metrics::TrackMetrics>,
     /// The signal that stopped the run after the step under way ("SIGTERM", "SIGINT").
     pub interrupted: Option<String>,
     pub steps: Vec<StepRecord>,

@@ -1,0 +1,388 @@
+//! Track metrics from the fields a run wrote (docs/track-metrics.md): per track of the scan
+//! path, width and height, remelt depth, ripples, roughness, gaps; and the particles by
+//! class. Into summary.json (`track_metrics`) and `slm-couple report`.
+
+pub mod particles;
+pub mod plots;
+pub mod report;
+pub mod surface;
+
+use crate::case::Case;
+use crate::env::Environment;
+use crate::fields::{read_scalar, Columns};
+use crate::foamdict::FoamDict;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+use surface::{HeightMap, Segment, Stats};
+
+/// Fraction of each track's length the statistics are taken over (its centre).
+pub const CENTRAL: f64 = 0.8;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TrackFigures {
+    pub start: [f64; 2],
+    pub end: [f64; 2],
+    pub track_width: Option<Stats>,
+    pub track_height: Option<Stats>,
+    /// Deepest melt (T at or above the liquidus) below the original substrate surface over
+    /// the written time folders, m; 0 when the melt never went below it.
+    pub remelt_depth: Option<f64>,
+    pub ripple_wavelength: Option<f64>,
+    pub ripple_amplitude: Option<f64>,
+    pub roughness_sa: Option<f64>,
+    pub roughness_sq: Option<f64>,
+    pub discontinuities: surface::Gaps,
+    pub sticking_particles: usize,
+    /// Stations along the track used for the statistics, m from its start.
+    pub window: [f64; 2],
+    /// Stations of the window still molten at the end (left out).
+    pub molten_stations: usize,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TrackMetrics {
+    /// The time folder the surface is read from, s.
+    pub time: f64,
+    /// Time folders searched for the remelt depth.
+    pub times_searched: usize,
+    pub tracks: Vec<TrackFigures>,
+    /// Between neighbouring tracks i, i+1: the deepest melt below the original substrate
+    /// in the strip both tracks' mean widths cover (None: they do not overlap).
+    pub overlap_remelt_depth: Vec<Option<f64>>,
+    pub particles: particles::ClassCounts,
+    /// Elevation above the original substrate counted as track, m (half a cell).
+    pub track_threshold: f64,
+    /// The gaps' level, m above the substrate: the powder layer's metal per area
+    /// (particle volume / bed area at the first record), the "powder layer top" in the
+    /// column-integrated measure the metal height uses.
+    pub gap_level: f64,
+    pub ripple_method: &'static str,
+}
+
+/// The scan path's straight tracks from slmProperties `laser/path` (line or tracks), with
+/// the speed and the time each starts; None for a table path.
+pub struct ScanPath {
+    pub segments: Vec<Segment>,
+    #[allow(dead_code)] // read by the tests and kept for the time windows of the tracks
+    pub speed: f64,
+    pub hatch: Option<f64>,
+}
+
+fn vector2(d: &FoamDict, entry: &str) -> Result<Option<[f64; 2]>, String> {
+    let Some(v) = d.value(entry).map_err(|e| e.to_string())? else { return Ok(None) };
+    let n: Vec<f64> = v.trim_matches(|c| c == '(' || c == ')').split_whitespace().filter_map(|x| x.parse().ok()).collect();
+    if n.len() != 2 {
+        return Err(format!("{}: entry '{entry}': '{v}' is not a 2-vector (x y)", d.path.display()));
+    }
+    Ok(Some([n[0], n[1]]))
+}
+
+pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, String> {
+    let d = FoamDict::open(env, &cfd.join("constant/slmProperties")).map_err(|e| e.to_string())?;
+    let Some(kind) = d.value("laser/path/type").map_err(|e| e.to_string())? else { return Ok(None) };
+    let (Some(start), Some(end)) = (vector2(&d, "laser/path/start")?, vector2(&d, "laser/path/end")?) else { return Ok(None) };
+    let speed = d.scalar("laser/path/speed", "m/s").map_err(|e| e.to_string())?.unwrap_or(0.0);
+    let first = Segment { start, end };
+    match kind.as_str() {
+        "line" => Ok(Some(ScanPath { segments: vec![first], speed, hatch: None })),
+        "tracks" => {
+            let hatch = d.scalar("laser/path/hatch", "m").map_err(|e| e.to_string())?.ok_or(format!("{}: entry 'laser/path/hatch' missing", d.path.display()))?;
+            let n = d.integer("laser/path/nTracks", "a whole number").map_err(|e| e.to_string())?.unwrap_or(1);
+            let bidir = d.switch("laser/path/bidirectional").map_err(|e| e.to_string())?.unwrap_or(false);
+            let l = first.length().max(1e-300);
+            let u = [(end[0] - start[0]) / l, (end[1] - start[1]) / l];
+            let dir = vector2(&d, "laser/path/hatchDirection")?.unwrap_or([-u[1], u[0]]);
+            let dl = dir[0].hypot(dir[1]).max(1e-300);
+            let off = |i: i64| [dir[0] / dl * hatch * i as f64, dir[1] / dl * hatch * i as f64];
+            let segments = (0..n)
+                .map(|i| {
+                    let o = off(i);
+                    let (a, b) = ([start[0] + o[0], start[1] + o[1]], [end[0] + o[0], end[1] + o[1]]);
+                    if bidir && i % 2 == 1 { Segment { start: b, end: a } } else { Segment { start: a, end: b } }
+                })
+                .collect();
+            Ok(Some(ScanPath { segments, speed, hatch: Some(hatch) }))
+        }
+        _ => Ok(None),
+    }
+}
+
+/// Every time folder of the CFD case (serial layout), oldest first.
+pub fn time_dirs(cfd: &Path) -> Vec<(f64, PathBuf)> {
+    let mut v: Vec<(f64, PathBuf)> = std::fs::read_dir(cfd)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| Some((e.file_name().to_string_lossy().parse::<f64>().ok()?, e.path())))
+        .filter(|(_, p)| p.is_dir())
+        .collect();
+    v.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+    v
+}
+
+/// A decomposed run's written times as serial fields (reconstructPar -newTimes, only the
+/// fields read here), so that the remelt depth sees every written time.
+pub fn reconstruct_all(env: &Environment, case: &Case) -> Result<(), String> {
+    if case.cfd_procs < 2 || !case.cfd.join("processor0").is_dir() {
+        return Ok(());
+    }
+    let out = env
+        .foam_command(&env.foam_tool("reconstructPar"), &case.cfd)
+        .args(["-newTimes", "-fields", "(alpha.metal voidfraction T)", "-case"])
+        .arg(&case.cfd)
+        .output()
+        .map_err(|e| format!("cannot run reconstructPar: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("reconstructPar -newTimes failed in {}: {}", case.cfd.display(), crate::solver::tail_text(&String::from_utf8_lossy(&out.stdout), 8)));
+    }
+    Ok(())
+}
+
+fn material(env: &Environment, cfd: &Path, what: &str) -> Option<f64> {
+    let slm = FoamDict::open(env, &cfd.join("constant/slmProperties")).ok()?;
+    let metal = slm.value("metal").ok()??;
+    FoamDict::open(env, &cfd.join("constant/materialProperties")).ok()?.scalar(&format!("{metal}/{what}"), "K").ok()?
+}
+
+/// What the metrics read from a case: the height maps, the scan path and the particles.
+pub struct Inputs {
+    pub map: HeightMap,
+    pub path: ScanPath,
+    pub time: f64,
+    pub threshold: f64,
+    pub gap_level: f64,
+    pub cell: [f64; 3],
+    pub paths: Vec<particles::Path>,
+    /// Per time folder (t, deepest liquid cell's depth below z0 per column; NaN none).
+    pub melt_depths: Vec<(f64, Vec<f64>)>,
+}
+
+pub fn read_inputs(env: &Environment, case: &Case) -> Result<Option<Inputs>, String> {
+    let Some(path) = scan_path(env, &case.cfd)? else { return Ok(None) };
+    reconstruct_all(env, case)?;
+    let times = time_dirs(&case.cfd);
+    let Some((time, last)) = times.iter().rev().find(|(_, p)| p.join("alpha.metal").is_file()).cloned() else { return Ok(None) };
+    let Some((_, first)) = times.iter().find(|(_, p)| p.join("alpha.metal").is_file()).cloned() else { return Ok(None) };
+    let centres = crate::fields::cell_centres(&case.cfd).map_err(|e| e.to_string())?;
+    let n = centres.len();
+    let cols = Columns::new(&centres).ok_or("the mesh is not made of vertical columns")?;
+    let alpha = |dir: &Path| read_scalar(&dir.join("alpha.metal"), n).ok_or_else(|| format!("{}: cannot read alpha.metal ({n} cells)", dir.display()));
+    let a_last = alpha(&last)?;
+    let h = cols.heights(&a_last);
+    let z0 = cols.heights(&alpha(&first)?);
+    let spacing = |v: &[f64]| if v.len() > 1 { (v[v.len() - 1] - v[0]) / (v.len() - 1) as f64 } else { 0.0 };
+    let mut zs: Vec<f64> = cols.columns.first().map(|c| c.iter().map(|&i| cols.z[i]).collect()).unwrap_or_default();
+    zs.dedup();
+    let cell = [spacing(&cols.xs), spacing(&cols.ys), spacing(&zs)];
+    let solidus = material(env, &case.cfd, "solidus");
+    let liquidus = material(env, &case.cfd, "liquidus");
+    let molten: Vec<bool> = match (solidus, read_scalar(&last.join("T"), n)) {
+        (Some(ts), Some(t)) => cols.columns.iter().map(|c| c.iter().any(|&i| a_last[i] > 0.5 && t[i] >= ts)).collect(),
+        _ => vec![false; cols.columns.len()],
+    };
+    let mut melt_depths = Vec::new();
+    if let Some(tl) = liquidus {
+        for (t, dir) in &times {
+            let (Some(temp), Some(a)) = (read_scalar(&dir.join("T"), n), read_scalar(&dir.join("alpha.metal"), n)) else { continue };
+            let d: Vec<f64> = cols
+                .columns
+                .iter()
+                .zip(&z0)
+                .map(|(c, z0)| c.iter().filter(|&&i| temp[i] >= tl && a[i] > 0.5).map(|&i| z0 - (cols.z[i] - 0.5 * cell[2])).fold(f64::NAN, f64::max))
+                .collect();
+            melt_depths.push((*t, d));
+        }
+    }
+    let rows = crate::tracks::read(&case.root.join("particles.csv")).unwrap_or_default();
+    let paths = particles::paths(&rows);
+    let area = (cols.xs.len() as f64 * cell[0]) * (cols.ys.len() as f64 * cell[1]);
+    let t0 = rows.iter().map(|r| r.t).fold(f64::MAX, f64::min);
+    let powder_volume: f64 = rows.iter().filter(|r| r.t <= t0).map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.radius.powi(3)).sum();
+    let threshold = 0.5 * cell[2];
+    let gap_level = if area > 0.0 && powder_volume > 0.0 { powder_volume / area } else { threshold };
+    Ok(Some(Inputs { map: HeightMap { xs: cols.xs.clone(), ys: cols.ys.clone(), h, z0, molten }, path, time, threshold, gap_level, cell, paths, melt_depths }))
+}
+
+/// The metrics of the inputs, and each track's surface (profiles for the pictures).
+pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<particles::Class>) {
+    let span = |v: &[f64]| v.last().copied().unwrap_or(0.0) - v.first().copied().unwrap_or(0.0);
+    let domain = span(&inp.map.xs).hypot(span(&inp.map.ys));
+    let half_hatch = inp.path.hatch.map_or(domain, |h| 0.5 * h.abs());
+    // Toward a neighbouring track, half the hatch; on a free side, the whole domain.
+    let sides = |seg: &Segment| -> [f64; 2] {
+        let others: Vec<f64> = inp.path.segments.iter().filter(|o| *o != seg).map(|o| seg.coords(o.start).1).collect();
+        [if others.iter().any(|n| *n < 0.0) { half_hatch } else { domain }, if others.iter().any(|n| *n > 0.0) { half_hatch } else { domain }]
+    };
+    let surfaces: Vec<surface::TrackSurface> =
+        inp.path.segments.iter().map(|seg| surface::track_surface(&inp.map, seg, inp.threshold, inp.gap_level, sides(seg), CENTRAL)).collect();
+    let edges: Vec<Vec<(f64, f64, f64)>> = surfaces.iter().map(|t| t.profile.iter().map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
+    let zbase = inp.map.z0.iter().copied().filter(|v| v.is_finite()).fold(f64::NAN, f64::max);
+    let extents: Vec<particles::TrackExtent> = inp
+        .path
+        .segments
+        .iter()
+        .zip(&edges)
+        .zip(&surfaces)
+        .map(|((seg, e), t)| particles::TrackExtent { segment: *seg, edges: e, top: Some(zbase + t.profile.iter().map(|s| s.height).fold(0.0, f64::max)) })
+        .collect();
+    let tol = 0.5 * inp.cell[0].min(inp.cell[1]);
+    let (counts, classes) = particles::count(&inp.paths, &extents, tol);
+    // Per track: the columns nearest its axis and within its length (+ half a span).
+    let nx = inp.map.xs.len();
+    let col_xy = |k: usize| [inp.map.xs[k % nx], inp.map.ys[k / nx]];
+    let nearest_track = |p: [f64; 2]| -> Option<(usize, f64)> {
+        inp.path
+            .segments
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (i, s.coords(p)))
+            .filter(|(_, (s, _))| *s >= -half_hatch && *s <= inp.path.segments[0].length() + half_hatch)
+            .min_by(|a, b| a.1 .1.abs().partial_cmp(&b.1 .1.abs()).unwrap())
+            .map(|(i, (_, n))| (i, n))
+    };
+    let deepest = |keep: &dyn Fn(usize) -> bool| -> Option<f64> {
+        if inp.melt_depths.is_empty() {
+            return None;
+        }
+        let d = inp.melt_depths.iter().flat_map(|(_, d)| d.iter().enumerate().filter(|(k, _)| keep(*k)).map(|(_, v)| *v)).fold(f64::NAN, f64::max);
+        Some(if d.is_finite() { d.max(0.0) } else { 0.0 })
+    };
+    let mut tracks = Vec::new();
+    for (i, (seg, t)) in inp.path.segments.iter().zip(&surfaces).enumerate() {
+        let sticking = inp
+            .paths
+            .iter()
+            .filter(|p| p.present && nearest(&extents, p.last) == Some(i) && particles::touches_track(&extents[i..=i], p.last, p.radius, tol))
+            .count();
+        let remelt = deepest(&|k| nearest_track(col_xy(k)).map_or(false, |(j, _)| j == i));
+        tracks.push(TrackFigures {
+            start: seg.start,
+            end: seg.end,
+            track_width: t.track_width,
+            track_height: t.track_height,
+            remelt_depth: remelt,
+            ripple_wavelength: t.ripple.map(|r| r.wavelength),
+            ripple_amplitude: t.ripple.map(|r| r.amplitude),
+            roughness_sa: t.roughness_sa,
+            roughness_sq: t.roughness_sq,
+            discontinuities: t.discontinuities.clone(),
+            sticking_particles: sticking,
+            window: t.window,
+            molten_stations: t.profile.iter().filter(|s| s.molten).count(),
+        });
+    }
+    let overlap_remelt_depth = (1..surfaces.len())
+        .map(|i| {
+            let hw = |t: &surface::TrackSurface| t.track_width.map_or(0.0, |w| 0.5 * w.mean);
+            let (a, b) = (hw(&surfaces[i - 1]), hw(&surfaces[i]));
+            let (sa, sb) = (inp.path.segments[i - 1], inp.path.segments[i]);
+            let gap = sa.coords(sb.start).1.abs();
+            if a + b <= gap {
+                return None;
+            }
+            deepest(&|k| {
+                let p = col_xy(k);
+                sa.coords(p).1.abs() <= a && sb.coords(p).1.abs() <= b
+            })
+        })
+        .collect();
+    (
+        TrackMetrics {
+            time: inp.time,
+            times_searched: inp.melt_depths.len(),
+            tracks,
+            overlap_remelt_depth,
+            particles: counts,
+            track_threshold: inp.threshold,
+            gap_level: inp.gap_level,
+            ripple_method: surface::RIPPLE_METHOD,
+        },
+        surfaces,
+        classes,
+    )
+}
+
+/// Index of the track whose axis is nearest a point.
+fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
+    extents
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.segment.coords([p[0], p[1]]).1.abs().partial_cmp(&b.1.segment.coords([p[0], p[1]]).1.abs()).unwrap())
+        .map(|(i, _)| i)
+}
+
+/// The metrics and their pictures for a finished run (None: no scan path of straight
+/// tracks or no fields). Pictures go to `pictures`.
+pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>)>, String> {
+    let Some(inp) = read_inputs(env, case)? else { return Ok(None) };
+    let (m, surfaces, classes) = compute(&inp);
+    let mut pics = Vec::new();
+    std::fs::create_dir_all(pictures).map_err(|e| format!("cannot create {}: {e}", pictures.display()))?;
+    for (name, r) in [
+        ("track_top_view.png", plots::top_view(&inp, &surfaces, &pictures.join("track_top_view.png"))),
+        ("track_profile.png", plots::profiles(&surfaces, &m, &pictures.join("track_profile.png"))),
+        ("particle_classes.png", plots::particle_classes(&inp, &classes, &pictures.join("particle_classes.png"))),
+    ] {
+        match r {
+            Ok(()) => pics.push(pictures.join(name)),
+            Err(e) => eprintln!("slm-couple: warning: could not draw {}: {e}", pictures.join(name).display()),
+        }
+    }
+    Ok(Some((m, pics)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn three_tracks_with_overlapping_melt_and_a_particle_stuck_on_the_side() {
+        // Three 100 um wide tracks along x at y = 100, 180, 260 um (hatch 80 um: they overlap by
+        // 20 um), 30 um high; the melt reached 12 um below z0 under the first, 20 um under the
+        // overlap of the second and third.
+        let d = 4e-6;
+        let (nx, ny) = (100usize, 90usize);
+        let xs: Vec<f64> = (0..nx).map(|i| (i as f64 + 0.5) * d).collect();
+        let ys: Vec<f64> = (0..ny).map(|j| (j as f64 + 0.5) * d).collect();
+        let axes = [100e-6, 180e-6, 260e-6];
+        let mut h = Vec::new();
+        let mut depth = Vec::new();
+        for y in &ys {
+            for _ in &xs {
+                let on = axes.iter().any(|a| (y - a).abs() <= 50e-6);
+                h.push(if on { 30e-6 } else { 0.0 });
+                let in23 = (y - axes[1]).abs() <= 50e-6 && (y - axes[2]).abs() <= 50e-6;
+                depth.push(if in23 { 20e-6 } else if (y - axes[0]).abs() <= 20e-6 { 12e-6 } else { f64::NAN });
+            }
+        }
+        let n = h.len();
+        let map = HeightMap { xs: xs.clone(), ys: ys.clone(), h, z0: vec![0.0; n], molten: vec![false; n] };
+        let segs: Vec<Segment> = axes.iter().map(|a| Segment { start: [20e-6, *a], end: [380e-6, *a] }).collect();
+        // One particle of 10 um radius beside the first track's outer edge (y = 50 um), its
+        // surface 1 um from it; one far away.
+        let p = |id, y: f64| particles::Path { id, first: [200e-6, y, 10e-6], last: [200e-6, y, 10e-6], radius: 10e-6, present: true };
+        let inp = Inputs {
+            map,
+            path: ScanPath { segments: segs, speed: 0.6, hatch: Some(80e-6) },
+            time: 1e-4,
+            threshold: 2e-6,
+            gap_level: 10e-6,
+            cell: [d, d, d],
+            paths: vec![p(1, 39e-6), p(2, 345e-6)],
+            melt_depths: vec![(1e-4, depth)],
+        };
+        let (m, _, _) = compute(&inp);
+        assert_eq!(m.tracks.len(), 3);
+        // Track 1 is 100 um wide (its outer edge free); 2 and 3 are cut at half the hatch
+        // from their axes on the shared sides: 40 + 50 and 40 + 40 um.
+        let w: Vec<f64> = m.tracks.iter().map(|t| t.track_width.unwrap().mean).collect();
+        assert!((w[0] - 90e-6).abs() <= d && (w[1] - 80e-6).abs() <= d && (w[2] - 90e-6).abs() <= d, "{w:?}");
+        assert!((m.tracks[0].remelt_depth.unwrap() - 12e-6).abs() < 1e-12);
+        assert!((m.tracks[1].remelt_depth.unwrap() - 20e-6).abs() < 1e-12);
+        assert_eq!(m.tracks[0].sticking_particles, 1);
+        assert_eq!(m.particles.sticking_particles, 1);
+        assert_eq!(m.tracks.iter().map(|t| t.discontinuities.count).sum::<usize>(), 0);
+        assert_eq!(m.overlap_remelt_depth.len(), 2);
+        assert!((m.overlap_remelt_depth[1].unwrap() - 20e-6).abs() < 1e-12, "{:?}", m.overlap_remelt_depth);
+    }
+}

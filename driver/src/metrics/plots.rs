@@ -1,0 +1,202 @@
+//! The track metrics' pictures (PNG, plotters as in pictures.rs): the hill-shaded top view
+//! with the track outline, the centreline profiles with the ripples, the particles by class.
+
+use super::particles::Class;
+use super::surface::TrackSurface;
+use super::{Inputs, TrackMetrics};
+use plotters::prelude::*;
+use std::path::Path;
+
+type DrawResult = Result<(), Box<dyn std::error::Error>>;
+const UM: f64 = 1e6;
+
+fn extent(inp: &Inputs) -> (f64, f64, f64, f64, f64, f64) {
+    let (dx, dy) = inp.map.spacing();
+    let (xs, ys) = (&inp.map.xs, &inp.map.ys);
+    ((xs[0] - 0.5 * dx) * UM, (xs[xs.len() - 1] + 0.5 * dx) * UM, (ys[0] - 0.5 * dy) * UM, (ys[ys.len() - 1] + 0.5 * dy) * UM, dx, dy)
+}
+
+fn colour_bar(area: &DrawingArea<BitMapBackend, plotters::coord::Shift>, lo: f64, hi: f64, label: &str) -> DrawResult {
+    let mut bar = ChartBuilder::on(area).margin_top(40).margin_bottom(50).y_label_area_size(70).build_cartesian_2d(0.0..1.0, lo..hi.max(lo + 1e-9))?;
+    bar.configure_mesh().disable_x_axis().disable_mesh().y_desc(label).axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    let n = 100;
+    bar.draw_series((0..n).map(|k| {
+        let (a, b) = (lo + (hi - lo) * k as f64 / n as f64, lo + (hi - lo) * (k + 1) as f64 / n as f64);
+        Rectangle::new([(0.0, a), (1.0, b)], ViridisRGB::get_color(k as f64 / n as f64).filled())
+    }))?;
+    Ok(())
+}
+
+/// Elevation of the metal above the original substrate seen from above, hill-shaded (light
+/// from the upper left), with each track's measured edges (white) and axis (dashed black).
+pub fn top_view(inp: &Inputs, tracks: &[TrackSurface], out: &Path) -> DrawResult {
+    let m = &inp.map;
+    if m.xs.len() < 2 || m.ys.len() < 2 {
+        return Ok(());
+    }
+    let (x0, x1, y0, y1, dx, dy) = extent(inp);
+    let nx = m.xs.len();
+    let e: Vec<f64> = m.h.iter().zip(&m.z0).map(|(h, z)| h - z).collect();
+    let fin: Vec<f64> = e.iter().copied().filter(|v| v.is_finite()).collect();
+    let lo = fin.iter().copied().fold(f64::MAX, f64::min) * UM;
+    let hi = fin.iter().copied().fold(f64::MIN, f64::max) * UM;
+    let span = (hi - lo).max(1e-9);
+    let w = 1100u32;
+    let ph = ((w as f64 - 230.0) * (y1 - y0) / (x1 - x0)).clamp(200.0, 900.0) as u32;
+    let root = BitMapBackend::new(out, (w, ph + 110)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (main, legend) = root.split_horizontally(w - 130);
+    let mut chart = ChartBuilder::on(&main)
+        .caption(format!("metal above the original substrate, hill-shaded, t = {:.4e} s", inp.time), ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart.configure_mesh().disable_mesh().x_desc("x (um)").y_desc("y (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    let at = |i: usize, j: usize| e[j * nx + i];
+    chart.draw_series((0..m.ys.len()).flat_map(|j| {
+        let e = &e;
+        (0..nx).filter_map(move |i| {
+            let v = e[j * nx + i];
+            if !v.is_finite() {
+                return None;
+            }
+            // Lambert shading of the surface normal (-dz/dx, -dz/dy, 1), light (-1, 1, 1.5).
+            let gx = (at((i + 1).min(nx - 1), j) - at(i.saturating_sub(1), j)) / (2.0 * dx);
+            let gy = (at(i, (j + 1).min(m.ys.len() - 1)) - at(i, j.saturating_sub(1))) / (2.0 * dy);
+            let (nxv, nyv, nzv) = (-gx, -gy, 1.0);
+            let (lx, ly, lz) = (-1.0, 1.0, 1.5);
+            let shade = ((nxv * lx + nyv * ly + nzv * lz) / ((nxv * nxv + nyv * nyv + nzv * nzv).sqrt() * (lx * lx + ly * ly + lz * lz).sqrt())).clamp(0.0, 1.0);
+            let c = ViridisRGB::get_color((v * UM - lo) / span);
+            let k = 0.35 + 0.65 * shade;
+            let c = RGBColor((c.0 as f64 * k) as u8, (c.1 as f64 * k) as u8, (c.2 as f64 * k) as u8);
+            let (x, y) = (m.xs[i], m.ys[j]);
+            Some(Rectangle::new([((x - 0.5 * dx) * UM, (y - 0.5 * dy) * UM), ((x + 0.5 * dx) * UM, (y + 0.5 * dy) * UM)], c.filled()))
+        })
+    }))?;
+    for (seg, t) in inp.path.segments.iter().zip(tracks) {
+        let a = seg.point(0.0, 0.0);
+        let b = seg.point(seg.length(), 0.0);
+        chart.draw_series(DashedLineSeries::new(vec![(a[0] * UM, a[1] * UM), (b[0] * UM, b[1] * UM)], 6, 4, BLACK.stroke_width(1)))?;
+        for side in 0..2 {
+            let pts: Vec<(f64, f64)> = t.profile.iter().filter(|s| s.width > 0.0).map(|s| seg.point(s.s, s.edges[side])).map(|p| (p[0] * UM, p[1] * UM)).collect();
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 1, WHITE.filled())))?;
+        }
+    }
+    colour_bar(&legend, lo, lo + span, "metal above substrate (um)")?;
+    root.present()?;
+    Ok(())
+}
+
+/// Centreline elevation along each track, the fitted ripple (its crests marked), and the
+/// gaps' level.
+pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawResult {
+    let all: Vec<(f64, f64)> = tracks.iter().flat_map(|t| t.profile.iter().filter(|s| s.elevation.is_finite()).map(|s| (s.s * UM, s.elevation * UM))).collect();
+    if all.is_empty() {
+        return Ok(());
+    }
+    let (s0, s1) = all.iter().fold((f64::MAX, f64::MIN), |a, p| (a.0.min(p.0), a.1.max(p.0)));
+    let (e0, e1) = all.iter().fold((m.gap_level * UM, m.gap_level * UM), |a, p| (a.0.min(p.1), a.1.max(p.1)));
+    let pad = 0.08 * (e1 - e0).max(1.0);
+    let root = BitMapBackend::new(out, (1000, 550)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("centreline metal height above the original substrate", ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(s0..s1.max(s0 + 1.0), (e0 - pad)..(e1 + pad))?;
+    chart.configure_mesh().x_desc("distance along the track (um)").y_desc("height (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    let colours = [RGBColor(40, 90, 180), RGBColor(200, 60, 40), RGBColor(40, 150, 60), RGBColor(150, 80, 170)];
+    for (i, t) in tracks.iter().enumerate() {
+        let c = colours[i % colours.len()];
+        let pts: Vec<(f64, f64)> = t.profile.iter().filter(|s| s.elevation.is_finite()).map(|s| (s.s * UM, s.elevation * UM)).collect();
+        let r = m.tracks.get(i);
+        let label = match r.and_then(|r| r.ripple_wavelength.zip(r.ripple_amplitude)) {
+            Some((l, a)) => format!("track {}: ripple {:.1} um wavelength, {:.2} um amplitude", i + 1, l * UM, a * UM),
+            None => format!("track {}: no ripple measured", i + 1),
+        };
+        chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        // Molten stations (left out of the statistics) in grey.
+        chart.draw_series(t.profile.iter().filter(|s| s.molten && s.elevation.is_finite()).map(|s| Circle::new((s.s * UM, s.elevation * UM), 2, RGBColor(150, 150, 150).filled())))?;
+        // The ripple's crests: the local maxima of the profile one wavelength apart.
+        if let Some(l) = r.and_then(|r| r.ripple_wavelength) {
+            let w = ((l * UM) / (pts.get(1).map_or(1.0, |p| p.0) - pts.first().map_or(0.0, |p| p.0)).max(1e-9) * 0.5).round().max(1.0) as usize;
+            let crests: Vec<(f64, f64)> = (0..pts.len()).filter(|&k| pts[k.saturating_sub(w)..(k + w + 1).min(pts.len())].iter().all(|q| q.1 <= pts[k].1)).map(|k| pts[k]).collect();
+            chart.draw_series(crests.iter().map(|p| TriangleMarker::new(*p, 6, c.filled())))?;
+        }
+    }
+    let g = m.gap_level * UM;
+    chart
+        .draw_series(DashedLineSeries::new(vec![(s0, g), (s1, g)], 8, 5, BLACK.stroke_width(1)))?
+        .label(format!("gap level {:.1} um (powder metal per area)", g))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
+    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(SeriesLabelPosition::LowerRight).draw()?;
+    root.present()?;
+    Ok(())
+}
+
+pub fn class_colour(c: Class) -> RGBColor {
+    match c {
+        Class::Melted => RGBColor(220, 40, 30),
+        Class::Ejected => RGBColor(150, 60, 190),
+        Class::Swept => RGBColor(30, 110, 220),
+        Class::Collided => RGBColor(240, 150, 20),
+        Class::Still => RGBColor(150, 150, 150),
+    }
+}
+
+/// Top view of every particle's move from its first to its last record, an arrow coloured
+/// by class (the paper's Fig. 3), over the scan path.
+pub fn particle_classes(inp: &Inputs, classes: &[Class], out: &Path) -> DrawResult {
+    if inp.paths.is_empty() || inp.map.xs.len() < 2 {
+        return Ok(());
+    }
+    let (x0, x1, y0, y1, _, _) = extent(inp);
+    let w = 1000u32;
+    let ph = ((w as f64 - 100.0) * (y1 - y0) / (x1 - x0)).clamp(200.0, 900.0) as u32;
+    let root = BitMapBackend::new(out, (w, ph + 110)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("particles from first to last record, by class (top view)", ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart.configure_mesh().disable_mesh().x_desc("x (um)").y_desc("y (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    for seg in &inp.path.segments {
+        let (a, b) = (seg.point(0.0, 0.0), seg.point(seg.length(), 0.0));
+        chart.draw_series(DashedLineSeries::new(vec![(a[0] * UM, a[1] * UM), (b[0] * UM, b[1] * UM)], 6, 4, BLACK.stroke_width(1)))?;
+    }
+    let px = (w as f64 - 80.0) / (x1 - x0);
+    for (p, c) in inp.paths.iter().zip(classes) {
+        let col = class_colour(*c);
+        let (a, b) = ((p.first[0] * UM, p.first[1] * UM), (p.last[0] * UM, p.last[1] * UM));
+        chart.draw_series(std::iter::once(Circle::new(a, ((p.radius * UM) * px).max(1.0) as i32, col.mix(0.3).filled())))?;
+        if *c != Class::Melted {
+            chart.draw_series(std::iter::once(PathElement::new(vec![a, b], col.stroke_width(2))))?;
+            // Arrow head: two short strokes back from the end.
+            let (ddx, ddy) = (b.0 - a.0, b.1 - a.1);
+            let l = ddx.hypot(ddy);
+            if l > 1e-9 {
+                let hl = (0.35 * l).min(8.0);
+                let (ux, uy) = (ddx / l, ddy / l);
+                for sgn in [-1.0, 1.0] {
+                    let q = (b.0 - hl * (ux * 0.87 - sgn * uy * 0.5), b.1 - hl * (uy * 0.87 + sgn * ux * 0.5));
+                    chart.draw_series(std::iter::once(PathElement::new(vec![b, q], col.stroke_width(2))))?;
+                }
+            }
+        }
+    }
+    for c in [Class::Melted, Class::Ejected, Class::Swept, Class::Collided, Class::Still] {
+        let n = classes.iter().filter(|k| **k == c).count();
+        let col = class_colour(c);
+        chart
+            .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
+            .label(format!("{} ({n})", c.name()))
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], col.filled()));
+    }
+    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.85)).label_font(("sans-serif", 14)).draw()?;
+    root.present()?;
+    Ok(())
+}
