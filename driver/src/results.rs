@@ -69,7 +69,7 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     if let Ok(rd) = std::fs::read_dir(&case.root) {
         for e in rd.flatten() {
             let name = e.file_name().to_string_lossy().to_string();
-            if name.starts_with("log.") || name == "summary.json" || name == "particles.csv" {
+            if name.starts_with("log.") || name == "summary.json" || name == "particles.csv" || name == "paraview" {
                 out.push(name);
             }
         }

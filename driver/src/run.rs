@@ -406,13 +406,22 @@ fn describe_scene(env: &Environment, case: &Case, summary: &mut Summary, say: &m
         Err(e) => eprintln!("slm-couple: warning: no surface height map: {e}"),
     }
     // Track metrics (driver/src/metrics, docs/track-metrics.md).
-    match crate::metrics::for_case(env, case, &dir) {
-        Ok(Some((m, pics))) => {
+    let classes = match crate::metrics::for_case(env, case, &dir) {
+        Ok(Some((m, pics, classes))) => {
             pics.iter().for_each(|p| say(&format!("picture: {}", p.display())));
             summary.track_metrics = Some(m);
+            classes
         }
-        Ok(None) => {}
-        Err(e) => eprintln!("slm-couple: warning: no track metrics: {e}"),
+        Ok(None) => Default::default(),
+        Err(e) => {
+            eprintln!("slm-couple: warning: no track metrics: {e}");
+            Default::default()
+        }
+    };
+    // ParaView: CFD/case.foam and the particles per written time (README).
+    match crate::metrics::paraview::write(&case.root, &case.cfd, &classes) {
+        Ok(f) => say(&format!("paraview: {} and {} particle files in {}", case.cfd.join("case.foam").display(), f.len(), case.root.join("paraview").display())),
+        Err(e) => eprintln!("slm-couple: warning: no ParaView output: {e}"),
     }
     summary.scene = Some(SceneSummary { scene: Some(scene), run });
 }

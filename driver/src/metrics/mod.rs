@@ -2,6 +2,7 @@
 //! path, width and height, remelt depth, ripples, roughness, gaps; and the particles by
 //! class. Into summary.json (`track_metrics`) and `slm-couple report`.
 
+pub mod paraview;
 pub mod particles;
 pub mod plots;
 pub mod report;
@@ -12,6 +13,7 @@ use crate::env::Environment;
 use crate::fields::{read_scalar, Columns};
 use crate::foamdict::FoamDict;
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use surface::{HeightMap, Segment, Stats};
 
@@ -313,9 +315,11 @@ fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
 
 /// The metrics and their pictures for a finished run (None: no scan path of straight
 /// tracks or no fields). Pictures go to `pictures`.
-pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>)>, String> {
+/// Also each particle's class by id (for the ParaView output).
+pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
     let Some(inp) = read_inputs(env, case)? else { return Ok(None) };
     let (m, surfaces, classes) = compute(&inp);
+    let by_id: BTreeMap<i64, particles::Class> = inp.paths.iter().map(|p| p.id).zip(classes.iter().copied()).collect();
     let mut pics = Vec::new();
     std::fs::create_dir_all(pictures).map_err(|e| format!("cannot create {}: {e}", pictures.display()))?;
     for (name, r) in [
@@ -328,7 +332,7 @@ pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Optio
             Err(e) => eprintln!("slm-couple: warning: could not draw {}: {e}", pictures.join(name).display()),
         }
     }
-    Ok(Some((m, pics)))
+    Ok(Some((m, pics, by_id)))
 }
 
 #[cfg(test)]

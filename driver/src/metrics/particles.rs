@@ -35,7 +35,6 @@ impl Class {
 /// A particle's first and last record: position, m, radius, m.
 #[derive(Debug, Clone, Copy)]
 pub struct Path {
-    #[allow(dead_code)] // for a reader of the classes
     pub id: i64,
     pub first: [f64; 3],
     pub last: [f64; 3],

@@ -58,9 +58,12 @@ fn load(env: &Environment, dir: &Path) -> Result<Case, Failure> {
 
 /// The metrics of a case, written into its summary.json (`track_metrics`) when there is one.
 pub fn metrics_of(env: &Environment, case: &Case) -> Result<(TrackMetrics, Vec<PathBuf>), Failure> {
-    let (m, pics) = super::for_case(env, case, &case.root.join("pictures"))
+    let (m, pics, classes) = super::for_case(env, case, &case.root.join("pictures"))
         .map_err(|e| Failure::output(&case.cfd, e))?
         .ok_or_else(|| Failure::Case(CaseError::entry(&case.cfd.join("constant/slmProperties"), "laser/path", "no track metrics: expected a path of type line or tracks and time folders with alpha.metal")))?;
+    if let Err(e) = super::paraview::write(&case.root, &case.cfd, &classes) {
+        eprintln!("slm-couple: warning: no ParaView particle files: {e}");
+    }
     let sj = case.root.join("summary.json");
     if let Ok(s) = std::fs::read_to_string(&sj) {
         if let Ok(mut v) = serde_json::from_str::<serde_json::Value>(&s) {
