@@ -390,3 +390,47 @@ mod tests {
         assert!((m.overlap_remelt_depth[1].unwrap() - 20e-6).abs() < 1e-12, "{:?}", m.overlap_remelt_depth);
     }
 }
+
+/// The pictures of docs/track-metrics.md, drawn by the real plotting code from a synthetic
+/// scene with known answers: `cargo test --release -p slm-couple -- --ignored definition_pictures`.
+#[cfg(test)]
+mod definition_pictures {
+    use super::*;
+
+    #[test]
+    #[ignore]
+    fn definition_pictures() {
+        // A 200 um track along x at y = 150 um: 100 um wide, 30 um high, ripples of 40 um
+        // wavelength and 4 um amplitude, a 30 um gap at x = 250 um, on 4 um cells.
+        let d = 4e-6;
+        let (nx, ny) = (100usize, 75usize);
+        let xs: Vec<f64> = (0..nx).map(|i| (i as f64 + 0.5) * d).collect();
+        let ys: Vec<f64> = (0..ny).map(|j| (j as f64 + 0.5) * d).collect();
+        let mut h = Vec::new();
+        for y in &ys {
+            for x in &xs {
+                let across = 1.0 - ((y - 150e-6) / 50e-6).powi(2);
+                let gap = (235e-6..265e-6).contains(x);
+                h.push(if across > 0.0 && !gap && (50e-6..350e-6).contains(x) { 30e-6 * across.sqrt() + 4e-6 * (std::f64::consts::TAU * x / 40e-6).sin() * across.sqrt() } else { 0.0 });
+            }
+        }
+        let n = h.len();
+        let map = HeightMap { xs, ys, h, z0: vec![0.0; n], molten: vec![false; n] };
+        let p = |id, a: [f64; 3], b: [f64; 3], present| particles::Path { id, first: a, last: b, radius: 12e-6, present };
+        let paths = vec![
+            p(1, [150e-6, 160e-6, 12e-6], [150e-6, 160e-6, 12e-6], false),
+            p(2, [200e-6, 215e-6, 12e-6], [205e-6, 250e-6, 12e-6], true),
+            p(3, [300e-6, 230e-6, 12e-6], [300e-6, 212e-6, 12e-6], true),
+            p(4, [120e-6, 60e-6, 12e-6], [125e-6, 60e-6, 12e-6], true),
+            p(5, [280e-6, 90e-6, 12e-6], [290e-6, 95e-6, 45e-6], true),
+        ];
+        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.6, hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt_depths: vec![] };
+        let (m, surfaces, classes) = compute(&inp);
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/pictures/track-metrics");
+        std::fs::create_dir_all(&dir).unwrap();
+        plots::top_view(&inp, &surfaces, &dir.join("top_view.png")).unwrap();
+        plots::profiles(&surfaces, &m, &dir.join("profile.png")).unwrap();
+        plots::particle_classes(&inp, &classes, &dir.join("particle_classes.png")).unwrap();
+        println!("{}", report::lines(&m).join("\n"));
+    }
+}

@@ -223,11 +223,11 @@ pub fn track_surface(map: &HeightMap, seg: &Segment, threshold: f64, gap_level: 
     let solid: Vec<&Station> = profile.iter().filter(|s| !s.molten && s.elevation.is_finite()).collect();
     let widths: Vec<f64> = solid.iter().map(|s| s.width).collect();
     let heights: Vec<f64> = solid.iter().map(|s| s.height).collect();
-    // Ripples: the longest run of solid stations (the part behind the pool).
+    // Ripples: the longest run of solid stations with track (behind the pool, between gaps).
     let mut best: (usize, usize) = (0, 0);
     let mut start = 0;
     for k in 0..=profile.len() {
-        let ok = k < profile.len() && !profile[k].molten && profile[k].elevation.is_finite();
+        let ok = k < profile.len() && !profile[k].molten && profile[k].elevation > threshold;
         if !ok {
             if k - start > best.1 - best.0 {
                 best = (start, k);
