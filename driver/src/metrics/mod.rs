@@ -109,6 +109,21 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
     }
 }
 
+/// The mesh's cell centres (OpenFOAM's writeCellCentres, fields.rs), once per case and
+/// process: the metrics and the ParaView output read them after the run, when the mesh no
+/// longer changes.
+pub fn cell_centres(cfd: &Path) -> Result<std::sync::Arc<Vec<[f64; 3]>>, String> {
+    use std::sync::{Arc, Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<BTreeMap<PathBuf, Arc<Vec<[f64; 3]>>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(BTreeMap::new()));
+    if let Some(c) = cache.lock().unwrap().get(cfd) {
+        return Ok(c.clone());
+    }
+    let c = Arc::new(crate::fields::cell_centres(cfd).map_err(|e| e.to_string())?);
+    cache.lock().unwrap().insert(cfd.to_path_buf(), c.clone());
+    Ok(c)
+}
+
 /// Every time folder of the CFD case (serial layout), oldest first.
 pub fn time_dirs(cfd: &Path) -> Vec<(f64, PathBuf)> {
     let mut v: Vec<(f64, PathBuf)> = std::fs::read_dir(cfd)
@@ -165,7 +180,7 @@ pub fn read_inputs(env: &Environment, case: &Case) -> Result<Option<Inputs>, Str
     let times = time_dirs(&case.cfd);
     let Some((time, last)) = times.iter().rev().find(|(_, p)| p.join("alpha.metal").is_file()).cloned() else { return Ok(None) };
     let Some((_, first)) = times.iter().find(|(_, p)| p.join("alpha.metal").is_file()).cloned() else { return Ok(None) };
-    let centres = crate::fields::cell_centres(&case.cfd).map_err(|e| e.to_string())?;
+    let centres = cell_centres(&case.cfd)?;
     let n = centres.len();
     let cols = Columns::new(&centres).ok_or("the mesh is not made of vertical columns")?;
     let alpha = |dir: &Path| read_scalar(&dir.join("alpha.metal"), n).ok_or_else(|| format!("{}: cannot read alpha.metal ({n} cells)", dir.display()));

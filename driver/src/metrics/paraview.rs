@@ -100,7 +100,7 @@ pub fn write(case_root: &Path, cfd: &Path, classes: &BTreeMap<i64, Class>) -> Re
     if times.iter().all(|(t, _)| *t == 0.0) {
         times = super::time_dirs(&cfd.join("processor0"));
     }
-    let centres = crate::fields::cell_centres(cfd).ok();
+    let centres = super::cell_centres(cfd).ok();
     let cols = centres.as_ref().and_then(|c| Columns::new(c));
     let n = centres.as_ref().map_or(0, |c| c.len());
     let dir = case_root.join("paraview");
