@@ -332,7 +332,7 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     if dec.is_file() {
         let dd = FoamDict::open(&env, &case.cfd.join("system/decomposeParDict"))?;
         let n = dd.value("coeffs/n")?.or(dd.value("simpleCoeffs/n")?).map(|v| numbers(&v)).unwrap_or_default();
-        let k = if n.len() == 3 { (0..3).max_by(|a, b| n[*a].partial_cmp(&n[*b]).unwrap().then(b.cmp(a))).unwrap() } else { 1 };
+        let k = if n.len() == 3 { (0..3).max_by(|a, b| n[*a].total_cmp(&n[*b]).then(b.cmp(a))).unwrap() } else { 1 };
         let mut split = [1i64; 3];
         split[k] = ranks;
         set(&env, &dec, "numberOfSubdomains", &ranks.to_string())?;

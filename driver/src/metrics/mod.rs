@@ -133,7 +133,7 @@ pub fn time_dirs(cfd: &Path) -> Vec<(f64, PathBuf)> {
         .filter_map(|e| Some((e.file_name().to_string_lossy().parse::<f64>().ok()?, e.path())))
         .filter(|(_, p)| p.is_dir())
         .collect();
-    v.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
     v
 }
 
@@ -254,7 +254,7 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
             .enumerate()
             .map(|(i, s)| (i, s.coords(p)))
             .filter(|(_, (s, _))| *s >= -half_hatch && *s <= inp.path.segments[0].length() + half_hatch)
-            .min_by(|a, b| a.1 .1.abs().partial_cmp(&b.1 .1.abs()).unwrap())
+            .min_by(|a, b| a.1 .1.abs().total_cmp(&b.1 .1.abs()))
             .map(|(i, (_, n))| (i, n))
     };
     let deepest = |keep: &dyn Fn(usize) -> bool| -> Option<f64> {
@@ -324,7 +324,7 @@ fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
     extents
         .iter()
         .enumerate()
-        .min_by(|a, b| a.1.segment.coords([p[0], p[1]]).1.abs().partial_cmp(&b.1.segment.coords([p[0], p[1]]).1.abs()).unwrap())
+        .min_by(|a, b| a.1.segment.coords([p[0], p[1]]).1.abs().total_cmp(&b.1.segment.coords([p[0], p[1]]).1.abs()))
         .map(|(i, _)| i)
 }
 
@@ -332,6 +332,11 @@ fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
 /// tracks or no fields). Pictures go to `pictures`.
 /// Also each particle's class by id (for the ParaView output).
 pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
+    // A fault here must not cost the run its summary: a panic becomes a warning.
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| for_case_inner(env, case, pictures))).unwrap_or_else(|_| Err("the track metrics failed (a bug: please report it)".into()))
+}
+
+fn for_case_inner(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
     let Some(inp) = read_inputs(env, case)? else { return Ok(None) };
     let (m, surfaces, classes) = compute(&inp);
     let by_id: BTreeMap<i64, particles::Class> = inp.paths.iter().map(|p| p.id).zip(classes.iter().copied()).collect();

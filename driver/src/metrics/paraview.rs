@@ -79,12 +79,12 @@ pub fn class_code(c: Class) -> i32 {
 
 /// The T of the cell nearest each point (nearest column, then nearest cell in it).
 fn sample_t(cols: &Columns, t: &[f64], p: &[Record]) -> Vec<f64> {
-    let nearest = |v: &[f64], x: f64| v.iter().enumerate().min_by(|a, b| (a.1 - x).abs().partial_cmp(&(b.1 - x).abs()).unwrap()).map(|a| a.0);
+    let nearest = |v: &[f64], x: f64| v.iter().enumerate().min_by(|a, b| (a.1 - x).abs().total_cmp(&(b.1 - x).abs())).map(|a| a.0);
     p.iter()
         .map(|r| {
             let (Some(i), Some(j)) = (nearest(&cols.xs, r.x[0]), nearest(&cols.ys, r.x[1])) else { return f64::NAN };
             let col = &cols.columns[j * cols.xs.len() + i];
-            col.iter().min_by(|a, b| (cols.z[**a] - r.x[2]).abs().partial_cmp(&(cols.z[**b] - r.x[2]).abs()).unwrap()).map_or(f64::NAN, |&c| t[c])
+            col.iter().min_by(|a, b| (cols.z[**a] - r.x[2]).abs().total_cmp(&(cols.z[**b] - r.x[2]).abs())).map_or(f64::NAN, |&c| t[c])
         })
         .collect()
 }

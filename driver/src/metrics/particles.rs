@@ -70,7 +70,7 @@ impl TrackExtent<'_> {
     fn edges_at(&self, s: f64) -> Option<(f64, f64)> {
         self.edges
             .iter()
-            .min_by(|a, b| (a.0 - s).abs().partial_cmp(&(b.0 - s).abs()).unwrap())
+            .min_by(|a, b| (a.0 - s).abs().total_cmp(&(b.0 - s).abs()))
             .filter(|e| (e.0 - s).abs() <= 2.0 * self.spacing())
             .map(|e| (e.1, e.2))
     }
@@ -87,7 +87,7 @@ fn nearest<'a, 'b>(tracks: &'a [TrackExtent<'b>], p: [f64; 3]) -> Option<(&'a Tr
             let (s, n) = t.segment.coords([p[0], p[1]]);
             (t, s, n)
         })
-        .min_by(|a, b| a.2.abs().partial_cmp(&b.2.abs()).unwrap())
+        .min_by(|a, b| a.2.abs().total_cmp(&b.2.abs()))
 }
 
 /// Whether a sphere at `p` of radius `r` reaches within `tol` of the fused track beside it

@@ -273,7 +273,7 @@ fn sinusoid_fit(p: &[(f64, f64)], k: f64) -> Option<(f64, f64, f64)> {
 
 fn solve3(mut m: [[f64; 3]; 3], mut r: [f64; 3]) -> Option<[f64; 3]> {
     for c in 0..3 {
-        let p = (c..3).max_by(|a, b| m[*a][c].abs().partial_cmp(&m[*b][c].abs()).unwrap())?;
+        let p = (c..3).max_by(|a, b| m[*a][c].abs().total_cmp(&m[*b][c].abs()))?;
         if m[p][c].abs() < 1e-300 {
             return None;
         }
