@@ -35,10 +35,12 @@ pub struct ResizeOptions {
 /// slmFoam CPU per cell and CFD step, core-s: 1.1 s a step of 50,000 cells on this
 /// project's 2-core Xeon at 2.6 GHz (tutorials/paper/singleTrack, docs/paper-track.md).
 pub const CPU_PER_CELL_STEP: f64 = 1.1 / 50_000.0;
-/// Memory per cell and per slmFoam rank, bytes: see docs/track-metrics.md ("resize"), from
-/// the peak resident size (VmHWM) of slmFoam ranks measured here.
-pub const BYTES_PER_CELL: f64 = 6.0e3;
-pub const BYTES_PER_RANK: f64 = 1.5e8;
+/// Memory per cell and per slmFoam rank, bytes: the line through two peak resident sizes
+/// (VmHWM) of slmFoam ranks measured here (docs/track-metrics.md, "resize"): 204 MB for
+/// 8,000 cells (tutorials/fallingParticles, 1 rank) and 380 MB for 36,000 cells a rank
+/// (tutorials/paper/powderMotion, 2 ranks, every term on).
+pub const BYTES_PER_CELL: f64 = 6.3e3;
+pub const BYTES_PER_RANK: f64 = 1.54e8;
 /// Fewest cells per smallest particle diameter (docs/track-metrics.md says why diameter).
 pub const MIN_CELLS_PER_SMALLEST_DIAMETER: f64 = 3.0;
 
