@@ -65,9 +65,22 @@ pub struct TrackMetrics {
 /// the speed and the time each starts; None for a table path.
 pub struct ScanPath {
     pub segments: Vec<Segment>,
-    #[allow(dead_code)] // read by the tests and kept for the time windows of the tracks
     pub speed: f64,
+    /// When each track starts, s (scanPath.C: startTime, then each track's length / speed
+    /// plus jumpTime).
+    pub starts: Vec<f64>,
     pub hatch: Option<f64>,
+}
+
+impl ScanPath {
+    /// How far along track i the laser has come at time t, m.
+    pub fn scanned(&self, i: usize, t: f64) -> f64 {
+        let l = self.segments[i].length();
+        if !(self.speed > 0.0) {
+            return l;
+        }
+        ((t - self.starts[i]) * self.speed).clamp(0.0, l)
+    }
 }
 
 fn vector2(d: &FoamDict, entry: &str) -> Result<Option<[f64; 2]>, String> {
@@ -84,13 +97,16 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
     let Some(kind) = d.value("laser/path/type").map_err(|e| e.to_string())? else { return Ok(None) };
     let (Some(start), Some(end)) = (vector2(&d, "laser/path/start")?, vector2(&d, "laser/path/end")?) else { return Ok(None) };
     let speed = d.scalar("laser/path/speed", "m/s").map_err(|e| e.to_string())?.unwrap_or(0.0);
+    let t0 = d.scalar("laser/path/startTime", "s").map_err(|e| e.to_string())?.unwrap_or(0.0);
     let first = Segment { start, end };
     match kind.as_str() {
-        "line" => Ok(Some(ScanPath { segments: vec![first], speed, hatch: None })),
+        "line" => Ok(Some(ScanPath { segments: vec![first], speed, starts: vec![t0], hatch: None })),
         "tracks" => {
             let hatch = d.scalar("laser/path/hatch", "m").map_err(|e| e.to_string())?.ok_or(format!("{}: entry 'laser/path/hatch' missing", d.path.display()))?;
             let n = d.integer("laser/path/nTracks", "a whole number").map_err(|e| e.to_string())?.unwrap_or(1);
-            let bidir = d.switch("laser/path/bidirectional").map_err(|e| e.to_string())?.unwrap_or(false);
+            // Defaults as slmFoam's scanPath.C: bidirectional yes, jumpTime 0.
+            let bidir = d.switch("laser/path/bidirectional").map_err(|e| e.to_string())?.unwrap_or(true);
+            let jump = d.scalar("laser/path/jumpTime", "s").map_err(|e| e.to_string())?.unwrap_or(0.0);
             let l = first.length().max(1e-300);
             let u = [(end[0] - start[0]) / l, (end[1] - start[1]) / l];
             let dir = vector2(&d, "laser/path/hatchDirection")?.unwrap_or([-u[1], u[0]]);
@@ -103,7 +119,9 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
                     if bidir && i % 2 == 1 { Segment { start: b, end: a } } else { Segment { start: a, end: b } }
                 })
                 .collect();
-            Ok(Some(ScanPath { segments, speed, hatch: Some(hatch) }))
+            let each = if speed > 0.0 { l / speed } else { 0.0 };
+            let starts = (0..n).map(|i| t0 + i as f64 * (each + jump)).collect();
+            Ok(Some(ScanPath { segments, speed, starts, hatch: Some(hatch) }))
         }
         _ => Ok(None),
     }
@@ -230,9 +248,17 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
         let others: Vec<f64> = inp.path.segments.iter().filter(|o| *o != seg).map(|o| seg.coords(o.start).1).collect();
         [if others.iter().any(|n| *n < 0.0) { half_hatch } else { domain }, if others.iter().any(|n| *n > 0.0) { half_hatch } else { domain }]
     };
-    let surfaces: Vec<surface::TrackSurface> =
-        inp.path.segments.iter().map(|seg| surface::track_surface(&inp.map, seg, inp.threshold, inp.gap_level, sides(seg), CENTRAL)).collect();
+    let surfaces: Vec<surface::TrackSurface> = inp
+        .path
+        .segments
+        .iter()
+        .enumerate()
+        .map(|(i, seg)| surface::track_surface(&inp.map, seg, inp.threshold, inp.gap_level, sides(seg), CENTRAL, inp.path.scanned(i, inp.time)))
+        .collect();
+    // The melt counts for `collided` (it touched the melt); only the solid track for
+    // `sticking_particles`.
     let edges: Vec<Vec<(f64, f64, f64)>> = surfaces.iter().map(|t| t.profile.iter().map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
+    let solid_edges: Vec<Vec<(f64, f64, f64)>> = surfaces.iter().map(|t| t.profile.iter().filter(|s| !s.molten).map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
     let zbase = inp.map.z0.iter().copied().filter(|v| v.is_finite()).fold(f64::NAN, f64::max);
     let extents: Vec<particles::TrackExtent> = inp
         .path
@@ -242,8 +268,9 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
         .zip(&surfaces)
         .map(|((seg, e), t)| particles::TrackExtent { segment: *seg, edges: e, top: Some(zbase + t.profile.iter().map(|s| s.height).fold(0.0, f64::max)) })
         .collect();
+    let solid: Vec<particles::TrackExtent> = extents.iter().zip(&solid_edges).map(|(e, s)| particles::TrackExtent { segment: e.segment, edges: s, top: e.top }).collect();
     let tol = 0.5 * inp.cell[0].min(inp.cell[1]);
-    let (counts, classes) = particles::count(&inp.paths, &extents, tol);
+    let (counts, classes) = particles::count(&inp.paths, &extents, &solid, tol);
     // Per track: the columns nearest its axis and within its length (+ half a span).
     let nx = inp.map.xs.len();
     let col_xy = |k: usize| [inp.map.xs[k % nx], inp.map.ys[k / nx]];
@@ -269,7 +296,7 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
         let sticking = inp
             .paths
             .iter()
-            .filter(|p| p.present && nearest(&extents, p.last) == Some(i) && particles::touches_track(&extents[i..=i], p.last, p.radius, tol))
+            .filter(|p| p.present && nearest(&solid, p.last) == Some(i) && particles::touches_track(&solid[i..=i], p.last, p.radius, tol))
             .count();
         let remelt = deepest(&|k| nearest_track(col_xy(k)).map_or(false, |(j, _)| j == i));
         tracks.push(TrackFigures {
@@ -387,8 +414,8 @@ mod tests {
         let p = |id, y: f64| particles::Path { id, first: [200e-6, y, 10e-6], last: [200e-6, y, 10e-6], radius: 10e-6, present: true };
         let inp = Inputs {
             map,
-            path: ScanPath { segments: segs, speed: 0.6, hatch: Some(80e-6) },
-            time: 1e-4,
+            path: ScanPath { segments: segs, speed: 0.6, starts: vec![0.0; 3], hatch: Some(80e-6) },
+            time: 1.0, // long after the three tracks were scanned
             threshold: 2e-6,
             gap_level: 10e-6,
             cell: [d, d, d],
@@ -444,7 +471,7 @@ mod definition_pictures {
             p(4, [120e-6, 60e-6, 12e-6], [125e-6, 60e-6, 12e-6], true),
             p(5, [280e-6, 90e-6, 12e-6], [290e-6, 95e-6, 45e-6], true),
         ];
-        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.6, hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt_depths: vec![] };
+        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.0, starts: vec![0.0], hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt_depths: vec![] };
         let (m, surfaces, classes) = compute(&inp);
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/pictures/track-metrics");
         std::fs::create_dir_all(&dir).unwrap();

@@ -139,7 +139,9 @@ pub struct ClassCounts {
     pub sticking_particles: usize,
 }
 
-pub fn count(paths: &[Path], tracks: &[TrackExtent], tol: f64) -> (ClassCounts, Vec<Class>) {
+/// `tracks`: the track with its pool (for `collided`); `solid`: the solidified track only
+/// (for `sticking_particles`).
+pub fn count(paths: &[Path], tracks: &[TrackExtent], solid: &[TrackExtent], tol: f64) -> (ClassCounts, Vec<Class>) {
     let mut c = ClassCounts::default();
     let mut classes = Vec::with_capacity(paths.len());
     for p in paths {
@@ -151,7 +153,7 @@ pub fn count(paths: &[Path], tracks: &[TrackExtent], tol: f64) -> (ClassCounts, 
             Class::Collided => c.collided += 1,
             Class::Still => c.still += 1,
         }
-        if p.present && touches_track(tracks, p.last, p.radius, tol) {
+        if p.present && touches_track(solid, p.last, p.radius, tol) {
             c.sticking_particles += 1;
         }
         classes.push(k);
@@ -190,7 +192,7 @@ mod tests {
             // never moved but lies against the track's side: still, and sticking
             path(8, [120e-6, 139e-6, 10e-6], [120e-6, 139e-6, 10e-6], true),
         ];
-        let (c, k) = count(&ps, &tracks, 4e-6);
+        let (c, k) = count(&ps, &tracks, &tracks, 4e-6);
         assert_eq!(k, vec![Class::Melted, Class::Ejected, Class::Swept, Class::Swept, Class::Collided, Class::Still, Class::Still, Class::Still]);
         assert_eq!(c, ClassCounts { melted: 1, ejected: 1, swept: 2, collided: 1, still: 3, sticking_particles: 2 });
     }

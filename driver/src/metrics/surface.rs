@@ -210,13 +210,15 @@ fn cross_section(map: &HeightMap, seg: &Segment, s: f64, ds: f64, threshold: f64
 /// across the track to look on its right (n < 0) and left (half the hatch toward a
 /// neighbouring track, else the domain). Statistics are over the central
 /// `central` fraction (0.8) of the track's length, stations still molten left out.
-pub fn track_surface(map: &HeightMap, seg: &Segment, threshold: f64, gap_level: f64, half_span: [f64; 2], central: f64) -> TrackSurface {
+/// `scanned`: how far along the track the laser has come by the fields' time (the track
+/// exists only behind it; the window ends there).
+pub fn track_surface(map: &HeightMap, seg: &Segment, threshold: f64, gap_level: f64, half_span: [f64; 2], central: f64, scanned: f64) -> TrackSurface {
     let (dx, dy) = map.spacing();
     let ds = dx.min(dy);
     let l = seg.length();
     let margin = 0.5 * (1.0 - central) * l;
-    let window = [margin, l - margin];
-    let n = ((window[1] - window[0]) / ds).floor() as usize + 1;
+    let window = [margin, (l - margin).min(scanned)];
+    let n = if window[1] >= window[0] { ((window[1] - window[0]) / ds).floor() as usize + 1 } else { 0 };
     // Across the track a quarter of a cell apart, so that the edge is found within the
     // interpolation ramp between the last column inside and the first outside.
     let profile: Vec<Station> = (0..n).map(|k| cross_section(map, seg, window[0] + k as f64 * ds, 0.25 * ds, threshold, half_span)).collect();
@@ -438,7 +440,7 @@ mod tests {
         let (lambda, amp, half_w, h0) = (47e-6, 3e-6, 50e-6, 30e-6);
         let m = map(400, 200, 2e-6, |x, y| if (y - 200e-6).abs() <= half_w { h0 + amp * (std::f64::consts::TAU * x / lambda).sin() } else { 0.0 });
         let seg = Segment { start: [51e-6, 200e-6], end: [751e-6, 200e-6] };
-        let t = track_surface(&m, &seg, 1e-6, 10e-6, [150e-6; 2], 0.8);
+        let t = track_surface(&m, &seg, 1e-6, 10e-6, [150e-6; 2], 0.8, f64::INFINITY);
         let r = t.ripple.unwrap();
         assert!((r.wavelength - lambda).abs() < 0.005 * lambda, "wavelength {}", r.wavelength);
         assert!((r.amplitude - amp).abs() < 0.01 * amp, "amplitude {}", r.amplitude);
@@ -467,7 +469,7 @@ mod tests {
         // The same kind of track at 45 deg: width 80 um, no ripples (flat top).
         let m = map(300, 300, 2e-6, |x, y| if ((x - y) / 2f64.sqrt()).abs() <= 40e-6 { 20e-6 } else { 0.0 });
         let seg = Segment { start: [100e-6, 100e-6], end: [500e-6, 500e-6] };
-        let t = track_surface(&m, &seg, 1e-6, 5e-6, [100e-6; 2], 0.8);
+        let t = track_surface(&m, &seg, 1e-6, 5e-6, [100e-6; 2], 0.8, f64::INFINITY);
         let w = t.track_width.unwrap();
         // Diagonal sampling of a staircase edge: within two cells.
         assert!((w.mean - 80e-6).abs() <= 4e-6, "width {}", w.mean);
@@ -481,7 +483,7 @@ mod tests {
         let gap = |x: f64| (200e-6..260e-6).contains(&x) || (400e-6..430e-6).contains(&x);
         let m = map(400, 100, 2e-6, |x, y| if (y - 100e-6).abs() < 40e-6 && !gap(x) { 30e-6 } else { 0.0 });
         let seg = Segment { start: [50e-6, 100e-6], end: [750e-6, 100e-6] };
-        let t = track_surface(&m, &seg, 1e-6, 15e-6, [90e-6; 2], 0.8);
+        let t = track_surface(&m, &seg, 1e-6, 15e-6, [90e-6; 2], 0.8, f64::INFINITY);
         let g = &t.discontinuities;
         assert_eq!(g.count, 2, "{:?}", g.spans);
         // Columns are 2 um wide; the profile is interpolated between centres, so a step
@@ -505,7 +507,7 @@ mod tests {
             }
         }
         let seg = Segment { start: [0.0, 50e-6], end: [400e-6, 50e-6] };
-        let t = track_surface(&m, &seg, 1e-6, 5e-6, [45e-6; 2], 0.8);
+        let t = track_surface(&m, &seg, 1e-6, 5e-6, [45e-6; 2], 0.8, f64::INFINITY);
         let h = t.track_height.unwrap();
         assert!((h.mean - 20e-6).abs() < 1e-12 && h.std < 1e-12, "{h:?}");
     }
