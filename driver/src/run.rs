@@ -406,7 +406,7 @@ fn describe_scene(env: &Environment, case: &Case, summary: &mut Summary, say: &m
         Err(e) => eprintln!("slm-couple: warning: no surface height map: {e}"),
     }
     // Track metrics (driver/src/metrics, docs/track-metrics.md).
-    let classes = match crate::metrics::for_case(env, case, &dir) {
+    let classes = match crate::metrics::for_case(env, case, &dir, &summary.melted_ids) {
         Ok(Some((m, pics, classes))) => {
             pics.iter().for_each(|p| say(&format!("picture: {}", p.display())));
             summary.track_metrics = Some(m);
@@ -579,6 +579,7 @@ fn couple<'a>(
         }
         rec.dem_send = phase.elapsed().as_secs_f64();
         rec.n_melted = melts.len() as i64;
+        summary.melted_ids.extend(melts.iter().map(|m| m.id));
         melt_events.extend(melts.iter().map(|m| crate::checkpoint::MeltRecord {
             step: k,
             id: m.id,

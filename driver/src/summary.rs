@@ -196,6 +196,10 @@ pub struct Summary {
     /// Track metrics from the fields at the end (docs/track-metrics.md; `slm-couple report`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub track_metrics: Option<crate::metrics::TrackMetrics>,
+    /// Ids of the particles deleted by melt events in this run, in order (the metrics'
+    /// `melted` class: particles.csv's record of a step still holds that step's melted).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub melted_ids: Vec<i64>,
     /// The signal that stopped the run after the step under way ("SIGTERM", "SIGINT").
     pub interrupted: Option<String>,
     pub steps: Vec<StepRecord>,

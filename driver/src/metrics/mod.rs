@@ -358,13 +358,20 @@ fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
 /// The metrics and their pictures for a finished run (None: no scan path of straight
 /// tracks or no fields). Pictures go to `pictures`.
 /// Also each particle's class by id (for the ParaView output).
-pub fn for_case(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
+/// `melted`: ids of particles deleted by melt events (summary.json `melted_ids`).
+pub fn for_case(env: &Environment, case: &Case, pictures: &Path, melted: &[i64]) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
     // A fault here must not cost the run its summary: a panic becomes a warning.
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| for_case_inner(env, case, pictures))).unwrap_or_else(|_| Err("the track metrics failed (a bug: please report it)".into()))
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| for_case_inner(env, case, pictures, melted))).unwrap_or_else(|_| Err("the track metrics failed (a bug: please report it)".into()))
 }
 
-fn for_case_inner(env: &Environment, case: &Case, pictures: &Path) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
-    let Some(inp) = read_inputs(env, case)? else { return Ok(None) };
+fn for_case_inner(env: &Environment, case: &Case, pictures: &Path, melted: &[i64]) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
+    let Some(mut inp) = read_inputs(env, case)? else { return Ok(None) };
+    let melted: std::collections::BTreeSet<i64> = melted.iter().copied().collect();
+    for p in &mut inp.paths {
+        if melted.contains(&p.id) {
+            p.present = false;
+        }
+    }
     let (m, surfaces, classes) = compute(&inp);
     let by_id: BTreeMap<i64, particles::Class> = inp.paths.iter().map(|p| p.id).zip(classes.iter().copied()).collect();
     let mut pics = Vec::new();

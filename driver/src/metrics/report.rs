@@ -58,13 +58,18 @@ fn load(env: &Environment, dir: &Path) -> Result<Case, Failure> {
 
 /// The metrics of a case, written into its summary.json (`track_metrics`) when there is one.
 pub fn metrics_of(env: &Environment, case: &Case) -> Result<(TrackMetrics, Vec<PathBuf>), Failure> {
-    let (m, pics, classes) = super::for_case(env, case, &case.root.join("pictures"))
+    let sj = case.root.join("summary.json");
+    let melted: Vec<i64> = std::fs::read_to_string(&sj)
+        .ok()
+        .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
+        .and_then(|v| v["melted_ids"].as_array().map(|a| a.iter().filter_map(|x| x.as_i64()).collect()))
+        .unwrap_or_default();
+    let (m, pics, classes) = super::for_case(env, case, &case.root.join("pictures"), &melted)
         .map_err(|e| Failure::output(&case.cfd, e))?
         .ok_or_else(|| Failure::Case(CaseError::entry(&case.cfd.join("constant/slmProperties"), "laser/path", "no track metrics: expected a path of type line or tracks and time folders with alpha.metal")))?;
     if let Err(e) = super::paraview::write(&case.root, &case.cfd, &classes) {
         eprintln!("slm-couple: warning: no ParaView particle files: {e}");
     }
-    let sj = case.root.join("summary.json");
     if let Ok(s) = std::fs::read_to_string(&sj) {
         if let Ok(mut v) = serde_json::from_str::<serde_json::Value>(&s) {
             v["track_metrics"] = serde_json::to_value(&m).unwrap_or_default();

@@ -240,7 +240,10 @@ pub fn track_surface(map: &HeightMap, seg: &Segment, threshold: f64, gap_level: 
     let run: Vec<(f64, f64)> = profile[best.0..best.1].iter().map(|s| (s.s, s.elevation)).collect();
     let ripple = ripple(&run);
     let (sa, sq) = roughness(map, seg, &profile, ds, central);
-    let discontinuities = gaps(&profile.iter().map(|s| (s.s, s.elevation)).collect::<Vec<_>>(), gap_level, window);
+    // Gaps over the solid stations only (the pool is not yet a track).
+    let solid_profile: Vec<(f64, f64)> = profile.iter().filter(|s| !s.molten).map(|s| (s.s, s.elevation)).collect();
+    let solid_window = [window[0], solid_profile.last().map_or(window[0], |p| p.0)];
+    let discontinuities = if solid_profile.is_empty() { Gaps { count: 0, total_length: 0.0, spans: Vec::new() } } else { gaps(&solid_profile, gap_level, solid_window) };
     TrackSurface {
         window,
         track_width: Stats::of(&widths),
