@@ -73,7 +73,8 @@ pub fn surface(env: &Environment, case: &Case, scene: &mut Scene, pictures: &Pat
     if !dir.join("alpha.metal").is_file() {
         return Ok(None);
     }
-    let centres = crate::fields::cell_centres(&case.cfd).map_err(|e| e.to_string())?;
+    // Read once per case with the track metrics and the ParaView output (metrics/mod.rs).
+    let centres = crate::metrics::cell_centres(&case.cfd)?;
     let n = centres.len();
     let alpha = read_scalar(&dir.join("alpha.metal"), n).ok_or("cannot read alpha.metal")?;
     // Particles count as metal: alpha' = alpha1 + (1 - eps), clipped (paper section 2.2).

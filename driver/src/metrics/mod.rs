@@ -132,13 +132,17 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
 /// longer changes.
 pub fn cell_centres(cfd: &Path) -> Result<std::sync::Arc<Vec<[f64; 3]>>, String> {
     use std::sync::{Arc, Mutex, OnceLock};
-    static CACHE: OnceLock<Mutex<BTreeMap<PathBuf, Arc<Vec<[f64; 3]>>>>> = OnceLock::new();
+    type Key = (PathBuf, Option<std::time::SystemTime>, u64);
+    static CACHE: OnceLock<Mutex<BTreeMap<Key, Arc<Vec<[f64; 3]>>>>> = OnceLock::new();
+    // Keyed by the mesh file too: a validation may remesh the same scratch case.
+    let owner = std::fs::metadata(cfd.join("constant/polyMesh/owner")).ok();
+    let key: Key = (cfd.to_path_buf(), owner.as_ref().and_then(|m| m.modified().ok()), owner.as_ref().map_or(0, |m| m.len()));
     let cache = CACHE.get_or_init(|| Mutex::new(BTreeMap::new()));
-    if let Some(c) = cache.lock().unwrap().get(cfd) {
+    if let Some(c) = cache.lock().unwrap().get(&key) {
         return Ok(c.clone());
     }
     let c = Arc::new(crate::fields::cell_centres(cfd).map_err(|e| e.to_string())?);
-    cache.lock().unwrap().insert(cfd.to_path_buf(), c.clone());
+    cache.lock().unwrap().insert(key, c.clone());
     Ok(c)
 }
 
