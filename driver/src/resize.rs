@@ -362,7 +362,7 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     let dt = if dt_limit.is_finite() { dt_limit.min(4.3e-7 * (h / 8e-6).powf(1.5)) } else { 4.3e-7 * (h / 8e-6).powf(1.5) };
     let est = estimate(cells, ranks, end, dt);
     println!("resize: {} -> {}", case.root.display(), o.out.display());
-    println!("cell size {:e} m -> {:e} m ({:.3}x); cells {} x {} x {} = {} (was {})", old_h[0], h, ratio, counts[0], counts[1], counts[2], est.cells, old_cells);
+    println!("cell size {:.4e} m -> {:.4e} m ({:.3}x); cells {} x {} x {} = {} (was {})", old_h[0], h, ratio, counts[0], counts[1], counts[2], est.cells, old_cells);
     println!("domain {:e} x {:e} x {:e} m{}", ext[0], ext[1], ext[2], if domain_changed { " (bed extent lx, ly changed: run `slm-couple powder` on the copy)" } else { "" });
     if let Some(r) = smallest_radius(&case) {
         println!("cells per smallest particle diameter: {:.2}", 2.0 * r.0 / h);
@@ -372,6 +372,7 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
         "estimate: {} CFD steps to endTime at dt {:.3e} s; memory {:.2} GB; slmFoam {:.1} core-hours (CPU_PER_CELL_STEP {:.2e} core-s, measured on 50,000 cells, docs/paper-track.md)",
         est.steps, dt, est.memory_bytes / 1e9, est.core_hours, CPU_PER_CELL_STEP
     );
+    println!("  (a lower bound: at the capillary limit throughout; a melt faster than 0.5 h / dt = {:.1} m/s makes the Courant limit smaller)", 0.5 * h / dt);
     Ok(())
 }
 
