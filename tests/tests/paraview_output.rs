@@ -79,4 +79,8 @@ fn case_foam_and_particle_files_hold_the_run() {
     }
     let series = std::fs::read_to_string(case.join("paraview/particles.vtk.series")).unwrap();
     assert!(series.contains("\"particles_0.0005.vtk\"") && series.contains("\"particles_0.001.vtk\""), "{series}");
+    // No laser path, no track metrics: `report` says so, naming the entry (exit 2).
+    let o = run(&["report", case.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o));
+    assert!(text(&o).contains("laser/path"), "{}", text(&o));
 }

@@ -93,6 +93,9 @@ fn vector2(d: &FoamDict, entry: &str) -> Result<Option<[f64; 2]>, String> {
 }
 
 pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, String> {
+    if !cfd.join("constant/slmProperties").is_file() {
+        return Ok(None); // no laser (a flow or DEM case)
+    }
     let d = FoamDict::open(env, &cfd.join("constant/slmProperties")).map_err(|e| e.to_string())?;
     let Some(kind) = d.value("laser/path/type").map_err(|e| e.to_string())? else { return Ok(None) };
     let (Some(start), Some(end)) = (vector2(&d, "laser/path/start")?, vector2(&d, "laser/path/end")?) else { return Ok(None) };
