@@ -49,7 +49,7 @@ fn is_time_name(name: &str) -> Option<f64> {
 }
 
 /// The pictures a run draws into case/pictures/.
-pub const RUN_PICTURES: &[&str] = &["particle_paths.png", "surface_height.png"];
+pub const RUN_PICTURES: &[&str] = &["particle_paths.png", "surface_height.png", "track_top_view.png", "track_profile.png", "particle_classes.png"];
 
 /// Outputs a run would write that are already in the case, relative to its root.
 pub fn existing_outputs(case: &Case) -> Vec<String> {
@@ -69,7 +69,7 @@ pub fn existing_outputs(case: &Case) -> Vec<String> {
     if let Ok(rd) = std::fs::read_dir(&case.root) {
         for e in rd.flatten() {
             let name = e.file_name().to_string_lossy().to_string();
-            if name.starts_with("log.") || name == "summary.json" || name == "particles.csv" {
+            if name.starts_with("log.") || name == "summary.json" || name == "particles.csv" || name == "paraview" {
                 out.push(name);
             }
         }
