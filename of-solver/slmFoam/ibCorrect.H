@@ -6,7 +6,10 @@ if (coupling.active())
 {
     if (ib.active())
     {
-        ib.correct(coupling.particles(), painter, U, phi, p_rgh, rho, pRefCell);
+        {
+            const stageTimers::scope timedProjection(stageTimers::ibProjection);
+            ib.correct(coupling.particles(), painter, U, phi, p_rgh, rho, pRefCell);
+        }
         p == p_rgh + rho*gh;
 
         Info<< "IB correction: max |div phi| dt = " << ib.lastContinuity()

@@ -49,8 +49,11 @@
             oldIndex.set(label(paintedIds[k]), k);
             oldExcess[k] = particleExcess(k);
         }
-        Pstream::listCombineGather(oldExcess, plusEqOp<scalar>());
-        Pstream::listCombineScatter(oldExcess);
+        {
+            const stageTimers::scope timedSums(stageTimers::particleReductions);
+            Pstream::listCombineGather(oldExcess, plusEqOp<scalar>());
+            Pstream::listCombineScatter(oldExcess);
+        }
     }
 
     const double t0 = couplingInterface::clock();
@@ -74,10 +77,13 @@
                 newVolume[j] += V[cells[i]]*solid[i];
             }
         }
-        Pstream::listCombineGather(newExcess, plusEqOp<scalar>());
-        Pstream::listCombineScatter(newExcess);
-        Pstream::listCombineGather(newVolume, plusEqOp<scalar>());
-        Pstream::listCombineScatter(newVolume);
+        {
+            const stageTimers::scope timedSums(stageTimers::particleReductions);
+            Pstream::listCombineGather(newExcess, plusEqOp<scalar>());
+            Pstream::listCombineScatter(newExcess);
+            Pstream::listCombineGather(newVolume, plusEqOp<scalar>());
+            Pstream::listCombineScatter(newVolume);
+        }
 
         // J per m^3 of the particle's solid; a particle new to the painting
         // brings its solid at the cells' T

@@ -42,6 +42,7 @@ Description
 #include "metalFraction.H"
 #include "momentumSourceList.H"
 #include "checkCase.H"
+#include "stageTimers.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -105,6 +106,7 @@ int main(int argc, char *argv[])
         #include "setInitialDeltaT.H"
 
         Info<< "\nStarting time loop\n" << endl;
+        stageTimers::start();
 
         if (coupling.active())
         {
@@ -134,7 +136,10 @@ int main(int argc, char *argv[])
             {
                 watch.beginStep();
 
-                #include "paintParticles.H"
+                {
+                    const stageTimers::scope timedPainting(stageTimers::painting);
+                    #include "paintParticles.H"
+                }
 
                 // the watchdog ends the step at the sub-step it trips
                 while (coupling.stepRunning() && !watch.tripped())
@@ -142,9 +147,13 @@ int main(int argc, char *argv[])
                     #include "solveStep.H"
                 }
 
-                #include "sendParticleLoads.H"
+                {
+                    const stageTimers::scope timedExchange(stageTimers::exchange);
+                    #include "sendParticleLoads.H"
+                }
             }
 
+            stageTimers::write(runTime, mesh);
             runTime.writeNow();
         }
         else
@@ -153,6 +162,7 @@ int main(int argc, char *argv[])
             {
                 #include "solveStep.H"
             }
+            stageTimers::write(runTime, mesh);
         }
     }
     catch (const Foam::error& err)

@@ -8,6 +8,7 @@
 
 if (physics.on("energy"))
 {
+    const stageTimers::scope timedEnergy(stageTimers::energy);
     #include "TEqn.H"
 }
 
@@ -17,8 +18,13 @@ if (physics.on("flow"))
     while (pimple.loop())
     {
         #include "alphaControls.H"
+        // (push/pop, not a scope: these files declare what later ones use)
+        stageTimers::push(stageTimers::alpha);
         #include "alphaEqnSubCycle.H"
+        stageTimers::pop();
+        stageTimers::push(stageTimers::energy);
         #include "enthalpyTransport.H"
+        stageTimers::pop();
 
         mixture.correct();
 
@@ -27,11 +33,14 @@ if (physics.on("flow"))
             continue;
         }
 
+        stageTimers::push(stageTimers::momentum);
         #include "UEqn.H"
+        stageTimers::pop();
 
         // --- Pressure corrector loop
         while (pimple.correct())
         {
+            const stageTimers::scope timedPressure(stageTimers::pressure);
             #include "pEqn.H"
         }
 
@@ -42,6 +51,7 @@ if (physics.on("flow"))
     }
 
     // Immersed-boundary correction and the particles' load
+    const stageTimers::scope timedExchange(stageTimers::exchange);
     #include "ibCorrect.H"
 }
 

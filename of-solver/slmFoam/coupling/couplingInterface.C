@@ -7,6 +7,7 @@
 
 #include "Pstream.H"
 #include "OSspecific.H"
+#include "stageTimers.H"
 
 #include <cmath>
 #include <csignal>
@@ -228,7 +229,8 @@ bool Foam::couplingInterface::receiveStep()
         return false;
     }
 
-    slm::Message h = receive();
+    // the wait for the driver is the DEM's time (and the driver's), not slmFoam's
+    slm::Message h = stageTimers::timed(stageTimers::driverWait, [&]{ return receive(); });
 
     // Between steps the driver may ask for a checkpoint: this time directory on every
     // rank, then DONE so that the driver copies it only once it is complete
@@ -253,7 +255,7 @@ bool Foam::couplingInterface::receiveStep()
                 rep
             );
         }
-        h = receive();
+        h = stageTimers::timed(stageTimers::driverWait, [&]{ return receive(); });
     }
 
     const double t0 = wallNow();
@@ -277,7 +279,8 @@ bool Foam::couplingInterface::receiveStep()
     subSteps_ = 0;
 
     // PARTICLES follows every ADVANCE (possibly with count 0)
-    const slm::Message ph = receive();
+    const slm::Message ph =
+        stageTimers::timed(stageTimers::exchange, [&]{ return receive(); });
     if (ph.kind() != SLM_MSG_PARTICLES)
     {
         FatalErrorInFunction

@@ -7,6 +7,7 @@ pub mod exchange;
 pub mod flow;
 pub mod heat;
 pub mod ib;
+pub mod scaling;
 
 use crate::error::Failure;
 
@@ -25,6 +26,7 @@ pub fn all() -> Vec<Bench> {
     v.extend_from_slice(heat::BENCHES);
     v.extend_from_slice(flow::BENCHES);
     v.extend_from_slice(ib::BENCHES);
+    v.extend_from_slice(scaling::BENCHES);
     v
 }
 

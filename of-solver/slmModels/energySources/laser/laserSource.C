@@ -8,6 +8,7 @@
 #include "mathematicalConstants.H"
 #include "calculatedFvPatchFields.H"
 #include "PstreamReduceOps.H"
+#include "stageTimers.H"
 #include "slmThermo.H"
 #include "physicsSwitches.H"
 #include "addToRunTimeSelectionTable.H"
@@ -218,12 +219,54 @@ Foam::energySources::laserSource::laserSource
     segKeyX_.transfer(sx);
     segKeyY_.transfer(sy);
 
+    // The columns cut by a processor boundary (z cuts, or irregular ranks):
+    // found once here, so that each step exchanges only their segments.
+    // A decomposition in x-y only has none and the step exchanges nothing
+    // (docs/scaling.md: the all-gather of every column did not shrink with
+    // the rank count)
+    {
+        typedef std::pair<label, label> key;
+        List<labelList> keys(Pstream::nProcs());
+        labelList& mine = keys[Pstream::myProcNo()];
+        mine.setSize(2*segKeyX_.size());
+        forAll(segKeyX_, s)
+        {
+            mine[2*s] = segKeyX_[s];
+            mine[2*s + 1] = segKeyY_[s];
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::gatherList(keys);
+            Pstream::scatterList(keys);
+        }
+        std::map<key, label> count;
+        for (const labelList& L : keys)
+        {
+            for (label s = 0; s < L.size()/2; ++s)
+            {
+                ++count[key(L[2*s], L[2*s + 1])];
+            }
+        }
+        DynamicList<label> shared;
+        forAll(segKeyX_, s)
+        {
+            if (count[key(segKeyX_[s], segKeyY_[s])] > 1)
+            {
+                shared.append(s);
+            }
+        }
+        sharedSeg_.transfer(shared);
+        anyShared_ = returnReduce(sharedSeg_.size(), sumOp<label>()) > 0;
+    }
+
     Info<< "Laser: P " << P_ << " W, R0 " << R0_ << " m, wavelength "
         << lambda_ << " m, focus z " << zf_ << " m, absorptivity "
         << absorptivity_ << ", ";
     absorption_->describe(Info);
     Info<< "; " << returnReduce(segKeyX_.size(), sumOp<label>())
-        << " column segments" << nl << endl;
+        << " column segments, "
+        << returnReduce(sharedSeg_.size(), sumOp<label>())
+        << " in columns across ranks" << nl << endl;
 }
 
 
@@ -274,26 +317,41 @@ void Foam::energySources::laserSource::update
         local[w*s + 4] = zs;
     }
 
-    // All processors' segments, by column
-    List<scalarList> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = local;
-    if (Pstream::parRun())
-    {
-        Pstream::gatherList(all);
-        Pstream::scatterList(all);
-    }
+    // The shared columns' segments of all ranks, by column (timed: the
+    // part that grows with the rank count, docs/scaling.md). A segment alone
+    // in its column has nothing above it: tau 0, its own surface, lowest.
     typedef std::pair<long long, long long> key;
     struct segInfo { scalar zTop, tau, zs; };
     std::map<key, std::vector<segInfo>> columns;
-    for (const scalarList& L : all)
+    if (anyShared_)
     {
-        for (label s = 0; s < L.size()/w; ++s)
+        stageTimers::push(stageTimers::laserColumns);
+        List<scalarList> all(Pstream::nProcs());
+        scalarList& mine = all[Pstream::myProcNo()];
+        mine.setSize(w*sharedSeg_.size());
+        forAll(sharedSeg_, i)
         {
-            columns[key(llround(L[w*s]), llround(L[w*s + 1]))].push_back
-            (
-                segInfo{L[w*s + 2], L[w*s + 3], L[w*s + 4]}
-            );
+            for (label k = 0; k < w; ++k)
+            {
+                mine[w*i + k] = local[w*sharedSeg_[i] + k];
+            }
         }
+        if (Pstream::parRun())
+        {
+            Pstream::gatherList(all);
+            Pstream::scatterList(all);
+        }
+        for (const scalarList& L : all)
+        {
+            for (label s = 0; s < L.size()/w; ++s)
+            {
+                columns[key(llround(L[w*s]), llround(L[w*s + 1]))].push_back
+                (
+                    segInfo{L[w*s + 2], L[w*s + 3], L[w*s + 4]}
+                );
+            }
+        }
+        stageTimers::pop();
     }
 
     const vectorField& C = mesh_.C();
@@ -302,9 +360,10 @@ void Foam::energySources::laserSource::update
     for (label s = 0; s < nSeg; ++s)
     {
         const scalar myTop = local[w*s + 2];
-        scalar tau = 0, zs = -GREAT;
+        scalar tau = 0, zs = local[w*s + 4];
         bool lowest = true;
-        for (const segInfo& g : columns[key(segKeyX_[s], segKeyY_[s])])
+        const auto col = columns.find(key(segKeyX_[s], segKeyY_[s]));
+        if (col != columns.end()) for (const segInfo& g : col->second)
         {
             if (g.zTop > myTop)
             {

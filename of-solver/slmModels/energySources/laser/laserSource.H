@@ -81,6 +81,11 @@ class laserSource
         labelList order_;          // local cells sorted by column, top first
         labelList segStart_;       // segment s: order_[segStart_[s] ...
         labelList segKeyX_, segKeyY_;
+        //- Local indices of the segments whose column has other segments
+        //  (on other ranks): only these need the others' sums each step
+        labelList sharedSeg_;
+        //- Whether any rank has a shared segment (else no exchange at all)
+        bool anyShared_;
         scalarField dz_;           // cell height
         scalarField zTop_;         // cell top
 

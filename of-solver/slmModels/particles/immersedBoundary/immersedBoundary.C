@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "immersedBoundary.H"
+#include "stageTimers.H"
 #include "fvc.H"
 #include "fvm.H"
 #include "fvScalarMatrix.H"
@@ -639,8 +640,11 @@ void Foam::immersedBoundary::averageLoad
     {
         sum = load_;
     }
-    Pstream::listCombineGather(sum, plusEqOp<scalar>());
-    Pstream::listCombineScatter(sum);
+    {
+        const stageTimers::scope timedSums(stageTimers::particleReductions);
+        Pstream::listCombineGather(sum, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sum);
+    }
 
     const scalar T = loadTime_ > 0 ? loadTime_ : 1;
     for (label pi = 0; pi < n; ++pi)

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particlePainter.H"
+#include "stageTimers.H"
 #include "fvc.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
@@ -276,8 +277,11 @@ std::vector<slm_particle_force> Foam::particlePainter::loads
         }
     }
 
-    Pstream::listCombineGather(values, plusEqOp<scalar>());
-    Pstream::listCombineScatter(values);
+    {
+        const stageTimers::scope timedSums(stageTimers::particleReductions);
+        Pstream::listCombineGather(values, plusEqOp<scalar>());
+        Pstream::listCombineScatter(values);
+    }
 
     std::vector<slm_particle_force> result(n);
     for (label pi = 0; pi < n; ++pi)

@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "particleLoadTerms.H"
+#include "stageTimers.H"
 #include "fvc.H"
 #include "Pstream.H"
 #include "mathematicalConstants.H"
@@ -155,8 +156,11 @@ void Foam::particleLoadTerms::logAndReset
     }
 
     scalarList sum(sums_);
-    Pstream::listCombineGather(sum, plusEqOp<scalar>());
-    Pstream::listCombineScatter(sum);
+    {
+        const stageTimers::scope timedSums(stageTimers::particleReductions);
+        Pstream::listCombineGather(sum, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sum);
+    }
     const scalar tInv = time_ > 0 ? 1/time_ : 0;
 
     // Load relative to weight
