@@ -2,10 +2,12 @@
 //! 300 W, 50,000 cells of 8 um) at 1 and 2 CFD ranks (one DEM rank), side by side in one
 //! run, from slmFoam's stage timers (postProcessing/stageTimes/rank<N>.dat, stageTimers.H).
 //!
-//! Cut to the first SLM_SCALING_STEPS coupling steps of 10 us (default 4, 40 us): the laser
-//! is on from t = 0, the metal passes the liquidus at about 9 us and the pool flows and
-//! takes its first particles from the second step on, so every stage of the full track
-//! (painting and melting, VoF, recoil-driven flow, IB) is in the cut. SLM_SCALING_PROCS
+//! Cut to the first SLM_SCALING_STEPS coupling steps of 10 us (default 2, 20 us, the cut of
+//! `validate paper-track --quick`): the laser is on from t = 0, the metal passes the
+//! liquidus at about 9 us, nears boiling at about 13 us and the pool takes its first
+//! particles in the second step, so every stage of the full track (painting and melting,
+//! VoF, recoil- and Marangoni-driven flow, IB) is in the cut; what it leaves out is the
+//! longer pool of the later track (docs/scaling.md). SLM_SCALING_PROCS
 //! (default "1,2") lists the CFD rank counts; the first one is the reference.
 //! SLM_SCALING_SPLIT (default "(1 N 1)", N the rank count) is the simple decomposition.
 //!
@@ -27,7 +29,7 @@ use std::process::Command;
 
 pub const BENCHES: &[Bench] = &[Bench {
     name: "scaling",
-    about: "paper single track (300 W, 50k cells), first 4 coupling steps at 1 and 2 CFD ranks: speed-up and per-rank stage shares (10-20 min; see SLM_SCALING_*)",
+    about: "paper single track (300 W, 50k cells), first 2 coupling steps at 1 and 2 CFD ranks: speed-up and per-rank stage shares (5-15 min; see SLM_SCALING_*)",
     run: scaling,
 }];
 
@@ -69,7 +71,7 @@ pub fn read_stage_tables(cfd: &Path) -> Result<Vec<StageTable>, Failure> {
         out.push(t);
     }
     if out.is_empty() {
-        return Err(Failure::output(&dir, "no rank0.dat: slmFoam wrote no stage times".into()));
+        return Err(Failure::output(&dir, "no rank0.dat: slmFoam wrote no stage times"));
     }
     Ok(out)
 }
@@ -155,14 +157,14 @@ const STAGES: &[&str] = &[
 ];
 
 fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
-    let steps = std::env::var("SLM_SCALING_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(4usize).max(1);
+    let steps = std::env::var("SLM_SCALING_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2usize).max(1);
     let procs: Vec<usize> = std::env::var("SLM_SCALING_PROCS")
         .unwrap_or_else(|_| "1,2".into())
         .split(',')
         .map(|p| p.trim().parse::<usize>().map_err(|_| Failure::check("scaling", format!("SLM_SCALING_PROCS: bad rank count '{p}'"))))
         .collect::<Result<_, _>>()?;
     if procs.is_empty() || procs.contains(&0) {
-        return Err(Failure::check("scaling", "SLM_SCALING_PROCS: give rank counts >= 1, e.g. 1,2".into()));
+        return Err(Failure::check("scaling", "SLM_SCALING_PROCS: give rank counts >= 1, e.g. 1,2"));
     }
 
     let bed = Scratch::of(CASE)?;
@@ -174,7 +176,7 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = vec![(
         "cut".to_string(),
         steps as f64,
-        format!("coupling steps of {COUPLING_INTERVAL:e} s at 300 W (of the track's 34; melt onset about 9 us, pool flowing from step 2)"),
+        format!("coupling steps of {COUPLING_INTERVAL:e} s at 300 W (of the track's 34; liquidus at about 9 us, first melt events and recoil in step 2)"),
     )];
     let mut runs: Vec<Run> = Vec::new();
     for &p in &procs {

@@ -211,6 +211,7 @@ void Foam::stageTimers::write(const Time& runTime, const fvMesh& mesh)
     mine[2*nStages] = totalWall;
     mine[2*nStages + 1] = totalCpu;
     Pstream::gatherList(all);
+    const label nCellsAll = returnReduce(mesh.nCells(), sumOp<label>());
 
     if (Pstream::master())
     {
@@ -225,7 +226,7 @@ void Foam::stageTimers::write(const Time& runTime, const fvMesh& mesh)
         };
         const scalar cpuTotal = stat(2*nStages + 1, true);
         Info<< nl << "Stage times on " << nProcs << " rank(s), "
-            << returnReduce(mesh.nCells(), sumOp<label>()) << " cells"
+            << nCellsAll << " cells"
             << " (s; CPU max over ranks / mean, wall max; share of the"
             << " largest rank CPU total); per rank: " << dir << nl;
         for (int s = 0; s <= nStages; ++s)
