@@ -33,7 +33,7 @@ fn table(cfd: &Path, rank: usize) -> BTreeMap<String, (f64, f64, f64)> {
 
 const STAGES: &[&str] = &[
     "rest", "energy", "laserColumns", "alpha", "momentum", "pressure", "ibProjection", "painting", "exchange",
-    "particleReductions", "driverWait",
+    "particleReductions", "mpi", "driverWait",
 ];
 
 #[test]

@@ -12,13 +12,15 @@
 //! SLM_SCALING_SPLIT (default "(1 N 1)", N the rank count) is the simple decomposition.
 //!
 //! The machine may be shared, so the wall time of a run is not its cost. Each stage is
-//! read as CPU seconds per rank; the busy time of a rank is its CPU outside `driverWait`
-//! (the DEM's turn); the critical path of a run is the largest busy time over its ranks,
-//! and the speed-up is the reference's busy CPU per CFD step over that critical path per
-//! CFD step (per CFD step: the two runs may take a few more or fewer sub-steps). An MPI
-//! wait inside a stage spins, so it counts as CPU: on a loaded machine a rank that waits
-//! for a descheduled neighbour adds its wait, which makes the speed-up a lower bound. The
-//! load average is printed with each run; the wall-time speed-up is printed beside it.
+//! read as CPU seconds per rank. Open MPI waits by polling, so the CPU of a rank that waits
+//! for a descheduled neighbour grows with the machine's load; slmFoam therefore books the
+//! time inside blocking MPI calls as the stage `mpi` (slmFoam/stageTimersMpi.C). The work of
+//! a rank is its CPU outside `driverWait` (the DEM's turn) and `mpi`; the critical path of a
+//! run is the largest work over its ranks; the speed-up is the reference's work per CFD step
+//! over that critical path per CFD step (per CFD step: the runs may take a few more or fewer
+//! sub-steps). It leaves out the communication a quiet machine would still pay; adding the
+//! smallest rank MPI CPU gives a lower bound. The load average is printed with each run, the
+//! speed-ups of busy CPU (MPI included) and wall time beside them.
 
 use crate::error::Failure;
 use crate::verify::benches::Bench;
@@ -94,12 +96,22 @@ impl Run {
     fn cpu(&self, rank: usize, stage: &str) -> f64 {
         self.ranks[rank].get(stage).map_or(0.0, |v| v.1)
     }
+    /// CPU outside the wait for the driver, MPI included.
     fn busy(&self, rank: usize) -> f64 {
         self.cpu(rank, "total") - self.cpu(rank, "driverWait")
     }
-    /// The critical path: the largest busy CPU over the ranks.
+    /// CPU of the rank's own work: busy less the time inside blocking MPI calls.
+    fn work(&self, rank: usize) -> f64 {
+        self.busy(rank) - self.cpu(rank, "mpi")
+    }
+    /// The critical path of the work: the largest work CPU over the ranks.
     fn critical(&self) -> f64 {
-        (0..self.ranks.len()).map(|r| self.busy(r)).fold(0.0, f64::max)
+        (0..self.ranks.len()).map(|r| self.work(r)).fold(0.0, f64::max)
+    }
+    /// The same, plus the smallest MPI CPU of a rank (a rank that never waits still
+    /// communicates: an upper bound of the quiet machine's communication).
+    fn critical_with_mpi(&self) -> f64 {
+        self.critical() + (0..self.ranks.len()).map(|r| self.cpu(r, "mpi")).fold(f64::INFINITY, f64::min)
     }
     fn stage_max(&self, stage: &str) -> f64 {
         (0..self.ranks.len()).map(|r| self.cpu(r, stage)).fold(0.0, f64::max)
@@ -154,6 +166,7 @@ const STAGES: &[&str] = &[
     "exchange",
     "particleReductions",
     "rest",
+    "mpi",
 ];
 
 fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
@@ -187,10 +200,12 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
         out.push((format!("{tag} wall"), r.wall, "s (whole slm-couple run, start-up included)".into()));
         out.push((format!("{tag} dem_wall"), r.dem_wall, "s (the DEM's turns, one rank; not shrunk by CFD ranks)".into()));
         for rank in 0..r.ranks.len() {
-            out.push((format!("{tag} rank={rank} busy_cpu"), r.busy(rank), "s (CPU outside driverWait)".into()));
+            out.push((format!("{tag} rank={rank} busy_cpu"), r.busy(rank), "s (CPU outside driverWait, MPI included)".into()));
+            out.push((format!("{tag} rank={rank} mpi_cpu"), r.cpu(rank, "mpi"), "s (inside blocking MPI calls: communication and the wait for the other ranks)".into()));
+            out.push((format!("{tag} rank={rank} work_cpu"), r.work(rank), "s (busy less MPI)".into()));
         }
         let crit = r.critical();
-        out.push((format!("{tag} critical_path_cpu"), crit, format!("s (max over ranks; {:.4e} s per CFD step)", crit / r.cfd_steps.max(1.0))));
+        out.push((format!("{tag} critical_path_cpu"), crit, format!("s (work, max over ranks; {:.4e} s per CFD step)", crit / r.cfd_steps.max(1.0))));
         out.push((
             format!("{tag} cpu_per_cell_step"),
             crit * r.procs as f64 / (r.cells * r.cfd_steps.max(1.0)),
@@ -217,8 +232,13 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
     for r in runs.iter().skip(1) {
         let cn = r.critical() / r.cfd_steps.max(1.0);
         let tag = format!("cfd_procs={}_vs_{}", r.procs, r1.procs);
-        out.push((format!("{tag} speedup_cpu_critical_path"), c1 / cn, format!("x (busy CPU per CFD step, reference over max over ranks; ideal {:.0})", r.procs as f64 / r1.procs as f64)));
-        out.push((format!("{tag} parallel_efficiency"), 100.0 * c1 / cn * r1.procs as f64 / r.procs as f64, "%".into()));
+        let cm = r.critical_with_mpi() / r.cfd_steps.max(1.0);
+        out.push((format!("{tag} speedup_cpu_critical_path"), c1 / cn, format!("x (work CPU per CFD step, reference over max over ranks; ideal {:.0})", r.procs as f64 / r1.procs as f64)));
+        out.push((format!("{tag} speedup_cpu_with_least_mpi"), c1 / cm, "x (the same with the smallest rank MPI CPU added: a lower bound)".into()));
+        out.push((format!("{tag} parallel_efficiency"), 100.0 * c1 / cn * r1.procs as f64 / r.procs as f64, "% (of the work critical path)".into()));
+        let b1 = r1.busy(0) / r1.cfd_steps.max(1.0);
+        let bn = (0..r.ranks.len()).map(|k| r.busy(k)).fold(0.0, f64::max) / r.cfd_steps.max(1.0);
+        out.push((format!("{tag} speedup_busy_cpu"), b1 / bn, "x (MPI waits included: under load a rank polls while the other is descheduled)".into()));
         let w1 = r1.busy_wall() / r1.cfd_steps.max(1.0);
         let wn = r.busy_wall() / r.cfd_steps.max(1.0);
         out.push((
@@ -229,7 +249,7 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
         for st in ["laserColumns", "particleReductions", "exchange"] {
             let a = r1.stage_max(st) / r1.cfd_steps.max(1.0);
             let b = r.stage_max(st) / r.cfd_steps.max(1.0);
-            out.push((format!("{tag} stage={st} cost_ratio"), b / a.max(1e-30), format!("(per CFD step: {a:.3e} s at {} rank(s), {b:.3e} s at {}; ideal {:.2})", r1.procs, r.procs, r1.procs as f64 / r.procs as f64)));
+            out.push((format!("{tag} stage={st} cost_ratio"), if a > 0.0 { b / a } else { f64::NAN }, format!("(per CFD step: {a:.3e} s at {} rank(s), {b:.3e} s at {}; ideal {:.2})", r1.procs, r.procs, r1.procs as f64 / r.procs as f64)));
         }
     }
     Ok(out)

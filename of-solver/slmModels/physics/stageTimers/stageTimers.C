@@ -33,6 +33,7 @@ const char* const stageNames[nStages] =
     "painting",
     "exchange",
     "particleReductions",
+    "mpi",
     "driverWait"
 };
 
@@ -142,6 +143,13 @@ void Foam::stageTimers::pop()
     {
         --t.depth;
     }
+}
+
+
+Foam::stageTimers::stage Foam::stageTimers::current()
+{
+    const timers& t = the();
+    return t.stack[t.depth];
 }
 
 

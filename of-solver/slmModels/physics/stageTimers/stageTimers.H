@@ -58,6 +58,9 @@ enum stage : int
     painting,           //!< paintParticles.H: void fraction, melt check
     exchange,           //!< particle load integration, receiving and sending
     particleReductions, //!< per-particle sums across ranks (in painting, exchange)
+    mpi,                //!< inside a blocking MPI call (slmFoam/stageTimersMpi.C):
+                        //!< communication and waiting for other ranks, out of
+                        //!< the stage that made the call
     driverWait,         //!< waiting for the driver's next message (DEM time)
     nStages
 };
@@ -74,6 +77,9 @@ bool running();
 //- Enter / leave a stage (prefer scope)
 void push(stage s);
 void pop();
+
+//- The stage being charged now
+stage current();
 
 //- Accumulated wall and CPU seconds and the number of scopes of a stage
 double wall(stage s);
