@@ -31,7 +31,7 @@ use std::process::Command;
 
 pub const BENCHES: &[Bench] = &[Bench {
     name: "scaling",
-    about: "paper single track (300 W, 50k cells), first 2 coupling steps at 1 and 2 CFD ranks: speed-up and per-rank stage shares (5-15 min; see SLM_SCALING_*)",
+    about: "paper single track (300 W, 50k cells), first 2 coupling steps at 1 and 2 CFD ranks: speed-up and per-rank stage shares (15-20 min on the loaded 2-core machine; see SLM_SCALING_*)",
     run: scaling,
 }];
 
