@@ -43,6 +43,7 @@ Description
 #include "momentumSourceList.H"
 #include "checkCase.H"
 #include "restartFromCheckpoint.H"
+#include "stageTimers.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -114,6 +115,7 @@ int main(int argc, char *argv[])
         #include "setInitialDeltaT.H"
 
         Info<< "\nStarting time loop\n" << endl;
+        stageTimers::start();
 
         if (coupling.active())
         {
@@ -135,7 +137,10 @@ int main(int argc, char *argv[])
             {
                 watch.beginStep();
 
-                #include "paintParticles.H"
+                {
+                    const stageTimers::scope timedPainting(stageTimers::painting);
+                    #include "paintParticles.H"
+                }
 
                 // the watchdog ends the step at the sub-step it trips
                 while (coupling.stepRunning() && !watch.tripped())
@@ -143,9 +148,13 @@ int main(int argc, char *argv[])
                     #include "solveStep.H"
                 }
 
-                #include "sendParticleLoads.H"
+                {
+                    const stageTimers::scope timedExchange(stageTimers::exchange);
+                    #include "sendParticleLoads.H"
+                }
             }
 
+            stageTimers::write(runTime, mesh);
             runTime.writeNow();
         }
         else
@@ -154,6 +163,7 @@ int main(int argc, char *argv[])
             {
                 #include "solveStep.H"
             }
+            stageTimers::write(runTime, mesh);
         }
     }
     catch (const Foam::error& err)
