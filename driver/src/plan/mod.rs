@@ -473,7 +473,12 @@ pub fn plan_for_run(env: &Environment, root: &Path, say: &mut dyn FnMut(&str)) -
     match plan_of(env, root) {
         Ok(p) => Ok(Some(p)),
         Err(e) => {
-            let cfd = scene::cfd_dir(root)?;
+            let cfd = if root.join("CFD").is_dir() { root.join("CFD") } else { root.to_path_buf() };
+            // a scene without slmProperties (IB-only cases such as fallingParticles) has no
+            // physics to plan: slmFoam runs it as it always did
+            if !cfd.join("constant/slmProperties").is_file() {
+                return Ok(None);
+            }
             let slm = crate::foamdict::FoamDict::open(env, &cfd.join("constant/slmProperties"))?;
             let auto = slm.switch("physics/auto").unwrap_or(Some(true)).unwrap_or(false);
             // without auto slmFoam -checkCase reports a bad physics entry, as before
