@@ -26,6 +26,8 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("ibLoad", "slmFoam: solidFraction (default) or viscousOutside: how the IB load is integrated over the painted cells (immersedBoundary.H, docs/coupling.md)"),
     ("displaceMelt", "slmFoam: yes/no (default yes): at the first coupling step the particles displace the melt (alpha1 <= eps), so alpha' = alpha1 + 1 - eps counts no metal twice; no: one fluid inside and outside the particles"),
     ("surfaceForcesOnParticles", "slmFoam: yes/no (default yes): the particles' load includes the surface forces (CSF, Marangoni, recoil) in their cells, which balance the pressure jump where melt touches a particle; no: -grad p + div tau only"),
+    ("ibLoadViscosity", "slmFoam: momentum (default) or mixture: the viscosity of the IB load's viscous stress, the momentum equation's (Eq. 9 where the flow has it) or the two-phase mixture's"),
+    ("particleDrag", "slmFoam: implicit (default) or explicit: the load's drag linearised and integrated by the DEM at every DEM step, or the whole load constant over the coupling step (docs/coupling.md)"),
     ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 0: none)"),
     ("liquidusTemperature", "slmFoam: T_l in K for meltCriterion liquidus when constant/materialProperties gives none"),
     ("solidusTemperature", "slmFoam: T_s in K for meltCriterion solidus when constant/materialProperties gives none"),

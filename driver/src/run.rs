@@ -526,6 +526,7 @@ fn couple<'a>(
         rec.marangoni_clipped = r.marangoni_clipped;
         rec.temperature_clipped = r.temperature_clipped;
         rec.delta_t_floor_steps = r.delta_t_floor_steps;
+        rec.max_displacement_cells = r.max_displacement_cells;
         if let Some(w) = watchdog_report(k, done.t1, &r) {
             // slmFoam ended the step where the watchdog tripped: the run ends here, the
             // step's figures are kept and the time directories written before are the good ones

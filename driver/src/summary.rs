@@ -52,6 +52,9 @@ pub struct StepRecord {
     /// overlap over the smaller radius.
     pub max_particle_speed: f64,
     pub max_contact_overlap: f64,
+    /// slmFoam: the largest particle displacement over this exchange, in cells (the
+    /// coupling interval keeps it under 1/2 where it can, docs/coupling.md).
+    pub max_displacement_cells: f64,
 }
 
 /// Cell-steps clipped by kind, over the whole run, and the cell-steps they count against.
@@ -74,6 +77,7 @@ pub struct RunFigures {
     pub nan_cells: i64,
     pub max_particle_speed: f64,
     pub max_contact_overlap: f64,
+    pub max_displacement_cells: f64,
 }
 
 impl RunFigures {
@@ -85,6 +89,7 @@ impl RunFigures {
             f.nan_cells = f.nan_cells.max(s.nan_cells);
             f.max_particle_speed = f.max_particle_speed.max(s.max_particle_speed);
             f.max_contact_overlap = f.max_contact_overlap.max(s.max_contact_overlap);
+            f.max_displacement_cells = f.max_displacement_cells.max(s.max_displacement_cells);
         }
         if let Some(s) = steps.last() {
             f.clipped_cell_steps = ClippedCellSteps {

@@ -32,8 +32,11 @@ extern "C" {
  *    slm_step_report has named fields instead of value[4].
  * 3: slm_step_report carries the run-control figures (metal maxima, non-finite cells,
  *    clipped counts, the watched cell, DEM speed and overlap).
- * 4: CHECKPOINT (driver -> solver, answered with DONE). */
-#define SLM_PROTOCOL_VERSION 4
+ * 4: CHECKPOINT (driver -> solver, answered with DONE).
+ * 5: slm_particle_force carries the linearised drag (drag_coefficient, drag_velocity,
+ *    spin_drag_coefficient, drag_spin) that the DEM integrates implicitly;
+ *    slm_step_report the particles' largest displacement per exchange in cells. */
+#define SLM_PROTOCOL_VERSION 5
 
 /* MPI tags */
 #define SLM_TAG_HEADER 7101
@@ -77,7 +80,8 @@ extern "C" {
  *                                                     before/after, header.nsteps as asked)
  *  FORCES     cfd -> driver,    slm_particle_force[count]  hydrodynamic load per particle;
  *             driver -> dem                           DEM applies it at every step until
- *                                                     replaced
+ *                                                     replaced, its drag part implicitly
+ *                                                     (see slm_particle_force)
  *  MELT       cfd -> driver,    slm_melt_event[count] particles that met the melt criterion;
  *             driver -> dem                           DEM deletes them by id
  *  DONE       solver -> driver  slm_step_report       end of the solver's part of one step
@@ -151,13 +155,26 @@ typedef struct slm_particle {
     double density;   /* kg/m^3 */
 } slm_particle;
 
+/*
+ * The load on one particle over a coupling step. force and torque are the whole load at the
+ * velocity v_p and spin w_p the particle had in the step's PARTICLES. Its viscous part is
+ * linearised in the particle's motion (docs/coupling.md, "Implicit drag"):
+ *     F_visc = c (u_f - v_p),   T_visc = c_w (w_f - w_p),
+ * so the DEM applies F - c (u_f - v_p) as a constant force and the drag c (u_f - v) with the
+ * particle's current v implicitly at every DEM step (likewise the torque). c = c_w = 0 (and
+ * u_f = v_p, w_f = w_p): the whole load is explicit, as before version 5.
+ */
 typedef struct slm_particle_force {
     int64_t id;
     int64_t n_cells;         /* cells whose centre lies inside the particle */
-    double force[3];         /* hydrodynamic force, N */
-    double torque[3];        /* hydrodynamic torque about the centre, N m */
+    double force[3];         /* hydrodynamic force at v_p, w_p, N */
+    double torque[3];        /* hydrodynamic torque about the centre at v_p, w_p, N m */
     double solid_volume;     /* painted solid volume sum((1 - eps) V_cell), m^3 */
     double mean_temperature; /* solid-volume-weighted temperature, K (0 if no energy eq.) */
+    double drag_coefficient;      /* c, N s/m (>= 0) */
+    double drag_velocity[3];      /* u_f, m/s: the velocity the drag relaxes v toward */
+    double spin_drag_coefficient; /* c_w, N m s (>= 0) */
+    double drag_spin[3];          /* w_f, rad/s: the spin the drag relaxes w toward */
 } slm_particle_force;
 
 typedef struct slm_melt_event {
@@ -200,6 +217,10 @@ typedef struct slm_step_report {
     double max_particle_speed;  /* max |v| of a particle, m/s */
     double max_contact_overlap; /* largest particle-particle or particle-wall overlap
                                    over the smaller radius */
+    /* CFD (0 from the DEM): the largest particle displacement since the last exchange
+       (PARTICLES of this step against those of the last), in cells (the cube root of the
+       smallest cell the particle is painted in); 0 at the first step */
+    double max_displacement_cells;
 } slm_step_report;
 
 /* slm_step_report.watch_kind: the watchdog's verdict on a CFD step. */
@@ -253,9 +274,9 @@ static_assert(sizeof(slm_msg_header) == 48, "slm_msg_header layout");
 static_assert(sizeof(slm_hello) == 32, "slm_hello layout");
 static_assert(sizeof(slm_rank_info) == 64, "slm_rank_info layout");
 static_assert(sizeof(slm_particle) == 104, "slm_particle layout");
-static_assert(sizeof(slm_particle_force) == 80, "slm_particle_force layout");
+static_assert(sizeof(slm_particle_force) == 144, "slm_particle_force layout");
 static_assert(sizeof(slm_melt_event) == 48, "slm_melt_event layout");
-static_assert(sizeof(slm_step_report) == 208, "slm_step_report layout");
+static_assert(sizeof(slm_step_report) == 216, "slm_step_report layout");
 #endif
 
 #endif /* SLM_COUPLE_H */

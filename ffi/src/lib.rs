@@ -51,9 +51,9 @@ mod tests {
         assert_eq!(size_of::<slm_hello>(), 32);
         assert_eq!(size_of::<slm_rank_info>(), 64);
         assert_eq!(size_of::<slm_particle>(), 104);
-        assert_eq!(size_of::<slm_particle_force>(), 80);
+        assert_eq!(size_of::<slm_particle_force>(), 144);
         assert_eq!(size_of::<slm_melt_event>(), 48);
-        assert_eq!(size_of::<slm_step_report>(), 208);
+        assert_eq!(size_of::<slm_step_report>(), 216);
     }
 
     #[test]
@@ -66,9 +66,9 @@ mod tests {
                 (1, "HELLO", 32, Arity::One),
                 (2, "ADVANCE", 0, Arity::None),
                 (3, "PARTICLES", 104, Arity::Many),
-                (4, "FORCES", 80, Arity::Many),
+                (4, "FORCES", 144, Arity::Many),
                 (5, "MELT", 48, Arity::Many),
-                (6, "DONE", 208, Arity::One),
+                (6, "DONE", 216, Arity::One),
                 (7, "STOP", 0, Arity::None),
                 (8, "ERROR", 1, Arity::Many),
                 (9, "RANKS", 64, Arity::Many),
@@ -80,6 +80,6 @@ mod tests {
         }
         assert_eq!(Kind::from_wire(0), None);
         assert_eq!(messages::SLM_MSG_DONE, 6);
-        assert_eq!(SLM_PROTOCOL_VERSION, 4);
+        assert_eq!(SLM_PROTOCOL_VERSION, 5);
     }
 }

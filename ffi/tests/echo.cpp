@@ -65,6 +65,8 @@ void fields(const slm_particle_force& r)
     put("id", r.id); put("n_cells", r.n_cells); put("force", r.force);
     put("torque", r.torque); put("solid_volume", r.solid_volume);
     put("mean_temperature", r.mean_temperature);
+    put("drag_coefficient", r.drag_coefficient); put("drag_velocity", r.drag_velocity);
+    put("spin_drag_coefficient", r.spin_drag_coefficient); put("drag_spin", r.drag_spin);
 }
 
 void fields(const slm_melt_event& r)
@@ -92,6 +94,7 @@ void fields(const slm_step_report& r)
     put("watch_value", r.watch_value);
     put("max_particle_speed", r.max_particle_speed);
     put("max_contact_overlap", r.max_contact_overlap);
+    put("max_displacement_cells", r.max_displacement_cells);
 }
 
 void line(const slm::Message& m)

@@ -98,6 +98,10 @@ fn samples(kind: Kind, v: &mut Values) -> Vec<Message> {
                         torque: v.v3(),
                         solid_volume: v.f(),
                         mean_temperature: v.f(),
+                        drag_coefficient: v.f(),
+                        drag_velocity: v.v3(),
+                        spin_drag_coefficient: v.f(),
+                        drag_spin: v.v3(),
                     })
                     .collect(),
             ),
@@ -133,6 +137,7 @@ fn samples(kind: Kind, v: &mut Values) -> Vec<Message> {
             watch_value: v.f(),
             max_particle_speed: v.f(),
             max_contact_overlap: v.f(),
+            max_displacement_cells: v.f(),
         })],
         Kind::Stop => vec![Message::Stop],
         Kind::Error => vec![Message::Error("slmFoam rank 1: a recognisable error, 100 % (\u{b0}C)".into()), Message::Error(String::new())],
@@ -212,6 +217,10 @@ fn dump(st: &Stamp, m: &Message) -> String {
                 put_3(&mut s, "torque", &r.torque);
                 put_f(&mut s, "solid_volume", r.solid_volume);
                 put_f(&mut s, "mean_temperature", r.mean_temperature);
+                put_f(&mut s, "drag_coefficient", r.drag_coefficient);
+                put_3(&mut s, "drag_velocity", &r.drag_velocity);
+                put_f(&mut s, "spin_drag_coefficient", r.spin_drag_coefficient);
+                put_3(&mut s, "drag_spin", &r.drag_spin);
             }
         }
         Message::Melt(rs) => {
@@ -250,6 +259,7 @@ fn dump(st: &Stamp, m: &Message) -> String {
             put_f(&mut s, "watch_value", r.watch_value);
             put_f(&mut s, "max_particle_speed", r.max_particle_speed);
             put_f(&mut s, "max_contact_overlap", r.max_contact_overlap);
+            put_f(&mut s, "max_displacement_cells", r.max_displacement_cells);
         }
         Message::Error(t) | Message::Checkpoint(t) => write!(s, " | text={t}").unwrap(),
     }
@@ -287,7 +297,7 @@ fn send_raw(comm: ffi::MPI_Comm, dest: i32, wire: &[u8], header_bytes: usize) {
     }
 }
 
-/// A FORCES message relabelled MELT: 2 records of 80 bytes where MELT has 48.
+/// A FORCES message relabelled MELT: 2 records of 144 bytes where MELT has 48.
 fn relabelled() -> Vec<u8> {
     let forces = Message::Forces(vec![slm_particle_force { id: 1, ..Default::default() }, slm_particle_force { id: 2, ..Default::default() }]);
     let mut w = to_wire(&Stamp::step(5), &forces);
@@ -319,7 +329,7 @@ fn main() {
     send_raw(me.comm(), 0, &relabelled(), header_bytes);
     match recv(&me) {
         Err(TransportError::Protocol(t)) => {
-            assert!(t.contains("MELT payload of 160 bytes for 2 records of 48 bytes"), "Rust refusal: {t}");
+            assert!(t.contains("MELT payload of 288 bytes for 2 records of 48 bytes"), "Rust refusal: {t}");
             println!("roundtrip: Rust channel refuses a relabelled payload: {t}");
         }
         other => panic!("the Rust channel took a MELT of FORCES records: {:?}", other.map(|m| m.1)),
@@ -338,7 +348,7 @@ fn main() {
     send_raw(comm, 0, &relabelled(), header_bytes);
     match recv(&ch).expect("answer to the relabelled message") {
         (_, Message::Error(t)) => {
-            assert!(t.contains("MELT payload of 160 bytes for 2 records of 48 bytes"), "C++ refusal: {t}");
+            assert!(t.contains("MELT payload of 288 bytes for 2 records of 48 bytes"), "C++ refusal: {t}");
             println!("roundtrip: C++ channel refuses a relabelled payload: {t}");
         }
         (_, m) => panic!("the C++ channel took a MELT of FORCES records: echoed {}", m.name()),

@@ -40,6 +40,8 @@
 #include "neigh_list.h"
 #include "fix_wall_gran.h"
 #include "primitive_wall.h"
+#include "group.h"
+#include "memory.h"
 
 #include "liggghts_shim.h"
 
@@ -163,6 +165,85 @@ extern "C" int MPI_Abort(MPI_Comm comm, int code)
 
 // ------------------------------------------------------------------ the handle
 
+namespace
+{
+
+// ------------------------------------------------------------------ implicit drag
+//
+// The CFD sends each particle's viscous load linearised, c (u_f - v) and c_w (w_f - w)
+// (slm_couple.h, slm_particle_force). The constant rest goes into couple/cfd/force's
+// dragforce/hdtorque as before; the drag part is applied here after every DEM step's
+// velocity update (end_of_step) as the exact solution of m dv/dt = c (u_f - v) over the
+// step, v <- u_f + (v - u_f) exp(-c dt/m) (spin: I = 0.4 m r^2, that of fix nve/sphere).
+// Split from the Verlet step this way it is stable and free of oscillation for any
+// c dt/m, and for c dt/m << 1 it is the explicit v += dt/m c (u_f - v).
+// c, u_f, c_w, w_f live in property/atom fixes (they move with the atoms between ranks
+// and go into restart files).
+
+const char *const kDragCoeff = "slmDragCoeff";
+const char *const kDragVel = "slmDragVel";
+const char *const kSpinCoeff = "slmSpinCoeff";
+const char *const kDragSpin = "slmDragSpin";
+
+class FixSlmImplicitDrag : public Fix
+{
+public:
+    FixSlmImplicitDrag(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {}
+
+    int setmask() override { return FixConst::END_OF_STEP; }
+
+    // Only particles that a time integrator moves (a held particle stays held)
+    void init() override
+    {
+        integrated_ = 0;
+        for (int f = 0; f < modify->nfix; ++f)
+        {
+            if (modify->fix[f] != this && modify->fix[f]->time_integrate)
+                integrated_ |= modify->fix[f]->groupbit;
+        }
+    }
+
+    void end_of_step() override
+    {
+        Fix *fc = property(kDragCoeff), *fu = property(kDragVel);
+        Fix *fw = property(kSpinCoeff), *fo = property(kDragSpin);
+        if (!fc || !fu || !fw || !fo) return;
+        const double *c = fc->vector_atom, *cw = fw->vector_atom;
+        double **uf = fu->array_atom, **wf = fo->array_atom;
+        double **v = atom->v, **omega = atom->omega;
+        const double *rmass = atom->rmass, *radius = atom->radius;
+        const int *mask = atom->mask;
+        const double dt = update->dt;
+        for (int i = 0; i < atom->nlocal; ++i)
+        {
+            if (!(mask[i] & groupbit) || !(mask[i] & integrated_) || rmass[i] <= 0.0) continue;
+            if (c[i] > 0.0)
+            {
+                const double decay = std::exp(-c[i] * dt / rmass[i]);
+                for (int k = 0; k < 3; ++k) v[i][k] = uf[i][k] + (v[i][k] - uf[i][k]) * decay;
+            }
+            if (cw[i] > 0.0 && omega)
+            {
+                const double inertia = 0.4 * rmass[i] * radius[i] * radius[i];
+                const double decay = std::exp(-cw[i] * dt / inertia);
+                for (int k = 0; k < 3; ++k)
+                    omega[i][k] = wf[i][k] + (omega[i][k] - wf[i][k]) * decay;
+            }
+        }
+    }
+
+private:
+    int integrated_ = 0;
+
+    Fix *property(const char *id)
+    {
+        const int i = modify->find_fix(id);
+        return i >= 0 ? modify->fix[i] : nullptr;
+    }
+};
+
+} // namespace
+
 struct slm_lig
 {
     LAMMPS *lmp = nullptr;
@@ -177,6 +258,7 @@ struct slm_lig
     bool needSetup = true;  // next run must be a full `run N` (first run, after deletion)
     bool dead = false;      // LIGGGHTS hit Error::all / one
     bool scriptHasRestart = false;  // the script has a `restart` command (Output's flag is private)
+    bool dragInstalled = false;     // the implicit-drag fix and its per-atom properties exist
 };
 
 namespace
@@ -290,6 +372,56 @@ Fix *findFixStyle(LAMMPS *lmp, const char *style)
     return lmp->modify->find_fix_style_strict(style, 0);
 }
 
+// The per-atom drag properties (restart yes: a LIGGGHTS restart keeps the last FORCES'
+// drag) and the fix that applies them, in the group of couple/cfd/force. LIGGGHTS 3.8 has
+// no public way to register a fix style, so the fix goes into Modify's list as add_fix
+// would put it; the next run is a full one, whose Modify::init() builds the per-stage
+// lists with it.
+int installImplicitDrag(slm_lig *h)
+{
+    LAMMPS *lmp = h->lmp;
+    Fix *forceFix = findFixStyle(lmp, "couple/cfd/force");
+    const std::string group = lmp->group->names[forceFix->igroup];
+    int rc = guarded(h, "implicit drag: per-atom properties", [&]() {
+        const std::string cmds[] = {
+            std::string("fix ") + kDragCoeff + " " + group + " property/atom " + kDragCoeff
+                + " scalar yes no no 0.",
+            std::string("fix ") + kDragVel + " " + group + " property/atom " + kDragVel
+                + " vector yes no no 0. 0. 0.",
+            std::string("fix ") + kSpinCoeff + " " + group + " property/atom " + kSpinCoeff
+                + " scalar yes no no 0.",
+            std::string("fix ") + kDragSpin + " " + group + " property/atom " + kDragSpin
+                + " vector yes no no 0. 0. 0.",
+        };
+        for (const std::string &c : cmds)
+        {
+            if (lmp->modify->find_fix(c.substr(4, c.find(' ', 4) - 4).c_str()) < 0)
+                lmp->input->one(c.c_str());
+        }
+        Modify *modify = lmp->modify;
+        std::vector<char> id(std::begin("slmImplicitDrag"), std::end("slmImplicitDrag"));
+        std::vector<char> grp(group.begin(), group.end());
+        grp.push_back('\0');
+        std::vector<char> style(std::begin("slm/implicit/drag"), std::end("slm/implicit/drag"));
+        char *arg[3] = {id.data(), grp.data(), style.data()};
+        Fix *fix = new FixSlmImplicitDrag(lmp, 3, arg);
+        if (modify->nfix == modify->maxfix)
+        {
+            modify->maxfix += 4;
+            modify->fix = static_cast<Fix **>(
+                lmp->memory->srealloc(modify->fix, modify->maxfix * sizeof(Fix *), "modify:fix"));
+            lmp->memory->grow(modify->fmask, modify->maxfix, "modify:fmask");
+        }
+        modify->fix[modify->nfix] = fix;
+        modify->fmask[modify->nfix] = fix->setmask();
+        ++modify->nfix;
+    });
+    if (rc != SLM_LIG_OK) return rc;
+    h->dragInstalled = true;
+    h->needSetup = true;
+    return SLM_LIG_OK;
+}
+
 } // namespace
 
 // ------------------------------------------------------------------ C API
@@ -396,6 +528,11 @@ int slm_lig_run(slm_lig *h, int64_t nsteps)
     {
         g_error = "cannot run a negative number of steps";
         return SLM_LIG_ERR_BRIDGE;
+    }
+    if (!h->dragInstalled && findFixStyle(h->lmp, "couple/cfd/force"))
+    {
+        int rc = installImplicitDrag(h);
+        if (rc != SLM_LIG_OK) return rc;
     }
     bool full = h->needSetup || h->lmp->update->first_update == 0;
     std::string cmd = "run " + std::to_string(nsteps) + (full ? "" : " pre no post no");
@@ -519,6 +656,8 @@ int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
             if (f[j].force[k] != 0.0) anyLoad = true;
             if (f[j].torque[k] != 0.0) anyLoad = anyTorque = true;
         }
+        if (f[j].drag_coefficient != 0.0) anyLoad = true;
+        if (f[j].spin_drag_coefficient != 0.0) anyLoad = anyTorque = true;
     }
 
     Fix *coupling = findFixStyle(lmp, "couple/cfd");
@@ -549,6 +688,27 @@ int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
     if (atom->map_style == 0)
     {
         err = "the DEM script needs 'atom_modify map array' (fix couple/cfd requires it)";
+    }
+    bool anyDrag = false;
+    for (int64_t j = 0; j < n; ++j)
+    {
+        anyDrag = anyDrag || f[j].drag_coefficient != 0.0 || f[j].spin_drag_coefficient != 0.0;
+    }
+    const int iDc = lmp->modify->find_fix(kDragCoeff), iDv = lmp->modify->find_fix(kDragVel);
+    const int iSc = lmp->modify->find_fix(kSpinCoeff), iSv = lmp->modify->find_fix(kDragSpin);
+    const bool dragArrays = iDc >= 0 && iDv >= 0 && iSc >= 0 && iSv >= 0;
+    if (err.empty() && anyDrag && !dragArrays)
+    {
+        err = "an implicit drag was sent before the first DEM run (slm-dem installs its "
+              "per-atom drag properties then)";
+    }
+    for (int64_t j = 0; err.empty() && j < n; ++j)
+    {
+        if (!(f[j].drag_coefficient >= 0.0) || !(f[j].spin_drag_coefficient >= 0.0))
+        {
+            err = "FORCES for particle " + std::to_string(f[j].id) +
+                  ": a negative or non-finite drag coefficient";
+        }
     }
     int rc = agree(h, err);
     if (rc != SLM_LIG_OK) return rc;
@@ -594,15 +754,42 @@ int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
     // recompute forces before its first half-kick (LIGGGHTS 3.8 Run::command), so the
     // total force and torque left from the last step are corrected by the change too:
     // the new load then acts from the first step on. A full `run N` recomputes them anyway.
+    // The constant part is the load less its drag at the velocity the CFD used, which is
+    // the particle's velocity now: the DEM has not stepped since it sent PARTICLES.
     std::vector<double> newDrag(3 * nlocal, 0.0), newTorque(3 * nlocal, 0.0);
+    double *dc = dragArrays ? lmp->modify->fix[iDc]->vector_atom : nullptr;
+    double **dv = dragArrays ? lmp->modify->fix[iDv]->array_atom : nullptr;
+    double *sc = dragArrays ? lmp->modify->fix[iSc]->vector_atom : nullptr;
+    double **sv = dragArrays ? lmp->modify->fix[iSv]->array_atom : nullptr;
+    if (dragArrays)
+    {
+        for (int i = 0; i < nlocal; ++i)
+        {
+            dc[i] = 0.0;
+            sc[i] = 0.0;
+        }
+    }
     for (int64_t j = 0; j < n; ++j)
     {
         const int i = local[j];
         if (i < 0) continue;
+        const double c = f[j].drag_coefficient, cw = f[j].spin_drag_coefficient;
         for (int k = 0; k < 3; ++k)
         {
-            newDrag[3 * i + k] = f[j].force[k];
+            newDrag[3 * i + k] = f[j].force[k] - c * (f[j].drag_velocity[k] - atom->v[i][k]);
             newTorque[3 * i + k] = f[j].torque[k];
+            if (cw != 0.0 && atom->omega)
+                newTorque[3 * i + k] -= cw * (f[j].drag_spin[k] - atom->omega[i][k]);
+        }
+        if (dragArrays)
+        {
+            dc[i] = c;
+            sc[i] = cw;
+            for (int k = 0; k < 3; ++k)
+            {
+                dv[i][k] = f[j].drag_velocity[k];
+                sv[i][k] = f[j].drag_spin[k];
+            }
         }
     }
     const int groupbit = forceFix->groupbit;

@@ -184,12 +184,52 @@ fn coupled_run(tmp: &Path, np: i32) {
     let m5 = mass(&p5);
     let i6 = 0.4 * mass(&p6) * p6.radius * p6.radius;
     let alpha = 1000.0; // rad/s^2
+    // ... and implicit drags (slm_couple.h, slm_particle_force): the load at the particle's
+    // velocity v_p is c (u_f - v_p); the DEM relaxes v to u_f as exp(-c t/m) (the drag's
+    // exact solution per DEM step, so in x, where nothing else acts, exactly). Particle 7:
+    // c t/m = 20 over the advance (an explicit exchange would overshoot u_f 19 times
+    // over), in z it settles at u_f - m g/c; particle 4: c t/m = 2.5; particle 2: spin
+    // drag c_w t/I = 5 toward w_f.
+    let drag = |q: &slm_particle, ct_m: f64, uf: [f64; 3]| {
+        let c = ct_m * mass(q) / t;
+        let force = [0, 1, 2].map(|k| c * (uf[k] - q.v[k]));
+        slm_particle_force { id: q.id, force, drag_coefficient: c, drag_velocity: uf, ..Default::default() }
+    };
+    let (p7, p4, p2) = (by_id(&p, 7), by_id(&p, 4), by_id(&p, 2));
+    let uf = [0.01, 0.0, 0.0];
+    let i2 = 0.4 * mass(&p2) * p2.radius * p2.radius;
+    let (cw2, wf2) = (5.0 * i2 / t, [0.0, 0.0, 100.0]);
+    let spin2 = slm_particle_force {
+        id: 2,
+        torque: [0, 1, 2].map(|k| cw2 * (wf2[k] - p2.omega[k])),
+        spin_drag_coefficient: cw2,
+        drag_spin: wf2,
+        ..Default::default()
+    };
     let forces = [
         slm_particle_force { id: 5, force: [m5 * 1.0, 0.0, 2.0 * m5 * G], ..Default::default() },
         slm_particle_force { id: 6, torque: [0.0, 0.0, i6 * alpha], ..Default::default() },
+        drag(&p7, 20.0, uf),
+        drag(&p4, 2.5, uf),
+        spin2,
     ];
     child.send(Stamp::step(0), Message::Forces(forces.to_vec()));
     let (p, _) = child.advance(1, 1000);
+    let (q7, q4, q2) = (by_id(&p, 7), by_id(&p, 4), by_id(&p, 2));
+    close(q7.v[0], uf[0] * (1.0 - (-20.0_f64).exp()), 1e-9, "implicit drag, c t/m = 20: vx relaxed to u_f");
+    close(q4.v[0], uf[0] * (1.0 - (-2.5_f64).exp()), 1e-9, "implicit drag, c t/m = 2.5: vx = u_f (1 - exp(-c t/m))");
+    // z: gravity kicks between the drag's decays: the settling speed m g/c to O(c dt/m) = 2 %
+    let c7 = 20.0 * mass(&p7) / t;
+    close(q7.v[2], -mass(&p7) * G / c7, 0.02, "implicit drag: settling at u_f - m g / c");
+    close(q2.omega[2], wf2[2] * (1.0 - (-5.0_f64).exp()), 1e-9, "implicit spin drag, c_w t/I = 5");
+    println!(
+        "np={np}: implicit drag: vx {:e} (exact {:e}), vz {:e} (m g/c {:e}), omega_z {:e}",
+        q7.v[0],
+        uf[0] * (1.0 - (-20.0_f64).exp()),
+        q7.v[2],
+        -mass(&p7) * G / c7,
+        q2.omega[2]
+    );
     let q5 = by_id(&p, 5);
     close(q5.x[0] - p5.x[0], 0.5 * 1.0 * t * t, 1e-6, "x drift under Fx");
     close(q5.x[2] - p5.x[2], p5.v[2] * t + 0.5 * G * t * t, 1e-6, "z under F = 2 m g up");

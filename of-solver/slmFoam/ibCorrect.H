@@ -47,15 +47,21 @@ if (coupling.active())
     const volVectorField* fSurfacePtr =
         tfSurface.valid() ? tfSurface.get() : nullptr;
 
-    // The load's viscous stress takes the two-phase mixture's mu, not Eq. 9's
-    // of the momentum equation: next to cold metal Eq. 9 gives mu_s = 1.41 Pa s,
-    // a drag c ~ mu_s d on a particle of mass m with c dt/m ~ 20 over one
-    // coupling interval, which the explicit exchange cannot carry (tried on
-    // the main job: CFD steps of 25-96 s instead of 1.5 s, particles thrown;
-    // docs/coupling.md)
+    // The load's viscous stress takes the momentum equation's mu (Eq. 9 where
+    // the flow has it: mu_s = 1.41 Pa s next to cold metal), unless
+    // `ibLoadViscosity mixture`. Its drag is stiff (c dt/m ~ 20 over one
+    // coupling interval), which the DEM carries only because it integrates
+    // the drag implicitly (`particleDrag implicit`, immersedBoundary.H);
+    // with the explicit exchange the main job's CFD steps grew from 1.5 s to
+    // 25-96 s (docs/coupling.md)
+    const tmp<volScalarField> tmuLoad
+    (
+        (ib.momentumViscosity() && flowTerms.variableViscosity())
+      ? flowTerms.mu() : mixture.mu()
+    );
     ib.accumulateLoad
     (
-        coupling.particles(), painter, U, p, mixture.mu(),
+        coupling.particles(), painter, U, p, tmuLoad(),
         fSurfacePtr,
         loadTerms.surfaceForces(),
         loadTerms.terms(label(coupling.particles().size()))

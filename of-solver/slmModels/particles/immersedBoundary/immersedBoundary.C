@@ -11,6 +11,7 @@
 #include "emptyFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 #include "Pstream.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -190,7 +191,9 @@ void Foam::immersedBoundary::forceDensity
     const bool swapCoupled = Pstream::parRun() || anyCoupled;
     PtrList<vectorField> UNb(pbm.size());
     PtrList<scalarField> pNb(pbm.size());
-    PtrList<scalarField> muNb(pbm.size());
+    muNb_.clear();
+    muNb_.setSize(pbm.size());
+    PtrList<scalarField>& muNb = muNb_;
     if (swapCoupled)
     {
         neighbourCellValues(mesh_, [&](const label c){ return Ui[c]; }, UNb);
@@ -385,6 +388,20 @@ Foam::immersedBoundary::loadWeightingNames
     { loadWeighting::viscousOutside, "viscousOutside" },
 });
 
+const Foam::Enum<Foam::immersedBoundary::loadViscosity>
+Foam::immersedBoundary::loadViscosityNames
+({
+    { loadViscosity::momentum, "momentum" },
+    { loadViscosity::mixture, "mixture" },
+});
+
+const Foam::Enum<Foam::immersedBoundary::dragIntegration>
+Foam::immersedBoundary::dragIntegrationNames
+({
+    { dragIntegration::implicitDrag, "implicit" },
+    { dragIntegration::explicitDrag, "explicit" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -418,6 +435,20 @@ Foam::immersedBoundary::immersedBoundary
             "ibLoad", couplingDict, loadWeighting::solidFraction
         )
     ),
+    loadViscosity_
+    (
+        loadViscosityNames.getOrDefault
+        (
+            "ibLoadViscosity", couplingDict, loadViscosity::momentum
+        )
+    ),
+    drag_
+    (
+        dragIntegrationNames.getOrDefault
+        (
+            "particleDrag", couplingDict, dragIntegration::implicitDrag
+        )
+    ),
     load_(),
     loadTime_(0),
     lastContinuity_(0)
@@ -430,6 +461,11 @@ Foam::immersedBoundary::immersedBoundary
         << (viscousOutside
             ? " (pressure by solid fraction, viscous stress on whole cells)"
             : " (painted cells weighted by solid fraction)")
+        << "; viscosity " << loadViscosityNames[loadViscosity_]
+        << ", drag " << dragIntegrationNames[drag_]
+        << (drag_ == dragIntegration::implicitDrag
+            ? " (linearised, integrated by the DEM at every DEM step)"
+            : " (the whole load constant over the coupling step)")
         << endl;
 
     Info<< "Immersed boundary (rigid-body velocity in particles, projection):"
@@ -520,9 +556,158 @@ void Foam::immersedBoundary::correct
 }
 
 
+void Foam::immersedBoundary::dragCoefficients
+(
+    const slm_particle& prt,
+    const DynamicList<label>& cells,
+    const DynamicList<scalar>& solid,
+    const volScalarField& eps,
+    const PtrList<scalarField>& epsNb,
+    const volVectorField& U,
+    const volScalarField& mu,
+    scalar& c,
+    scalar& cw
+) const
+{
+    // Sensitivity of the laplacian part of the viscous integral to v_p,
+    // face by face: the face's coefficient mu_f |S_f| delta_f times the
+    // change of U across it per unit v_p (f_i inside, f_nb = 1 - eps across;
+    // 1 - eps counts the solid of every particle in the neighbour, so c is
+    // somewhat low where two particles share cells)
+    const point xp(prt.x[0], prt.x[1], prt.x[2]);
+    const bool viscousOutside =
+        (loadWeighting_ == loadWeighting::viscousOutside);
+    const cellList& cellFaces = mesh_.cells();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const label nInternal = mesh_.nInternalFaces();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const scalarField& w = mesh_.weights();
+    const scalarField& magSf = mesh_.magSf();
+    const scalarField& dc = mesh_.nonOrthDeltaCoeffs();
+    const vectorField& Cf = mesh_.Cf();
+    const scalarField& mui = mu;
+    const scalarField& epsi = eps;
+
+    c = 0;
+    cw = 0;
+    forAll(cells, i)
+    {
+        const label celli = cells[i];
+        const scalar fi = min(solid[i], scalar(1));
+        const scalar wi = viscousOutside ? scalar(1) : fi;
+        for (const label facei : cellFaces[celli])
+        {
+            scalar a = 0, fNb = 0, muFace = 0;   // muFace: for the face's a
+            vector xf(Zero);
+            if (facei < nInternal)
+            {
+                const label o = own[facei];
+                const label nb = (o == celli ? nei[facei] : o);
+                const scalar wf = w[facei];
+                muFace = wf*mui[o] + (1 - wf)*mui[nei[facei]];
+                a = muFace*magSf[facei]*dc[facei];
+                fNb = min(max(1 - epsi[nb], scalar(0)), scalar(1));
+                xf = Cf[facei];
+            }
+            else
+            {
+                const label patchi = pbm.whichPatch(facei);
+                const fvPatchVectorField& Up = U.boundaryField()[patchi];
+                if (Up.empty())
+                {
+                    continue;
+                }
+                const label f = facei - pbm[patchi].start();
+                const scalar magSb = mesh_.magSf().boundaryField()[patchi][f];
+                if (Up.coupled())
+                {
+                    const scalar wf = mesh_.weights().boundaryField()[patchi][f];
+                    const scalar muN =
+                        muNb_.set(patchi) ? muNb_[patchi][f] : mui[celli];
+                    muFace = wf*mui[celli] + (1 - wf)*muN;
+                    a = muFace*magSb
+                       *mesh_.nonOrthDeltaCoeffs().boundaryField()[patchi][f];
+                    fNb = epsNb.set(patchi)
+                      ? min(max(1 - epsNb[patchi][f], scalar(0)), scalar(1))
+                      : 0;
+                }
+                else if (Up.fixesValue())
+                {
+                    // a wall: its velocity does not follow the particle
+                    muFace = mu.boundaryField()[patchi][f];
+                    a = muFace*magSb
+                       *mesh_.deltaCoeffs().boundaryField()[patchi][f];
+                    fNb = 0;
+                }
+                else
+                {
+                    // zero gradient, slip: the face value follows the cell
+                    continue;
+                }
+                xf = mesh_.Cf().boundaryField()[patchi][f];
+            }
+            const scalar dcFace = wi*a*(fi - fNb);
+            c += dcFace;
+            cw += (2.0/3.0)*dcFace*magSqr(xf - xp);
+        }
+    }
+
+    c = max(c, scalar(0));
+    cw = max(cw, scalar(0));
+}
+
+
+Foam::scalar Foam::immersedBoundary::maxDisplacementCells
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter
+)
+{
+    const label n = label(particles.size());
+    const scalarField& V = mesh_.V();
+    scalarList vMin(n, GREAT);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        for (const label celli : painter.cells(pi))
+        {
+            vMin[pi] = min(vMin[pi], V[celli]);
+        }
+    }
+    Pstream::listCombineGather(vMin, minEqOp<scalar>());
+    Pstream::listCombineScatter(vMin);
+
+    const vector span(mesh_.bounds().span());
+    scalar dMax = 0;
+    Map<point> now(2*n);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const point x(prt.x[0], prt.x[1], prt.x[2]);
+        now.set(label(prt.id), x);
+        const auto last = lastCentres_.cfind(label(prt.id));
+        if (!last.found() || vMin[pi] >= GREAT)
+        {
+            continue;
+        }
+        vector d(x - *last);
+        for (direction k = 0; k < 3; ++k)
+        {
+            if (mag(d[k]) > 0.5*span[k])
+            {
+                d[k] -= sign(d[k])*span[k];
+            }
+        }
+        dMax = max(dMax, mag(d)/cbrt(vMin[pi]));
+    }
+    lastCentres_.transfer(now);
+    return dMax;
+}
+
+
 void Foam::immersedBoundary::resetLoad(const label nParticles)
 {
-    load_.setSize(6*nParticles);
+    load_.setSize(loadRecord*nParticles);
     load_ = Zero;
     loadTime_ = 0;
 }
@@ -541,7 +726,7 @@ void Foam::immersedBoundary::accumulateLoad
 )
 {
     const label n = label(particles.size());
-    if (load_.size() != 6*n)
+    if (load_.size() != loadRecord*n)
     {
         resetLoad(n);
     }
@@ -557,6 +742,25 @@ void Foam::immersedBoundary::accumulateLoad
     // Force density on the painted cells only, O(painted cells)
     forceDensity(particles, painter, U, p, mu);
 
+    // The void fraction across coupled patches, for the drag coefficient
+    // (eps's boundary values are current after painting)
+    PtrList<scalarField> epsNb(mesh_.boundaryMesh().size());
+    if (drag_ == dragIntegration::implicitDrag)
+    {
+        const volScalarField& eps = painter.eps();
+        forAll(eps.boundaryField(), patchi)
+        {
+            if (eps.boundaryField()[patchi].coupled())
+            {
+                epsNb.set
+                (
+                    patchi,
+                    eps.boundaryField()[patchi].patchNeighbourField().ptr()
+                );
+            }
+        }
+    }
+
     const scalarField& V = mesh_.V();
     const volVectorField& C = mesh_.C();
     const bool viscousOutside =
@@ -570,6 +774,7 @@ void Foam::immersedBoundary::accumulateLoad
         vector F(Zero);
         vector Tq(Zero);
         vector Fp(Zero), Fv(Zero), Fs(Zero);
+        vector Tv(Zero);
         const DynamicList<label>& cells = painter.cells(pi);
         const DynamicList<scalar>& solid = painter.solid(pi);
         forAll(cells, i)
@@ -597,6 +802,16 @@ void Foam::immersedBoundary::accumulateLoad
             Fp += dFp;
             Fv += dFv;
             Fs += dFs;
+            Tv += (C[celli] - xp) ^ dFv;
+        }
+
+        scalar c = 0, cw = 0;
+        if (drag_ == dragIntegration::implicitDrag)
+        {
+            dragCoefficients
+            (
+                prt, cells, solid, painter.eps(), epsNb, U, mu, c, cw
+            );
         }
 
         if (terms)
@@ -610,12 +825,16 @@ void Foam::immersedBoundary::accumulateLoad
             }
         }
 
-        scalar* v = &load_[6*pi];
+        scalar* v = &load_[loadRecord*pi];
         for (direction d = 0; d < 3; ++d)
         {
             v[d] += dt*F[d];
             v[3 + d] += dt*Tq[d];
+            v[6 + d] += dt*Fv[d];
+            v[9 + d] += dt*Tv[d];
         }
+        v[12] += dt*c;
+        v[13] += dt*cw;
     }
 
     // Leave the slot map clean for the next call
@@ -629,13 +848,14 @@ void Foam::immersedBoundary::accumulateLoad
 
 void Foam::immersedBoundary::averageLoad
 (
+    const std::vector<slm_particle>& particles,
     std::vector<slm_particle_force>& loads
-) const
+)
 {
     const label n = label(loads.size());
 
-    scalarList sum(6*n, Zero);
-    if (load_.size() == 6*n)
+    scalarList sum(loadRecord*n, Zero);
+    if (load_.size() == loadRecord*n)
     {
         sum = load_;
     }
@@ -645,10 +865,30 @@ void Foam::immersedBoundary::averageLoad
     const scalar T = loadTime_ > 0 ? loadTime_ : 1;
     for (label pi = 0; pi < n; ++pi)
     {
+        const scalar* s = &sum[loadRecord*pi];
+        slm_particle_force& ld = loads[pi];
+        const slm_particle& prt = particles[pi];
+        const scalar c = s[12]/T;
+        const scalar cw = s[13]/T;
         for (int d = 0; d < 3; ++d)
         {
-            loads[pi].force[d] = sum[6*pi + d]/T;
-            loads[pi].torque[d] = sum[6*pi + 3 + d]/T;
+            ld.force[d] = s[d]/T;
+            ld.torque[d] = s[3 + d]/T;
+        }
+
+        // F_visc = c (u_f - v_p): u_f = v_p + F_visc/c, so that the DEM's
+        // load at v = v_p is the whole load above (a c too small to carry
+        // any drag: explicit)
+        const bool implicitF = c > VSMALL;
+        const bool implicitT = cw > VSMALL;
+        ld.drag_coefficient = implicitF ? c : 0;
+        ld.spin_drag_coefficient = implicitT ? cw : 0;
+        for (int d = 0; d < 3; ++d)
+        {
+            ld.drag_velocity[d] =
+                prt.v[d] + (implicitF ? s[6 + d]/T/c : 0);
+            ld.drag_spin[d] =
+                prt.omega[d] + (implicitT ? s[9 + d]/T/cw : 0);
         }
     }
 }

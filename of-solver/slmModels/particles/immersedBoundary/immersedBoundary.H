@@ -51,6 +51,31 @@ Description
     step (the pressure impulse of the IB projection, i.e. the added mass,
     is in the sub-step where the particle velocity changed).
 
+    Implicit drag (`particleDrag implicit;`, the default; docs/coupling.md):
+    the load's viscous part is stiff in the particle's velocity (with Eq. 9's
+    mu_s next to cold metal, c dt/m ~ 20 over a coupling interval), so it is
+    sent linearised, F_visc = c (u_f - v_p), T_visc = c_w (w_f - w_p), and the
+    DEM integrates c (u_f - v) with its own v at every DEM step. c is the
+    sensitivity -dF_visc/dv_p of the laplacian part of the discrete viscous
+    integral to the rigid velocity f v_p imposed in the painted cells,
+        c = sum_i w_i sum_faces(i) mu_f |S_f| delta_f (f_i - f_nb)
+    (w_i = 1 for viscousOutside, f_i for solidFraction; f_nb = 1 - eps of
+    the neighbour, 0 at a wall), and c_w = (2/3) the same sum with |x_f - x_p|^2
+    (the trace/3 of the rotational sensitivity): the stiffness of the load
+    in the CFD step itself, since the load is taken right after the rigid
+    velocity is imposed. Over the coupling step's sub-steps the fluid next
+    to the particle partly follows it, so the stiffness the exchange sees,
+    K, is lower (a settling sphere at 70-500 Pa s: K = c/1.8; Stokes' 6 pi mu R
+    would be 3.7 K there, docs/coupling.md). Only the slope c of the DEM's
+    load F - c (v - v_p) depends on it, not its value at v_p: the exchange is
+    monotone for c >= K (the error shrinks by 1 - K/c per step), stable for
+    c > K/2, and its fixed point (F_other + F(v_p) = 0) does not depend on c.
+    `particleDrag explicit;`: c = 0, the whole load explicit.
+
+    `ibLoadViscosity momentum;` (default): the viscous stress of the load
+    takes the viscosity of the momentum equation (Eq. 9 where the flow has
+    it); `mixture`: the two-phase mixture's (before the implicit drag).
+
 SourceFiles
     immersedBoundary.C
 
@@ -68,6 +93,7 @@ SourceFiles
 #include "surfaceFields.H"
 #include "Switch.H"
 #include "Enum.H"
+#include "Map.H"
 
 #include "particlePainter.H"
 
@@ -89,6 +115,28 @@ public:
 
     static const Enum<loadWeighting> loadWeightingNames;
 
+    //- Which viscosity the load's viscous stress takes (ibLoadViscosity)
+    enum class loadViscosity
+    {
+        momentum,           //!< the momentum equation's (Eq. 9; default)
+        mixture             //!< the two-phase mixture's
+    };
+
+    static const Enum<loadViscosity> loadViscosityNames;
+
+    //- How the DEM integrates the viscous part of the load (particleDrag)
+    enum class dragIntegration
+    {
+        implicitDrag,       //!< linearised, implicit in the DEM (default)
+        explicitDrag        //!< constant over the coupling step
+    };
+
+    static const Enum<dragIntegration> dragIntegrationNames;
+
+    //- Load record per particle: force, torque, viscous force, viscous
+    //  torque (3 each), drag coefficient c, spin drag coefficient c_w
+    static constexpr label loadRecord = 14;
+
 
 private:
 
@@ -105,7 +153,13 @@ private:
         //- ibLoad
         loadWeighting loadWeighting_;
 
-        //- Per particle: time integral of force (3), torque (3) over the
+        //- ibLoadViscosity
+        loadViscosity loadViscosity_;
+
+        //- particleDrag
+        dragIntegration drag_;
+
+        //- Per particle: time integral of the loadRecord values over the
         //  current coupling step, and the time integrated
         scalarList load_;
         scalar loadTime_;
@@ -123,6 +177,13 @@ private:
         DynamicList<vector> fPressure_;
         DynamicList<vector> fViscous_;
 
+        //- mu of the cells across each coupled patch (from forceDensity, for
+        //  the drag coefficient)
+        PtrList<scalarField> muNb_;
+
+        //- Particle centres at the last exchange, by id
+        Map<point> lastCentres_;
+
 
     // Private Member Functions
 
@@ -131,6 +192,21 @@ private:
 
         //- Give a cell a slot in the load work space
         label addSlot(const label celli);
+
+        //- Drag coefficients (c, c_w) of particle pi in this time step
+        //  (class description), from the mu of the last forceDensity
+        void dragCoefficients
+        (
+            const slm_particle& prt,
+            const DynamicList<label>& cells,
+            const DynamicList<scalar>& solid,
+            const volScalarField& eps,
+            const PtrList<scalarField>& epsNb,
+            const volVectorField& U,
+            const volScalarField& mu,
+            scalar& c,
+            scalar& cw
+        ) const;
 
         //- -grad p + div(mu (grad U + grad U^T)) on the painted cells
         //  (fPressure_, fViscous_), with the fvc discretisation (Gauss linear, linear
@@ -162,6 +238,12 @@ public:
         bool active() const
         {
             return active_;
+        }
+
+        //- The load takes the momentum equation's viscosity (Eq. 9)
+        bool momentumViscosity() const
+        {
+            return loadViscosity_ == loadViscosity::momentum;
         }
 
         //- Impose the rigid-body velocity inside the particles and project
@@ -197,9 +279,31 @@ public:
         //- Forget the accumulated load (start of a coupling step)
         void resetLoad(const label nParticles);
 
-        //- The coupling step's time-averaged load in loads (same order),
-        //  summed over ranks; leaves n_cells, solid_volume, temperature
-        void averageLoad(std::vector<slm_particle_force>& loads) const;
+        //- The coupling step's time-averaged load in loads (same order as
+        //  particles), summed over ranks, with its drag linearised about
+        //  the particles' velocity and spin (implicit drag; c = 0 explicit);
+        //  leaves n_cells, solid_volume, temperature
+        void averageLoad
+        (
+            const std::vector<slm_particle>& particles,
+            std::vector<slm_particle_force>& loads
+        );
+
+        //- The largest displacement of a particle since the last call, in
+        //  cells (cube root of the smallest cell it is painted in; periodic
+        //  wraps taken as the shorter way across the mesh); 0 at the first
+        //  call. Collective.
+        scalar maxDisplacementCells
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter
+        );
+
+        //- The time the load of this coupling step was integrated over, s
+        scalar loadTime() const
+        {
+            return loadTime_;
+        }
 
         //- Continuity error after the last correction
         scalar lastContinuity() const

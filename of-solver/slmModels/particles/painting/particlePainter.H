@@ -131,6 +131,12 @@ public:
         //- Number of cells with eps < 1, summed over ranks
         label nPaintedCells() const;
 
+        //- The painted void fraction (all particles), boundary values current
+        const volScalarField& eps() const
+        {
+            return eps_;
+        }
+
         //- Local cells of particle pi (painting order) and their solid
         //  fraction of that particle
         const DynamicList<label>& cells(const label pi) const
