@@ -1,19 +1,11 @@
-//! The mechanical coupling at melt-pool speeds (issue 10, item 5): the implicit drag and
-//! the particles' displacement per exchange (docs/coupling.md, "Implicit drag" and
-//! "Displacement per exchange").
+//! The mechanical coupling at melt-pool speeds (issue 10, item 5): the particles'
+//! displacement per exchange (docs/coupling.md, "Displacement per exchange"). The implicit
+//! drag's DEM side is tested against the analytic exponential in
+//! liggghts-bridge/tests/spawned.rs; its reduction to the explicit load by ib-rest and
+//! ib-sphere-accel (tests/tests/ib.rs).
 
 use slm_tests::*;
 use std::collections::HashMap;
-
-#[test]
-fn implicit_drag_relaxes_a_heavy_sphere_to_its_terminal_velocity_without_overshoot() {
-    // c dt/m ~ 6: after one coupling step of drag the settling speed is the analytic
-    // exponential's within 5 % of v_inf, steady to 1 % and never 1 % below v_inf (the
-    // explicit exchange overshoots to about -4 v0 there).
-    let lines = validate_quick("ib-drag-relax", 3);
-    let v2 = lines.iter().find(|l| l.contains("v_after_one_relaxation_step")).expect("relaxation line");
-    assert!(figure_value(v2) > 0.0, "the sphere must still settle downwards: {v2}");
-}
 
 /// One row of particles.csv: (step, id) -> centre.
 fn centres(case: &std::path::Path) -> HashMap<(i64, i64), [f64; 3]> {

@@ -2,7 +2,6 @@
 //! the mesh here; the immersed boundary (forces, heating, melting) in coupling/ib.rs.
 
 pub mod contact;
-pub mod drag;
 pub mod ib;
 pub mod small_particle;
 

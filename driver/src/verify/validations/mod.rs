@@ -28,7 +28,6 @@ pub fn all() -> Vec<Validation> {
     v.extend_from_slice(flow::drop3d::VALIDATIONS);
     v.extend_from_slice(flow::bare_plate::VALIDATIONS);
     v.extend_from_slice(coupling::ib::VALIDATIONS);
-    v.extend_from_slice(coupling::drag::VALIDATIONS);
     v.extend_from_slice(coupling::small_particle::VALIDATIONS);
     v.extend_from_slice(coupling::contact::VALIDATIONS);
     v.extend_from_slice(experiment::VALIDATIONS);

@@ -589,6 +589,9 @@ void Foam::immersedBoundary::dragCoefficients
     const scalarField& mui = mu;
     const scalarField& epsi = eps;
 
+    // the same sums with mu_f = 1 (geometry only), for the viscosity the
+    // particle's faces see
+    scalar g = 0, gw = 0;
     c = 0;
     cw = 0;
     forAll(cells, i)
@@ -598,7 +601,7 @@ void Foam::immersedBoundary::dragCoefficients
         const scalar wi = viscousOutside ? scalar(1) : fi;
         for (const label facei : cellFaces[celli])
         {
-            scalar a = 0, fNb = 0, muFace = 0;   // muFace: for the face's a
+            scalar a = 0, fNb = 0, muFace = 0;
             vector xf(Zero);
             if (facei < nInternal)
             {
@@ -650,9 +653,26 @@ void Foam::immersedBoundary::dragCoefficients
             const scalar dcFace = wi*a*(fi - fNb);
             c += dcFace;
             cw += (2.0/3.0)*dcFace*magSqr(xf - xp);
+            if (muFace > VSMALL)
+            {
+                g += dcFace/muFace;
+                gw += (2.0/3.0)*dcFace/muFace*magSqr(xf - xp);
+            }
         }
     }
 
+    // Not below Stokes' drag at that viscosity: the face sum alone left a
+    // settling sphere oscillating with a growing amplitude after 8 coupling
+    // steps (the fluid's memory feeds the exchange back), Stokes' 6 pi mu R
+    // (3.7 times the drag the flow showed there) kept it monotone
+    // (docs/coupling.md)
+    if (g > VSMALL)
+    {
+        const scalar muBar = c/g;
+        const scalar R = prt.radius;
+        c = max(c, muBar*6*constant::mathematical::pi*R);
+        cw = max(cw, muBar*8*constant::mathematical::pi*pow3(R));
+    }
     c = max(c, scalar(0));
     cw = max(cw, scalar(0));
 }

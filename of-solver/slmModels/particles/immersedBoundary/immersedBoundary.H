@@ -63,13 +63,14 @@ Description
     the neighbour, 0 at a wall), and c_w = (2/3) the same sum with |x_f - x_p|^2
     (the trace/3 of the rotational sensitivity): the stiffness of the load
     in the CFD step itself, since the load is taken right after the rigid
-    velocity is imposed. Over the coupling step's sub-steps the fluid next
-    to the particle partly follows it, so the stiffness the exchange sees,
-    K, is lower (a settling sphere at 70-500 Pa s: K = c/1.8; Stokes' 6 pi mu R
-    would be 3.7 K there, docs/coupling.md). Only the slope c of the DEM's
-    load F - c (v - v_p) depends on it, not its value at v_p: the exchange is
-    monotone for c >= K (the error shrinks by 1 - K/c per step), stable for
-    c > K/2, and its fixed point (F_other + F(v_p) = 0) does not depend on c.
+    velocity is imposed; not below Stokes' at the viscosity the faces see,
+    c = mu_bar max(G, 6 pi R), c_w = mu_bar max(G_w, 8 pi R^3) (G, G_w the
+    sums with mu = 1, mu_bar = c/G). Only the slope c of the DEM's load
+    F - c (v - v_p) depends on it, not its value at v_p: the exchange error
+    shrinks by 1 - K/c per step (K the stiffness the flow shows over a
+    coupling step), so it is monotone for c >= K and stable for c > K/2, and
+    its fixed point (F_other + F(v_p) = 0) does not depend on c. On a settling
+    sphere (docs/coupling.md) the face sum was 1.8 K and Stokes' 3.7 K.
     `particleDrag explicit;`: c = 0, the whole load explicit.
 
     `ibLoadViscosity momentum;` (default): the viscous stress of the load
