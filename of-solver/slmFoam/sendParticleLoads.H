@@ -23,7 +23,7 @@
     // explicit exchange could not carry (docs/coupling.md)
     {
         scalar cDtOverM = 0, cwDtOverI = 0;
-        forAll(loads, pi)
+        for (size_t pi = 0; pi < loads.size(); ++pi)
         {
             const slm_particle& prt = coupling.particles()[pi];
             const scalar m =
