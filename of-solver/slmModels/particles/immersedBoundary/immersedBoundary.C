@@ -566,7 +566,9 @@ void Foam::immersedBoundary::dragCoefficients
     const volVectorField& U,
     const volScalarField& mu,
     scalar& c,
-    scalar& cw
+    scalar& cw,
+    scalar& g,
+    scalar& gw
 ) const
 {
     // Sensitivity of the laplacian part of the viscous integral to v_p,
@@ -591,7 +593,8 @@ void Foam::immersedBoundary::dragCoefficients
 
     // the same sums with mu_f = 1 (geometry only), for the viscosity the
     // particle's faces see
-    scalar g = 0, gw = 0;
+    g = 0;
+    gw = 0;
     c = 0;
     cw = 0;
     forAll(cells, i)
@@ -661,20 +664,6 @@ void Foam::immersedBoundary::dragCoefficients
         }
     }
 
-    // Not below Stokes' drag at that viscosity: the face sum alone left a
-    // settling sphere oscillating with a growing amplitude after 8 coupling
-    // steps (the fluid's memory feeds the exchange back), Stokes' 6 pi mu R
-    // (3.7 times the drag the flow showed there) kept it monotone
-    // (docs/coupling.md)
-    if (g > VSMALL)
-    {
-        const scalar muBar = c/g;
-        const scalar R = prt.radius;
-        c = max(c, muBar*6*constant::mathematical::pi*R);
-        cw = max(cw, muBar*8*constant::mathematical::pi*pow3(R));
-    }
-    c = max(c, scalar(0));
-    cw = max(cw, scalar(0));
 }
 
 
@@ -825,12 +814,12 @@ void Foam::immersedBoundary::accumulateLoad
             Tv += (C[celli] - xp) ^ dFv;
         }
 
-        scalar c = 0, cw = 0;
+        scalar c = 0, cw = 0, g = 0, gw = 0;
         if (drag_ == dragIntegration::implicitDrag)
         {
             dragCoefficients
             (
-                prt, cells, solid, painter.eps(), epsNb, U, mu, c, cw
+                prt, cells, solid, painter.eps(), epsNb, U, mu, c, cw, g, gw
             );
         }
 
@@ -855,6 +844,8 @@ void Foam::immersedBoundary::accumulateLoad
         }
         v[12] += dt*c;
         v[13] += dt*cw;
+        v[14] += dt*g;
+        v[15] += dt*gw;
     }
 
     // Leave the slot map clean for the next call
@@ -888,8 +879,25 @@ void Foam::immersedBoundary::averageLoad
         const scalar* s = &sum[loadRecord*pi];
         slm_particle_force& ld = loads[pi];
         const slm_particle& prt = particles[pi];
-        const scalar c = s[12]/T;
-        const scalar cw = s[13]/T;
+        scalar c = s[12]/T;
+        scalar cw = s[13]/T;
+        const scalar g = s[14]/T;
+
+        // Not below Stokes' drag at the viscosity the faces see (after the
+        // sum over ranks: a particle on a processor cut is bounded once). The
+        // face sum alone left a settling sphere oscillating with a growing
+        // amplitude after 8 coupling steps, as did the bound; the bound is a
+        // margin for c >= K where the flow follows the particle over the
+        // step's sub-steps (docs/coupling.md)
+        if (g > VSMALL)
+        {
+            const scalar muBar = c/g;
+            const scalar R = prt.radius;
+            c = max(c, muBar*6*constant::mathematical::pi*R);
+            cw = max(cw, muBar*8*constant::mathematical::pi*pow3(R));
+        }
+        c = max(c, scalar(0));
+        cw = max(cw, scalar(0));
         for (int d = 0; d < 3; ++d)
         {
             ld.force[d] = s[d]/T;

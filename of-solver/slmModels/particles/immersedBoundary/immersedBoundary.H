@@ -135,8 +135,9 @@ public:
     static const Enum<dragIntegration> dragIntegrationNames;
 
     //- Load record per particle: force, torque, viscous force, viscous
-    //  torque (3 each), drag coefficient c, spin drag coefficient c_w
-    static constexpr label loadRecord = 14;
+    //  torque (3 each), the face sums of c, c_w and their geometric parts
+    //  G, G_w (summed over ranks before the Stokes bound is applied)
+    static constexpr label loadRecord = 16;
 
 
 private:
@@ -194,7 +195,8 @@ private:
         //- Give a cell a slot in the load work space
         label addSlot(const label celli);
 
-        //- Drag coefficients (c, c_w) of particle pi in this time step
+        //- Face sums of the drag coefficients (c, c_w) of particle pi on
+        //  this rank in this time step, and their geometric parts (mu = 1)
         //  (class description), from the mu of the last forceDensity
         void dragCoefficients
         (
@@ -206,7 +208,9 @@ private:
             const volVectorField& U,
             const volScalarField& mu,
             scalar& c,
-            scalar& cw
+            scalar& cw,
+            scalar& g,
+            scalar& gw
         ) const;
 
         //- -grad p + div(mu (grad U + grad U^T)) on the painted cells
