@@ -12,6 +12,7 @@
 #include "emptyFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 #include "Pstream.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -191,7 +192,9 @@ void Foam::immersedBoundary::forceDensity
     const bool swapCoupled = Pstream::parRun() || anyCoupled;
     PtrList<vectorField> UNb(pbm.size());
     PtrList<scalarField> pNb(pbm.size());
-    PtrList<scalarField> muNb(pbm.size());
+    muNb_.clear();
+    muNb_.setSize(pbm.size());
+    PtrList<scalarField>& muNb = muNb_;
     if (swapCoupled)
     {
         neighbourCellValues(mesh_, [&](const label c){ return Ui[c]; }, UNb);
@@ -386,6 +389,20 @@ Foam::immersedBoundary::loadWeightingNames
     { loadWeighting::viscousOutside, "viscousOutside" },
 });
 
+const Foam::Enum<Foam::immersedBoundary::loadViscosity>
+Foam::immersedBoundary::loadViscosityNames
+({
+    { loadViscosity::momentum, "momentum" },
+    { loadViscosity::mixture, "mixture" },
+});
+
+const Foam::Enum<Foam::immersedBoundary::dragIntegration>
+Foam::immersedBoundary::dragIntegrationNames
+({
+    { dragIntegration::implicitDrag, "implicit" },
+    { dragIntegration::explicitDrag, "explicit" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -419,6 +436,20 @@ Foam::immersedBoundary::immersedBoundary
             "ibLoad", couplingDict, loadWeighting::solidFraction
         )
     ),
+    loadViscosity_
+    (
+        loadViscosityNames.getOrDefault
+        (
+            "ibLoadViscosity", couplingDict, loadViscosity::momentum
+        )
+    ),
+    drag_
+    (
+        dragIntegrationNames.getOrDefault
+        (
+            "particleDrag", couplingDict, dragIntegration::implicitDrag
+        )
+    ),
     load_(),
     loadTime_(0),
     lastContinuity_(0)
@@ -431,6 +462,11 @@ Foam::immersedBoundary::immersedBoundary
         << (viscousOutside
             ? " (pressure by solid fraction, viscous stress on whole cells)"
             : " (painted cells weighted by solid fraction)")
+        << "; viscosity " << loadViscosityNames[loadViscosity_]
+        << ", drag " << dragIntegrationNames[drag_]
+        << (drag_ == dragIntegration::implicitDrag
+            ? " (linearised, integrated by the DEM at every DEM step)"
+            : " (the whole load constant over the coupling step)")
         << endl;
 
     Info<< "Immersed boundary (rigid-body velocity in particles, projection):"
@@ -521,9 +557,167 @@ void Foam::immersedBoundary::correct
 }
 
 
+void Foam::immersedBoundary::dragCoefficients
+(
+    const slm_particle& prt,
+    const DynamicList<label>& cells,
+    const DynamicList<scalar>& solid,
+    const volScalarField& eps,
+    const PtrList<scalarField>& epsNb,
+    const volVectorField& U,
+    const volScalarField& mu,
+    scalar& c,
+    scalar& cw,
+    scalar& g,
+    scalar& gw
+) const
+{
+    // Sensitivity of the laplacian part of the viscous integral to v_p,
+    // face by face: the face's coefficient mu_f |S_f| delta_f times the
+    // change of U across it per unit v_p (f_i inside, f_nb = 1 - eps across;
+    // 1 - eps counts the solid of every particle in the neighbour, so c is
+    // somewhat low where two particles share cells)
+    const point xp(prt.x[0], prt.x[1], prt.x[2]);
+    const bool viscousOutside =
+        (loadWeighting_ == loadWeighting::viscousOutside);
+    const cellList& cellFaces = mesh_.cells();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const label nInternal = mesh_.nInternalFaces();
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const scalarField& w = mesh_.weights();
+    const scalarField& magSf = mesh_.magSf();
+    const scalarField& dc = mesh_.nonOrthDeltaCoeffs();
+    const vectorField& Cf = mesh_.Cf();
+    const scalarField& mui = mu;
+    const scalarField& epsi = eps;
+
+    // the same sums with mu_f = 1 (geometry only), for the viscosity the
+    // particle's faces see
+    g = 0;
+    gw = 0;
+    c = 0;
+    cw = 0;
+    forAll(cells, i)
+    {
+        const label celli = cells[i];
+        const scalar fi = min(solid[i], scalar(1));
+        const scalar wi = viscousOutside ? scalar(1) : fi;
+        for (const label facei : cellFaces[celli])
+        {
+            scalar a = 0, fNb = 0, muFace = 0;
+            vector xf(Zero);
+            if (facei < nInternal)
+            {
+                const label o = own[facei];
+                const label nb = (o == celli ? nei[facei] : o);
+                const scalar wf = w[facei];
+                muFace = wf*mui[o] + (1 - wf)*mui[nei[facei]];
+                a = muFace*magSf[facei]*dc[facei];
+                fNb = min(max(1 - epsi[nb], scalar(0)), scalar(1));
+                xf = Cf[facei];
+            }
+            else
+            {
+                const label patchi = pbm.whichPatch(facei);
+                const fvPatchVectorField& Up = U.boundaryField()[patchi];
+                if (Up.empty())
+                {
+                    continue;
+                }
+                const label f = facei - pbm[patchi].start();
+                const scalar magSb = mesh_.magSf().boundaryField()[patchi][f];
+                if (Up.coupled())
+                {
+                    const scalar wf = mesh_.weights().boundaryField()[patchi][f];
+                    const scalar muN =
+                        muNb_.set(patchi) ? muNb_[patchi][f] : mui[celli];
+                    muFace = wf*mui[celli] + (1 - wf)*muN;
+                    a = muFace*magSb
+                       *mesh_.nonOrthDeltaCoeffs().boundaryField()[patchi][f];
+                    fNb = epsNb.set(patchi)
+                      ? min(max(1 - epsNb[patchi][f], scalar(0)), scalar(1))
+                      : 0;
+                }
+                else if (Up.fixesValue())
+                {
+                    // a wall: its velocity does not follow the particle
+                    muFace = mu.boundaryField()[patchi][f];
+                    a = muFace*magSb
+                       *mesh_.deltaCoeffs().boundaryField()[patchi][f];
+                    fNb = 0;
+                }
+                else
+                {
+                    // zero gradient, slip: the face value follows the cell
+                    continue;
+                }
+                xf = mesh_.Cf().boundaryField()[patchi][f];
+            }
+            const scalar dcFace = wi*a*(fi - fNb);
+            c += dcFace;
+            cw += (2.0/3.0)*dcFace*magSqr(xf - xp);
+            if (muFace > VSMALL)
+            {
+                g += dcFace/muFace;
+                gw += (2.0/3.0)*dcFace/muFace*magSqr(xf - xp);
+            }
+        }
+    }
+
+}
+
+
+Foam::scalar Foam::immersedBoundary::maxDisplacementCells
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter
+)
+{
+    const label n = label(particles.size());
+    const scalarField& V = mesh_.V();
+    scalarList vMin(n, GREAT);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        for (const label celli : painter.cells(pi))
+        {
+            vMin[pi] = min(vMin[pi], V[celli]);
+        }
+    }
+    Pstream::listCombineGather(vMin, minEqOp<scalar>());
+    Pstream::listCombineScatter(vMin);
+
+    const vector span(mesh_.bounds().span());
+    scalar dMax = 0;
+    Map<point> now(2*n);
+    for (label pi = 0; pi < n; ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const point x(prt.x[0], prt.x[1], prt.x[2]);
+        now.set(label(prt.id), x);
+        const auto last = lastCentres_.cfind(label(prt.id));
+        if (!last.found() || vMin[pi] >= GREAT)
+        {
+            continue;
+        }
+        vector d(x - *last);
+        for (direction k = 0; k < 3; ++k)
+        {
+            if (mag(d[k]) > 0.5*span[k])
+            {
+                d[k] -= sign(d[k])*span[k];
+            }
+        }
+        dMax = max(dMax, mag(d)/cbrt(vMin[pi]));
+    }
+    lastCentres_.transfer(now);
+    return dMax;
+}
+
+
 void Foam::immersedBoundary::resetLoad(const label nParticles)
 {
-    load_.setSize(6*nParticles);
+    load_.setSize(loadRecord*nParticles);
     load_ = Zero;
     loadTime_ = 0;
 }
@@ -542,7 +736,7 @@ void Foam::immersedBoundary::accumulateLoad
 )
 {
     const label n = label(particles.size());
-    if (load_.size() != 6*n)
+    if (load_.size() != loadRecord*n)
     {
         resetLoad(n);
     }
@@ -558,6 +752,25 @@ void Foam::immersedBoundary::accumulateLoad
     // Force density on the painted cells only, O(painted cells)
     forceDensity(particles, painter, U, p, mu);
 
+    // The void fraction across coupled patches, for the drag coefficient
+    // (eps's boundary values are current after painting)
+    PtrList<scalarField> epsNb(mesh_.boundaryMesh().size());
+    if (drag_ == dragIntegration::implicitDrag)
+    {
+        const volScalarField& eps = painter.eps();
+        forAll(eps.boundaryField(), patchi)
+        {
+            if (eps.boundaryField()[patchi].coupled())
+            {
+                epsNb.set
+                (
+                    patchi,
+                    eps.boundaryField()[patchi].patchNeighbourField().ptr()
+                );
+            }
+        }
+    }
+
     const scalarField& V = mesh_.V();
     const volVectorField& C = mesh_.C();
     const bool viscousOutside =
@@ -571,6 +784,7 @@ void Foam::immersedBoundary::accumulateLoad
         vector F(Zero);
         vector Tq(Zero);
         vector Fp(Zero), Fv(Zero), Fs(Zero);
+        vector Tv(Zero);
         const DynamicList<label>& cells = painter.cells(pi);
         const DynamicList<scalar>& solid = painter.solid(pi);
         forAll(cells, i)
@@ -598,6 +812,16 @@ void Foam::immersedBoundary::accumulateLoad
             Fp += dFp;
             Fv += dFv;
             Fs += dFs;
+            Tv += (C[celli] - xp) ^ dFv;
+        }
+
+        scalar c = 0, cw = 0, g = 0, gw = 0;
+        if (drag_ == dragIntegration::implicitDrag)
+        {
+            dragCoefficients
+            (
+                prt, cells, solid, painter.eps(), epsNb, U, mu, c, cw, g, gw
+            );
         }
 
         if (terms)
@@ -611,12 +835,18 @@ void Foam::immersedBoundary::accumulateLoad
             }
         }
 
-        scalar* v = &load_[6*pi];
+        scalar* v = &load_[loadRecord*pi];
         for (direction d = 0; d < 3; ++d)
         {
             v[d] += dt*F[d];
             v[3 + d] += dt*Tq[d];
+            v[6 + d] += dt*Fv[d];
+            v[9 + d] += dt*Tv[d];
         }
+        v[12] += dt*c;
+        v[13] += dt*cw;
+        v[14] += dt*g;
+        v[15] += dt*gw;
     }
 
     // Leave the slot map clean for the next call
@@ -630,13 +860,14 @@ void Foam::immersedBoundary::accumulateLoad
 
 void Foam::immersedBoundary::averageLoad
 (
+    const std::vector<slm_particle>& particles,
     std::vector<slm_particle_force>& loads
-) const
+)
 {
     const label n = label(loads.size());
 
-    scalarList sum(6*n, Zero);
-    if (load_.size() == 6*n)
+    scalarList sum(loadRecord*n, Zero);
+    if (load_.size() == loadRecord*n)
     {
         sum = load_;
     }
@@ -649,10 +880,47 @@ void Foam::immersedBoundary::averageLoad
     const scalar T = loadTime_ > 0 ? loadTime_ : 1;
     for (label pi = 0; pi < n; ++pi)
     {
+        const scalar* s = &sum[loadRecord*pi];
+        slm_particle_force& ld = loads[pi];
+        const slm_particle& prt = particles[pi];
+        scalar c = s[12]/T;
+        scalar cw = s[13]/T;
+        const scalar g = s[14]/T;
+
+        // Not below Stokes' drag at the viscosity the faces see (after the
+        // sum over ranks: a particle on a processor cut is bounded once). The
+        // face sum alone left a settling sphere oscillating with a growing
+        // amplitude after 8 coupling steps, as did the bound; the bound is a
+        // margin for c >= K where the flow follows the particle over the
+        // step's sub-steps (docs/coupling.md)
+        if (g > VSMALL)
+        {
+            const scalar muBar = c/g;
+            const scalar R = prt.radius;
+            c = max(c, muBar*6*constant::mathematical::pi*R);
+            cw = max(cw, muBar*8*constant::mathematical::pi*pow3(R));
+        }
+        c = max(c, scalar(0));
+        cw = max(cw, scalar(0));
         for (int d = 0; d < 3; ++d)
         {
-            loads[pi].force[d] = sum[6*pi + d]/T;
-            loads[pi].torque[d] = sum[6*pi + 3 + d]/T;
+            ld.force[d] = s[d]/T;
+            ld.torque[d] = s[3 + d]/T;
+        }
+
+        // F_visc = c (u_f - v_p): u_f = v_p + F_visc/c, so that the DEM's
+        // load at v = v_p is the whole load above (a c too small to carry
+        // any drag: explicit)
+        const bool implicitF = c > VSMALL;
+        const bool implicitT = cw > VSMALL;
+        ld.drag_coefficient = implicitF ? c : 0;
+        ld.spin_drag_coefficient = implicitT ? cw : 0;
+        for (int d = 0; d < 3; ++d)
+        {
+            ld.drag_velocity[d] =
+                prt.v[d] + (implicitF ? s[6 + d]/T/c : 0);
+            ld.drag_spin[d] =
+                prt.omega[d] + (implicitT ? s[9 + d]/T/cw : 0);
         }
     }
 }
