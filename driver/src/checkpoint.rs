@@ -44,6 +44,43 @@ pub struct LoadRecord {
     pub id: i64,
     pub force: [f64; 3],
     pub torque: [f64; 3],
+    /// The implicit drag's coefficients and target velocities (docs/coupling.md); absent in
+    /// checkpoints written before the implicit drag, where they were zero.
+    #[serde(default)]
+    pub drag_coefficient: f64,
+    #[serde(default)]
+    pub drag_velocity: [f64; 3],
+    #[serde(default)]
+    pub spin_drag_coefficient: f64,
+    #[serde(default)]
+    pub drag_spin: [f64; 3],
+}
+
+impl LoadRecord {
+    pub fn of(f: &slm_ffi::wire::slm_particle_force) -> LoadRecord {
+        LoadRecord {
+            id: f.id,
+            force: f.force,
+            torque: f.torque,
+            drag_coefficient: f.drag_coefficient,
+            drag_velocity: f.drag_velocity,
+            spin_drag_coefficient: f.spin_drag_coefficient,
+            drag_spin: f.drag_spin,
+        }
+    }
+
+    pub fn to_wire(&self) -> slm_ffi::wire::slm_particle_force {
+        slm_ffi::wire::slm_particle_force {
+            id: self.id,
+            force: self.force,
+            torque: self.torque,
+            drag_coefficient: self.drag_coefficient,
+            drag_velocity: self.drag_velocity,
+            spin_drag_coefficient: self.spin_drag_coefficient,
+            drag_spin: self.drag_spin,
+            ..Default::default()
+        }
+    }
 }
 
 /// The driver's part of a checkpoint (state.json). A field added later must be optional

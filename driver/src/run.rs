@@ -576,7 +576,7 @@ fn couple<'a>(
             let loads: Vec<slm_ffi::wire::slm_particle_force> = st
                 .loads
                 .iter()
-                .map(|l| slm_ffi::wire::slm_particle_force { id: l.id, force: l.force, torque: l.torque, ..Default::default() })
+                .map(|l| l.to_wire())
                 .collect();
             d.send(Stamp::step(first_step - 1), &Message::Forces(loads), "the particle forces of the checkpoint")?;
         }
@@ -904,7 +904,7 @@ fn write_checkpoint(
         loads: forces
             .iter()
             .filter(|f| !gone.contains(&f.id))
-            .map(|f| crate::checkpoint::LoadRecord { id: f.id, force: f.force, torque: f.torque })
+            .map(crate::checkpoint::LoadRecord::of)
             .collect(),
         melt_events,
         summary,
