@@ -754,6 +754,17 @@ int slm_lig_set_forces(slm_lig *h, const slm_particle_force *f, int64_t n)
     {
         anyDrag = anyDrag || f[j].drag_coefficient != 0.0 || f[j].spin_drag_coefficient != 0.0;
     }
+    // A run continued from a checkpoint sends the last step's load, drag included, before
+    // its first DEM run: install the drag's per-atom properties now (on every rank alike)
+    {
+        int anyDragHere = anyDrag ? 1 : 0, anyDragAll = 0;
+        MPI_Allreduce(&anyDragHere, &anyDragAll, 1, MPI_INT, MPI_MAX, h->comm);
+        if (anyDragAll && !h->dragInstalled && findFixStyle(lmp, "couple/cfd/force"))
+        {
+            int rc = installImplicitDrag(h);
+            if (rc != SLM_LIG_OK) return rc;
+        }
+    }
     const int iDc = lmp->modify->find_fix(kDragCoeff), iDv = lmp->modify->find_fix(kDragVel);
     const int iSc = lmp->modify->find_fix(kSpinCoeff), iSv = lmp->modify->find_fix(kDragSpin);
     const bool dragArrays = iDc >= 0 && iDv >= 0 && iSc >= 0 && iSv >= 0;
