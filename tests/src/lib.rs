@@ -160,3 +160,16 @@ pub fn run_stopped_by_sigterm_at_step(case: &Path, step: u32) -> Output {
     unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
     child.wait_with_output().unwrap()
 }
+
+/// The rows of a run's particles.csv as (step, id, centre, radius), in file order.
+pub fn particle_rows(case: &Path) -> Vec<(i64, i64, [f64; 3], f64)> {
+    let text = std::fs::read_to_string(case.join("particles.csv")).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            let v = |i: usize| f[i].parse::<f64>().unwrap();
+            (f[0].parse().unwrap(), f[2].parse().unwrap(), [v(3), v(4), v(5)], v(9))
+        })
+        .collect()
+}

@@ -11,13 +11,7 @@ use std::path::Path;
 
 /// Final position and radius of every particle still there at the last recorded step.
 fn final_positions(case: &Path) -> BTreeMap<i64, ([f64; 3], f64)> {
-    let text = std::fs::read_to_string(case.join("particles.csv")).unwrap();
-    let mut rows: Vec<(i64, i64, [f64; 3], f64)> = Vec::new();
-    for l in text.lines().skip(1) {
-        let f: Vec<&str> = l.split(',').collect();
-        let v = |i: usize| f[i].parse::<f64>().unwrap();
-        rows.push((f[0].parse().unwrap(), f[2].parse().unwrap(), [v(3), v(4), v(5)], v(9)));
-    }
+    let rows = particle_rows(case);
     let last = rows.iter().map(|r| r.0).max().unwrap();
     rows.into_iter().filter(|r| r.0 == last).map(|r| (r.1, (r.2, r.3))).collect()
 }

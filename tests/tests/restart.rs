@@ -181,13 +181,7 @@ fn sigterm_writes_a_checkpoint_and_a_half_written_one_is_not_taken() {
 /// Every particle still there at the last recorded step of particles.csv: id -> (centre,
 /// radius); and the step numbers of its rows, in file order.
 fn final_positions(case: &Path) -> (std::collections::BTreeMap<i64, ([f64; 3], f64)>, Vec<i64>) {
-    let text = std::fs::read_to_string(case.join("particles.csv")).unwrap();
-    let mut rows: Vec<(i64, i64, [f64; 3], f64)> = Vec::new();
-    for l in text.lines().skip(1) {
-        let f: Vec<&str> = l.split(',').collect();
-        let v = |i: usize| f[i].parse::<f64>().unwrap();
-        rows.push((f[0].parse().unwrap(), f[2].parse().unwrap(), [v(3), v(4), v(5)], v(9)));
-    }
+    let rows = particle_rows(case);
     let mut steps: Vec<i64> = rows.iter().map(|r| r.0).collect();
     steps.dedup();
     let last = *steps.last().unwrap();
