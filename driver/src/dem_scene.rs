@@ -201,6 +201,11 @@ fn cfd_bounds(env: &Environment, cfd: &Path) -> Result<Option<(PathBuf, [f64; 3]
     Ok(Some((dict, lo, hi, dx, cyclic)))
 }
 
+/// The CFD domain's box (lo, hi), m, from system/blockMeshDict (None without one).
+pub fn cfd_box(env: &Environment, cfd: &Path) -> Result<Option<([f64; 3], [f64; 3])>, CaseError> {
+    Ok(cfd_bounds(env, cfd)?.map(|b| (b.1, b.2)))
+}
+
 /// The smallest cell of the CFD mesh from system/blockMeshDict, m (None without one).
 pub fn smallest_cell(env: &Environment, cfd: &Path) -> Result<Option<f64>, CaseError> {
     Ok(cfd_bounds(env, cfd)?.map(|b| b.3))

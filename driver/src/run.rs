@@ -266,6 +266,12 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     let contact = if case.dem { dem_contact_check(&env, &case)? } else { None };
     // the smallest cell, for adaptiveCoupling's prediction of the displacement per exchange
     let cell = crate::dem_scene::smallest_cell(&env, &case.cfd)?;
+    // coupling on-when(particles): the CFD domain a particle's sphere must overlap
+    let waits_for_particles = plan.as_ref().map_or(false, |p| p.coupling.state == crate::plan::State::OnWhenParticles);
+    let domain = if waits_for_particles { crate::dem_scene::cfd_box(&env, &case.cfd)? } else { None };
+    if waits_for_particles && domain.is_none() {
+        say_early(opts, "coupling: the CFD domain's box is unknown (no hex-block blockMeshDict): the exchange is on from the start");
+    }
     crate::preprocess::check_case(&env, &case, &slm_foam)?;
     let mut manifest = results::prepare(&case, opts.overwrite, resume.is_some())?;
     let quiet = opts.quiet;
@@ -411,13 +417,17 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     summary.plan = plan;
     summary.dem_contact = contact;
     let wall_before = resume.as_ref().map_or(0.0, |r| r.state.summary.wall_seconds);
-    let outcome = couple(&case, cell, cfd, dem, opts, resume.as_ref(), t_start, &mut summary, &mut say);
-    // the terms slmFoam switched on during the run (its log's trigger lines)
+    let outcome = couple(&case, cell, domain, cfd, dem, opts, resume.as_ref(), t_start, &mut summary, &mut say);
+    // the terms slmFoam switched on during the run (its log's trigger lines), beside the
+    // coupling's (the driver's own, said when it fired)
     if let (Some(p), Ok(log)) = (summary.plan.as_mut(), std::fs::read_to_string(case.root.join("log.slmFoam"))) {
-        p.triggered = crate::plan::triggered_in(&log);
-        for t in &p.triggered {
+        let from_log = crate::plan::triggered_in(&log);
+        for t in &from_log {
             say(&format!("physics trigger: {} switched on at t = {} s (max metal surface T {} K >= {} K)", t.term, t.time, t.value, t.threshold));
         }
+        p.triggered.retain(|t| t.term == "coupling");
+        p.triggered.extend(from_log);
+        p.triggered.sort_by(|a, b| a.time.total_cmp(&b.time));
     }
     match outcome {
         Ok((mut cfd, dem)) => {
@@ -619,9 +629,30 @@ fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Fail
 type Links<'a> = (Link<'a>, Option<Link<'a>>);
 
 #[allow(clippy::too_many_arguments)]
+/// The largest overlap of a particle's sphere with the box [lo, hi]: its index and R - d, d
+/// the distance of its centre from the box (0 inside); None when no sphere overlaps.
+pub fn deepest_overlap(particles: &[slm_particle], lo: &[f64; 3], hi: &[f64; 3]) -> Option<(usize, f64)> {
+    particles
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let d2: f64 = (0..3).map(|a| (lo[a] - p.x[a]).max(p.x[a] - hi[a]).max(0.0).powi(2)).sum();
+            (i, p.radius - d2.sqrt())
+        })
+        .filter(|(_, o)| *o > 0.0)
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+fn say_early(opts: &RunOptions, s: &str) {
+    if !opts.quiet {
+        eprintln!("slm-couple: {s}");
+    }
+}
+
 fn couple<'a>(
     case: &Case,
     cell: Option<f64>,
+    domain: Option<([f64; 3], [f64; 3])>,
     mut cfd: Link<'a>,
     mut dem: Option<Link<'a>>,
     opts: &RunOptions,
@@ -678,6 +709,10 @@ fn couple<'a>(
             d.send(Stamp::step(first_step - 1), &Message::Forces(loads), "the particle forces of the checkpoint")?;
         }
     }
+    // coupling on-when(particles) (physics.auto with particles, docs/physics-auto.md): while
+    // no particle's sphere overlaps the CFD domain the exchange is skipped (slmFoam gets no
+    // particles, the DEM zero loads); on from the first DEM state in which one does
+    let mut waiting_for_particles = domain;
     let mut progress = Progress::new(opts.progress_every, case.n_coupling_steps);
     progress.first = first_step;
     catch_stop_signals();
@@ -735,14 +770,40 @@ fn couple<'a>(
             rec.n_particles = particles.len() as i64;
             dem_phase += phase.elapsed().as_secs_f64();
             let phase = Instant::now();
+            if let Some((lo, hi)) = waiting_for_particles {
+                if let Some((i, depth)) = deepest_overlap(&particles, &lo, &hi) {
+                    waiting_for_particles = None;
+                    let n_in = particles.iter().filter(|p| deepest_overlap(std::slice::from_ref(p), &lo, &hi).is_some()).count();
+                    if k == first_step && j == 0 {
+                        say(&format!("coupling on from the first exchange: {n_in} of {} particles overlap the CFD domain", particles.len()));
+                    } else {
+                        let p = &particles[i];
+                        say(&format!(
+                            "physics trigger: coupling switched on at t = {tb} s: particle {} (centre ({:.4e}, {:.4e}, {:.4e}) m, radius {:.4e} m) overlaps the CFD domain ({:.4e} .. {:.4e}, {:.4e} .. {:.4e}, {:.4e} .. {:.4e} m) by {depth:.4e} m; {n_in} of {} particles overlap",
+                            p.id, p.x[0], p.x[1], p.x[2], p.radius, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], particles.len()
+                        ));
+                        if let Some(plan) = summary.plan.as_mut() {
+                            plan.triggered.push(crate::plan::Triggered { term: "coupling".into(), time: tb, value: depth, threshold: 0.0 });
+                        }
+                    }
+                }
+            }
+            let exchanged: &[slm_particle] = if waiting_for_particles.is_some() { &[] } else { &particles };
+            if waiting_for_particles.is_some() {
+                rec.exchanges_skipped += 1;
+            }
 
             // 2-6. CFD paints the particles, checks melting, solves heat, interface and flow
             // up to t1 and integrates the hydrodynamic load on each particle.
             cfd.send(Stamp { step: k, t0: ta, t1: tb, ..Default::default() }, &Message::Advance, "ADVANCE")?;
-            cfd.send(Stamp::step(k), &Message::Particles(particles.clone()), "the particles")?;
+            cfd.send(Stamp::step(k), &Message::Particles(exchanged.to_vec()), "the particles")?;
             forces = cfd.expect("particle forces", Message::into_forces)?.1;
-            if forces.len() != particles.len() {
-                return Err(cfd.protocol(format!("slmFoam returned {} forces for {} particles", forces.len(), particles.len())));
+            if forces.len() != exchanged.len() {
+                return Err(cfd.protocol(format!("slmFoam returned {} forces for {} particles", forces.len(), exchanged.len())));
+            }
+            if exchanged.len() != particles.len() {
+                // no particle in the domain: no load on any
+                forces = particles.iter().map(|p| slm_ffi::wire::slm_particle_force { id: p.id, ..Default::default() }).collect();
             }
             melts = cfd.expect("melt events", Message::into_melt)?.1;
             let (done, r) = cfd.expect("the end of the CFD step", Message::into_done)?;

@@ -58,6 +58,9 @@ pub struct StepRecord {
     pub max_displacement_cells: f64,
     /// Exchanges the coupling step was split into (adaptiveCoupling; 1: one exchange).
     pub exchanges: i64,
+    /// Of those, the exchanges skipped while the coupling waited for particles
+    /// (on-when(particles): no particle's sphere in the CFD domain).
+    pub exchanges_skipped: i64,
 }
 
 /// Cell-steps clipped by kind, over the whole run, and the cell-steps they count against.

@@ -409,3 +409,101 @@ fn slm_foam_under_auto_without_a_plan_says_how_to_write_one() {
     assert!(o.status.success(), "slmFoam with the plan:\n{t}");
     assert!(t.contains("auto: constant/physicsPlan") && t.contains("Active terms: 3(energy laser latentHeat)"), "{t}");
 }
+
+/// The 12 W foil of `foil_case` with a 20 um Ti-6Al-4V particle that starts above the CFD
+/// domain (gas up to z = 30 um) and falls in at 0.2 m/s onto the foil (a DEM wall at its
+/// surface z = 0), ahead of the beam (x 175 um, y 25 um): the coupling waits for it
+/// (on-when(particles)) and the flow waits for the solidus.
+fn foil_with_a_falling_particle(dir: &Path) -> PathBuf {
+    let root = foil_case(dir, "12");
+    let cfd = root.join("CFD");
+    // 30 um of gas, 10 um cells: the resting particle (top at 20 um) lies inside
+    for (k, v) in [("nz", "6"), ("zmax", "0.03")] {
+        set_macro(&cfd.join("system/blockMeshDict"), k, v);
+    }
+    std::fs::write(
+        cfd.join("constant/couplingProperties"),
+        "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\n\
+         couplingInterval 5e-5;\ndem yes;\ncfdProcs 1;\ndemProcs 1;\ndemScript in.liggghts_run;\nvoidFractionSamples 4;\ncontactSpeed 0.2;\n",
+    )
+    .unwrap();
+    let dem = root.join("DEM");
+    std::fs::create_dir_all(&dem).unwrap();
+    // E 1e8 Pa holds a 0.2 m/s impact of R 10 um to about 1 % R (Hertz); the time step is
+    // 13 % of its Rayleigh time (3.7e-7 s)
+    std::fs::write(
+        dem.join("in.liggghts_run"),
+        format!(
+            "variable slm_coupled index 0\natom_style granular\natom_modify map array\nboundary f f f\nnewton off\n\
+             communicate single vel yes\nunits si\nregion domain block 0 2.5e-4 0 1e-4 -3e-5 1.5e-4 units box\ncreate_box 1 domain\n\
+             neighbor 5e-6 bin\nneigh_modify delay 0\n\
+             fix m1 all property/global youngsModulus peratomtype 1e8\nfix m2 all property/global poissonsRatio peratomtype 0.34\n\
+             fix m3 all property/global coefficientRestitution peratomtypepair 1 0.5\nfix m4 all property/global coefficientFriction peratomtypepair 1 0.5\n\
+             pair_style gran model hertz tangential history\npair_coeff * *\ntimestep 5e-8\n\
+             fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n\
+             fix plate all wall/gran model hertz tangential history primitive type 1 zplane 0.0\n\
+             create_atoms 1 single 1.75e-4 2.5e-5 {PARTICLE_Z0} units box\nset atom 1 diameter 2e-5 density 4420\n\
+             velocity all set 0.0 0.0 {PARTICLE_VZ} units box\nfix integr all nve/sphere\n\
+             fix cfd all couple/cfd couple_every 0 mpi\nfix cfd2 all couple/cfd/force\n\
+             thermo_style custom step atoms\nthermo 1000\nthermo_modify lost ignore norm no\n"
+        ),
+    )
+    .unwrap();
+    root
+}
+
+/// The falling particle's start: its sphere 15 um above the CFD domain's top (30 um), at
+/// 0.2 m/s down: no overlap in the DEM state of t = 5e-5 s (10 um fallen), 5 um of overlap
+/// in that of t = 1e-4 s (gravity adds g t^2 / 2 = 0.05 um).
+const PARTICLE_Z0: f64 = 3e-5 + 1e-5 + 1.5e-5;
+const PARTICLE_VZ: f64 = -0.2;
+
+#[test]
+fn a_particle_falling_into_a_foil_switches_the_coupling_on_and_the_flow_waits_for_the_solidus() {
+    let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let root = foil_with_a_falling_particle(d.path());
+    let (o, p) = plan(&root);
+    assert!(o.status.success(), "{p}");
+    assert_eq!(state(&p, "coupling"), "on-when(particles)", "{p}");
+    assert_eq!(state(&p, "dem"), "on", "{p}");
+    // with particles the flow still waits for the solidus (and buoyancy with it)
+    for term in ["flow", "surfaceTension", "marangoni", "darcy", "buoyancy"] {
+        assert_eq!(state(&p, term), "on-when(solidus)", "{term}:\n{p}");
+    }
+
+    let (o, t) = run_case(&root);
+    assert!(o.status.success(), "{t}");
+    let s = summary(&root);
+    let trig = s["plan"]["triggered"].as_array().unwrap();
+    let c = trig.iter().find(|x| x["term"] == "coupling").unwrap_or_else(|| panic!("the coupling never switched on: {trig:?}\n{t}"));
+    let (time, depth) = (c["time"].as_f64().unwrap(), c["value"].as_f64().unwrap());
+    assert!(t.contains("physics trigger: coupling switched on at t = "), "the driver does not say it:\n{t}");
+    // the first DEM state with the sphere in the domain: t = 1e-4 s, 5 um deep
+    let fallen = -PARTICLE_VZ * time + 0.5 * 9.81 * time * time;
+    let expected = fallen - (PARTICLE_Z0 - 1e-5 - 3e-5);
+    assert!((time - 1e-4).abs() < 1e-9, "coupling on at t = {time} s, expected 1e-4 s");
+    assert!((depth - expected).abs() < 1e-8, "overlap {depth} m, expected {expected} m");
+    // the exchanges before it were skipped (nothing painted), those after it paint the particle
+    let steps = s["steps"].as_array().unwrap();
+    let skipped: Vec<i64> = steps.iter().map(|r| r["exchanges_skipped"].as_i64().unwrap()).collect();
+    assert_eq!(&skipped[..2], &[1, 1], "{skipped:?}");
+    assert!(skipped[2..].iter().all(|n| *n == 0), "{skipped:?}");
+    assert_eq!(steps[0]["cells_painted"].as_i64().unwrap(), 0);
+
+    // the flow waits for the solidus and fires at it; while it waits the particle is
+    // painted (its solid is metal in the energy equation) and the IB is not solved
+    let (line, ft, fv, fth) = trigger_of(&root, &t, "flow");
+    assert!((fth - 1878.0).abs() < 0.5, "{line}");
+    let log = std::fs::read_to_string(root.join("log.slmFoam")).unwrap();
+    let maxima = step_maxima_before(&log, &line);
+    let rise = maxima[maxima.len() - 1] - maxima[maxima.len() - 2];
+    assert!(fv >= fth && fv - fth <= rise.max(0.0) + 1e-6, "{line}: one step's rise is {rise} K");
+    assert!(ft > time, "the flow fired at {ft} s, before the particle entered ({time} s)");
+    let before = &log[..log.find(&line).unwrap()];
+    assert!(!before.contains("slmFlow: time=") && !before.contains("IB correction"), "the flow (or the IB) was solved while it waited");
+    let painted_waiting = steps.iter().filter(|r| r["t1"].as_f64().unwrap() <= ft && r["t1"].as_f64().unwrap() > time).map(|r| r["cells_painted"].as_i64().unwrap()).max().unwrap_or(0);
+    assert!(painted_waiting > 0, "the particle was not painted while the flow waited");
+    let ledger = last_ledger_error(&root);
+    eprintln!("falling particle: coupling on at t = {time} s ({depth:e} m deep); {line}; {painted_waiting} cells painted while the flow waited; ledger {ledger:e}");
+    assert!(ledger.abs() < 0.01, "ledger error {ledger}");
+}

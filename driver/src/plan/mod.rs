@@ -59,6 +59,10 @@ pub enum State {
     /// skips the flow part of the step and solves it from the step its hottest metal cell
     /// reaches the solidus.
     OnWhenSolidus,
+    /// The coupling's exchange (a particle scene under auto): skipped while no particle's
+    /// sphere overlaps the CFD domain, on from the first DEM state in which one does
+    /// (the driver's check, run.rs).
+    OnWhenParticles,
 }
 
 impl State {
@@ -69,6 +73,7 @@ impl State {
             State::OnWhenBoiling => "on-when(boiling)",
             State::OnWhenRecoilPressure => "on-when(recoil-pressure)",
             State::OnWhenSolidus => "on-when(solidus)",
+            State::OnWhenParticles => "on-when(particles)",
         }
     }
     fn on(&self) -> bool {
@@ -111,8 +116,11 @@ pub struct Plan {
     pub recoil_trigger_temperature: Option<f64>,
     pub estimate: Estimate,
     pub terms: Vec<TermPlan>,
-    /// The DEM program and the coupling (couplingProperties dem; not a physics switch).
+    /// The DEM program (couplingProperties dem; not a physics switch).
     pub dem: TermPlan,
+    /// The exchange between slm-dem and slmFoam (the driver's, not a physics switch):
+    /// under auto with particles on-when(particles), else on with the DEM.
+    pub coupling: TermPlan,
     pub cells: Option<i64>,
     pub steps: Option<i64>,
     pub time_step: Option<f64>,
@@ -221,6 +229,19 @@ impl Plan {
             },
         };
 
+        let coupling = if !s.particles {
+            TermPlan { term: "coupling".into(), state: State::Off, by: if s.auto { "auto" } else { "default" }, reason: "no particles".into() }
+        } else if s.auto {
+            TermPlan {
+                term: "coupling".into(),
+                state: State::OnWhenParticles,
+                by: "auto",
+                reason: "the exchange starts at the first DEM state with a particle's sphere overlapping the CFD domain (on from the first exchange if one does)".into(),
+            }
+        } else {
+            TermPlan { term: "coupling".into(), state: State::On, by: "default", reason: "every coupling step exchanges (no physics.auto)".into() }
+        };
+
         // Steps and cost (slmFoam's CPU; the DEM's is not estimated here)
         let span = s.end_time - s.start_time;
         let flow_dt = |s: &Scene| -> f64 {
@@ -263,6 +284,7 @@ impl Plan {
             estimate: e,
             terms,
             dem,
+            coupling,
             cells: s.cells,
             steps: this.map(|c| c.0),
             time_step: this.map(|c| c.1),
@@ -304,7 +326,7 @@ impl Plan {
         } else {
             out += "estimate: no laser absorbed (no laser or no metal): no Eagar-Tsai estimate\n";
         }
-        for t in self.terms.iter().chain(std::iter::once(&self.dem)) {
+        for t in self.terms.iter().chain([&self.dem, &self.coupling]) {
             out += &format!("{:<19}{:<25}{}: {}\n", t.term, t.state.text(), t.by, t.reason);
         }
         let opt = |v: Option<f64>| v.map_or("unknown".to_string(), g);
