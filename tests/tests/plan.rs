@@ -454,7 +454,7 @@ fn foil_with_a_falling_particle(dir: &Path) -> PathBuf {
 
 /// The falling particle's start: its sphere 15 um above the CFD domain's top (30 um), at
 /// 0.2 m/s down: no overlap in the DEM state of t = 5e-5 s (10 um fallen), 5 um of overlap
-/// in that of t = 1e-4 s (gravity adds g t^2 / 2 = 0.05 um).
+/// in that of t = 1e-4 s (gravity adds g t^2 / 2 = 0.05 um): it enters at 75 us.
 const PARTICLE_Z0: f64 = 3e-5 + 1e-5 + 1.5e-5;
 const PARTICLE_VZ: f64 = -0.2;
 
@@ -478,16 +478,22 @@ fn a_particle_falling_into_a_foil_switches_the_coupling_on_and_the_flow_waits_fo
     let c = trig.iter().find(|x| x["term"] == "coupling").unwrap_or_else(|| panic!("the coupling never switched on: {trig:?}\n{t}"));
     let (time, depth) = (c["time"].as_f64().unwrap(), c["value"].as_f64().unwrap());
     assert!(t.contains("physics trigger: coupling switched on at t = "), "the driver does not say it:\n{t}");
-    // the first DEM state with the sphere in the domain: t = 1e-4 s, 5 um deep
+    // the first DEM state with the sphere in the domain: it enters at 75 us (15 um at
+    // 0.2 m/s); the states come at the exchanges (adaptiveCoupling may split a coupling
+    // step), so the trigger is at most one coupling interval later, its overlap that of
+    // the fall at its time
     let fallen = -PARTICLE_VZ * time + 0.5 * 9.81 * time * time;
     let expected = fallen - (PARTICLE_Z0 - 1e-5 - 3e-5);
-    assert!((time - 1e-4).abs() < 1e-9, "coupling on at t = {time} s, expected 1e-4 s");
-    assert!((depth - expected).abs() < 1e-8, "overlap {depth} m, expected {expected} m");
-    // the exchanges before it were skipped (nothing painted), those after it paint the particle
     let steps = s["steps"].as_array().unwrap();
     let skipped: Vec<i64> = steps.iter().map(|r| r["exchanges_skipped"].as_i64().unwrap()).collect();
-    assert_eq!(&skipped[..2], &[1, 1], "{skipped:?}");
-    assert!(skipped[2..].iter().all(|n| *n == 0), "{skipped:?}");
+    let exchanges: Vec<i64> = steps.iter().map(|r| r["exchanges"].as_i64().unwrap()).collect();
+    eprintln!("coupling on at t = {time} s, overlap {depth:e} m (kinematics {expected:e} m); exchanges {exchanges:?}, skipped {skipped:?}");
+    assert!(time > 7.5e-5 && time <= 7.5e-5 + 5e-5 + 1e-12, "coupling on at t = {time} s; the sphere enters at 7.5e-5 s");
+    assert!((depth - expected).abs() < 1e-8, "overlap {depth} m, expected {expected} m");
+    // the exchanges before it were skipped (nothing painted in the first coupling step),
+    // none after it
+    assert_eq!(skipped[0], exchanges[0], "{skipped:?} of {exchanges:?}");
+    assert!(skipped[1] < exchanges[1] && skipped[2..].iter().all(|n| *n == 0), "{skipped:?} of {exchanges:?}");
     assert_eq!(steps[0]["cells_painted"].as_i64().unwrap(), 0);
 
     // the flow waits for the solidus and fires at it; while it waits the particle is
