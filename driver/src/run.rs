@@ -1234,6 +1234,21 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_sphere_overlaps_the_box_by_its_radius_less_its_centres_distance() {
+        let p = |id: i64, x: [f64; 3], radius: f64| slm_particle { id, x, radius, ..Default::default() };
+        let (lo, hi) = ([0.0; 3], [1.0; 3]);
+        // above the top face by 0.3 (R 0.2: outside), and 0.1 above it (R 0.2: 0.1 in)
+        assert_eq!(deepest_overlap(&[p(1, [0.5, 0.5, 1.3], 0.2)], &lo, &hi), None);
+        let o = deepest_overlap(&[p(1, [0.5, 0.5, 1.3], 0.2), p(2, [0.5, 0.5, 1.1], 0.2)], &lo, &hi).unwrap();
+        assert_eq!(o.0, 1);
+        assert!((o.1 - 0.1).abs() < 1e-12, "{o:?}");
+        // beyond an edge: the distance to the edge (0.3, 0.4: 0.5)
+        assert!((deepest_overlap(&[p(1, [1.3, 0.5, 1.4], 0.6)], &lo, &hi).unwrap().1 - 0.1).abs() < 1e-12);
+        // a centre inside: overlap R
+        assert!((deepest_overlap(&[p(1, [0.5; 3], 0.2)], &lo, &hi).unwrap().1 - 0.2).abs() < 1e-12);
+    }
+
+    #[test]
     fn progress_lines_off_a_terminal_come_every_n_steps_and_at_the_ends() {
         let mut p = Progress::new(Some(5), 12);
         let lines: Vec<i64> = (1..=12).filter(|&k| p.due(k, 12)).collect();

@@ -424,7 +424,7 @@ fn foil_with_a_falling_particle(dir: &Path) -> PathBuf {
     std::fs::write(
         cfd.join("constant/couplingProperties"),
         "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\n\
-         couplingInterval 5e-5;\ndem yes;\ncfdProcs 1;\ndemProcs 1;\ndemScript in.liggghts_run;\nvoidFractionSamples 4;\ncontactSpeed 0.2;\n",
+         couplingInterval 5e-5;\ndem yes;\ncfdProcs 1;\ndemProcs 1;\ndemScript in.liggghts_run;\nvoidFractionSamples 4;\ncontactSpeed 0.2;\nimmersedBoundary on;\n",
     )
     .unwrap();
     let dem = root.join("DEM");
@@ -509,6 +509,13 @@ fn a_particle_falling_into_a_foil_switches_the_coupling_on_and_the_flow_waits_fo
     assert!(!before.contains("slmFlow: time=") && !before.contains("IB correction"), "the flow (or the IB) was solved while it waited");
     let painted_waiting = steps.iter().filter(|r| r["t1"].as_f64().unwrap() <= ft && r["t1"].as_f64().unwrap() > time).map(|r| r["cells_painted"].as_i64().unwrap()).max().unwrap_or(0);
     assert!(painted_waiting > 0, "the particle was not painted while the flow waited");
+    // the IB starts with the flow (while the particle is solid)
+    let melted: Vec<(f64, i64)> = steps.iter().map(|r| (r["t1"].as_f64().unwrap(), r["n_melted"].as_i64().unwrap())).filter(|m| m.1 > 0).collect();
+    let after = &log[log.find(&line).unwrap()..];
+    if melted.first().map_or(true, |m| m.0 > ft + 5e-5) {
+        assert!(after.contains("IB correction"), "no IB after the flow's trigger");
+    }
+    eprintln!("melt events (t1 of the coupling step, count): {melted:?}; IB steps after the trigger: {}", after.matches("IB correction").count());
     let ledger = last_ledger_error(&root);
     eprintln!("falling particle: coupling on at t = {time} s ({depth:e} m deep); {line}; {painted_waiting} cells painted while the flow waited; ledger {ledger:e}");
     assert!(ledger.abs() < 0.01, "ledger error {ledger}");

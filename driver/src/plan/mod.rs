@@ -817,6 +817,20 @@ mod tests {
     }
 
     #[test]
+    fn under_auto_the_coupling_waits_for_particles() {
+        let mut s = scene(34.0, true);
+        assert_eq!(Plan::of(&s).unwrap().coupling.state, State::Off);
+        s.particles = true;
+        let p = Plan::of(&s).unwrap();
+        assert_eq!(p.coupling.state, State::OnWhenParticles, "{}", p.render(Path::new("x")));
+        assert!(p.render(Path::new("x")).lines().any(|l| l.starts_with("coupling") && l.contains("on-when(particles)")));
+        // not a physics switch: nothing of it in slmFoam's plan
+        assert!(!p.physics_plan_dict().contains("coupling"));
+        s.auto = false;
+        assert_eq!(Plan::of(&s).unwrap().coupling.state, State::On);
+    }
+
+    #[test]
     fn without_a_free_surface_a_melting_pool_is_conduction() {
         let p = Plan::of(&scene(200.0, false)).unwrap();
         assert_eq!(p.state("flow"), State::Off);
