@@ -311,17 +311,22 @@ fn a_foil_estimated_below_the_solidus_switches_the_flow_on_when_it_melts() {
 #[test]
 fn a_300_w_keyhole_under_auto_ends_with_recoil_on() {
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
-    let root = bare_plate_run_case(d.path(), "keyhole", |cfd| {
-        let s = cfd.join("constant/slmProperties");
-        auto_only(&s);
-        set_entry(&s, "laser/power", "300");
-        for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
-            set_entry(&s, &format!("flow/{k}"), v);
-        }
-        let c = cfd.join("system/controlDict");
-        set_entry(&c, "endTime", "2e-4");
-        set_entry(&c, "writeInterval", "2e-4");
-    });
+    let keyhole = |name: &str, physics: &str| {
+        bare_plate_run_case(d.path(), name, |cfd| {
+            let s = cfd.join("constant/slmProperties");
+            set_entry(&s, "physics", physics);
+            set_entry(&s, "laser/power", "300");
+            for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
+                set_entry(&s, &format!("flow/{k}"), v);
+            }
+            let c = cfd.join("system/controlDict");
+            set_entry(&c, "endTime", "2e-4");
+            // the same write times in both runs: with adjustableRunTime they set the step
+            // sequence, and the keyhole's maxima follow it (docs/physics-auto.md)
+            set_entry(&c, "writeInterval", "2e-4");
+        })
+    };
+    let root = keyhole("keyhole", "{ auto yes; }");
     let (o, p) = plan(&root);
     assert!(o.status.success(), "{p}");
     // the estimate boils: recoil and evaporation on from the start (t = 0)
@@ -344,6 +349,22 @@ fn a_300_w_keyhole_under_auto_ends_with_recoil_on() {
     eprintln!("keyhole 300 W: peak {peak:.0} K, ledger error {ledger:e}");
     assert!(peak > 3133.0, "peak {peak} K: not a keyhole");
     assert!(ledger.abs() < 0.01, "ledger error {ledger}");
+
+    // against every term on (auto leaves convection and buoyancy off here): the metrics of
+    // summary.json within the 2 %. The metal's max speed moves by 0.47 % under a
+    // 1e-9 change of the laser power (docs/physics-auto.md), so 2 % is above that noise
+    let all = keyhole(
+        "allOn",
+        "{ energy on; laser on; attenuation off; latentHeat on; convection on; radiation on; evaporation on; flow on; buoyancy on; surfaceTension on; marangoni on; recoil on; darcy on; }",
+    );
+    let (o, t) = run_case(&all);
+    assert!(o.status.success(), "{t}");
+    let sa = summary(&all);
+    for figure in ["max_metal_speed", "peak_metal_temperature", "laser_energy_absorbed_j"] {
+        let (x, y) = (s["scene"][figure].as_f64().unwrap(), sa["scene"][figure].as_f64().unwrap());
+        eprintln!("keyhole {figure}: auto {x}, all on {y} ({:+.3} %)", 100.0 * (x / y - 1.0));
+        assert!((x / y - 1.0).abs() < 0.02, "{figure}: {x} under auto against {y} all on");
+    }
 }
 
 /// The bare plate at 12 W (Eagar-Tsai peak 1375 K: below the solidus), a coupled case
