@@ -628,7 +628,6 @@ fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Fail
 
 type Links<'a> = (Link<'a>, Option<Link<'a>>);
 
-#[allow(clippy::too_many_arguments)]
 /// The largest overlap of a particle's sphere with the box [lo, hi]: its index and R - d, d
 /// the distance of its centre from the box (0 inside); None when no sphere overlaps.
 pub fn deepest_overlap(particles: &[slm_particle], lo: &[f64; 3], hi: &[f64; 3]) -> Option<(usize, f64)> {
@@ -649,6 +648,7 @@ fn say_early(opts: &RunOptions, s: &str) {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 fn couple<'a>(
     case: &Case,
     cell: Option<f64>,

@@ -98,12 +98,14 @@ pub struct TermPlan {
     pub reason: String,
 }
 
-/// A term slmFoam switched on during the run (its log's `Physics trigger:` line).
+/// A term slmFoam switched on during the run (its log's `Physics trigger:` line), or the
+/// coupling the driver switched on when particles entered the CFD domain.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct Triggered {
     pub term: String,
     pub time: f64,
-    /// The triggering value: the metal's largest surface temperature, K, and the threshold.
+    /// The triggering value: the metal's largest surface temperature, K, and the threshold;
+    /// for the coupling the deepest overlap of a particle's sphere with the domain, m, and 0.
     pub value: f64,
     pub threshold: f64,
 }
@@ -223,7 +225,7 @@ impl Plan {
             state: if s.particles { State::On } else { State::Off },
             by: "user",
             reason: if s.particles {
-                "couplingProperties dem yes: particles in DEM/ (slm-dem and the coupling)".into()
+                "couplingProperties dem yes: particles in DEM/ (slm-dem runs)".into()
             } else if s.cfd.ends_with("CFD") {
                 "couplingProperties dem no: no particles, no DEM program, no coupling".into()
             } else {
