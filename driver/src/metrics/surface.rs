@@ -240,10 +240,7 @@ pub fn track_surface(map: &HeightMap, seg: &Segment, threshold: f64, gap_level: 
     let run: Vec<(f64, f64)> = profile[best.0..best.1].iter().map(|s| (s.s, s.elevation)).collect();
     let ripple = ripple(&run);
     let (sa, sq) = roughness(map, seg, &profile, ds, central);
-    // Gaps over the solid stations only (the pool is not yet a track).
-    let solid_profile: Vec<(f64, f64)> = profile.iter().filter(|s| !s.molten).map(|s| (s.s, s.elevation)).collect();
-    let solid_window = [window[0], solid_profile.last().map_or(window[0], |p| p.0)];
-    let discontinuities = if solid_profile.is_empty() { Gaps { count: 0, total_length: 0.0, spans: Vec::new() } } else { gaps(&solid_profile, gap_level, solid_window) };
+    let discontinuities = solid_gaps(&profile, gap_level);
     TrackSurface {
         window,
         track_width: Stats::of(&widths),
@@ -378,6 +375,23 @@ pub fn gaps(p: &[(f64, f64)], level: f64, window: [f64; 2]) -> Gaps {
     Gaps { count: spans.len(), total_length: spans.iter().map(|s| s[1] - s[0]).sum(), spans }
 }
 
+/// Gaps over the solid stations only: a station still molten is not yet track, so the
+/// profile is cut into its runs of consecutive solid stations and each run's gaps are
+/// measured on their own (a molten stretch closes a gap at the last solid station before
+/// it and opens one at the first after it). Joining the runs instead would count a low
+/// centreline across a molten stretch (a pool's depression) as gap.
+pub fn solid_gaps(profile: &[Station], level: f64) -> Gaps {
+    let mut all = Gaps { count: 0, total_length: 0.0, spans: Vec::new() };
+    for run in profile.split(|s| s.molten).filter(|r| !r.is_empty()) {
+        let p: Vec<(f64, f64)> = run.iter().map(|s| (s.s, s.elevation)).collect();
+        let g = gaps(&p, level, [p[0].0, p[p.len() - 1].0]);
+        all.count += g.count;
+        all.total_length += g.total_length;
+        all.spans.extend(g.spans);
+    }
+    all
+}
+
 /// Sa and Sq of the track top: elevations sampled over the central `central` fraction of
 /// each solid station's width, a least-squares plane (in s, n) removed.
 fn roughness(map: &HeightMap, seg: &Segment, profile: &[Station], ds: f64, central: f64) -> (Option<f64>, Option<f64>) {
@@ -498,6 +512,40 @@ mod tests {
         assert!((g.spans[0][0] - 150e-6).abs() <= 2e-6);
         // Width in the gaps is 0: min 0.
         assert_eq!(t.track_width.unwrap().min, 0.0);
+    }
+
+    #[test]
+    fn molten_stretches_are_not_gaps() {
+        // Along y = 100 um, x = 50 .. 750 um (window x = 120 .. 680 um), track 30 um high,
+        // gap level 15 um, 2 um cells. Solid gaps: A at x = 200 .. 260 um (60 um) and B at
+        // 400 .. 430 um (30 um). Still molten, elevation 0 (a pool's depression): M at
+        // 300 .. 340 um, inside the track, and x = 520 .. 560 um inside a low stretch
+        // D = 500 .. 580 um. Only the solid parts count: A, B and D's two solid ends of
+        // 20 um each (500 .. 520, 560 .. 580); joined across the molten stations D would be
+        // one gap of 80 um.
+        let low = |x: f64| (200e-6..260e-6).contains(&x) || (300e-6..340e-6).contains(&x) || (400e-6..430e-6).contains(&x) || (500e-6..580e-6).contains(&x);
+        let hot = |x: f64| (300e-6..=340e-6).contains(&x) || (520e-6..=560e-6).contains(&x);
+        let mut m = map(400, 100, 2e-6, |x, y| if (y - 100e-6).abs() < 40e-6 && !low(x) { 30e-6 } else { 0.0 });
+        for j in 0..m.ys.len() {
+            for i in 0..m.xs.len() {
+                m.molten[j * m.xs.len() + i] = hot(m.xs[i]);
+            }
+        }
+        let seg = Segment { start: [50e-6, 100e-6], end: [750e-6, 100e-6] };
+        let t = track_surface(&m, &seg, 1e-6, 15e-6, [90e-6; 2], 0.8, f64::INFINITY);
+        // Stations (2 um apart, between column centres) whose stencil holds a molten column:
+        // x = 300 .. 340 and 520 .. 560 um, 21 each.
+        assert_eq!(t.profile.iter().filter(|s| s.molten).count(), 42);
+        let g = &t.discontinuities;
+        assert_eq!(g.count, 4, "{:?}", g.spans);
+        // (from, to) in s = x - 50 um. A gap's solid end next to a molten stretch is the
+        // last solid station, within one station (2 um) of the molten column's edge; an
+        // end at a level crossing within one cell (2 um), as in two_gaps_of_known_length.
+        let expected = [[150e-6, 210e-6], [350e-6, 380e-6], [450e-6, 470e-6], [510e-6, 530e-6]];
+        for (got, want) in g.spans.iter().zip(&expected) {
+            assert!((got[0] - want[0]).abs() <= 2e-6 + 1e-12 && (got[1] - want[1]).abs() <= 2e-6 + 1e-12, "{:?}", g.spans);
+        }
+        assert!((g.total_length - 130e-6).abs() <= 8e-6, "{}", g.total_length);
     }
 
     #[test]
