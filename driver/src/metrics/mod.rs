@@ -37,7 +37,8 @@ pub struct TrackFigures {
     pub sticking_particles: usize,
     /// Stations along the track used for the statistics, m from its start.
     pub window: [f64; 2],
-    /// Stations of the window still molten at the end (left out).
+    /// Stations of the window still molten at the end: not yet solid, so left out of every
+    /// statistic and never counted as gap (`discontinuities` is over solid stations only).
     pub molten_stations: usize,
 }
 
