@@ -379,17 +379,15 @@ pub fn gaps(p: &[(f64, f64)], level: f64, window: [f64; 2]) -> Gaps {
 /// profile is cut into its runs of consecutive solid stations and each run's gaps are
 /// measured on their own (a molten stretch closes a gap at the last solid station before
 /// it and opens one at the first after it). Joining the runs instead would count a low
-/// centreline across a molten stretch (a pool's depression) as gap.
+/// centreline across a molten stretch (a pool's depression) as gap. A low solid station
+/// alone between molten ones spans no length and is not counted: its extent is unknown.
 pub fn solid_gaps(profile: &[Station], level: f64) -> Gaps {
-    let mut all = Gaps { count: 0, total_length: 0.0, spans: Vec::new() };
+    let mut spans = Vec::new();
     for run in profile.split(|s| s.molten).filter(|r| !r.is_empty()) {
         let p: Vec<(f64, f64)> = run.iter().map(|s| (s.s, s.elevation)).collect();
-        let g = gaps(&p, level, [p[0].0, p[p.len() - 1].0]);
-        all.count += g.count;
-        all.total_length += g.total_length;
-        all.spans.extend(g.spans);
+        spans.extend(gaps(&p, level, [p[0].0, p[p.len() - 1].0]).spans.into_iter().filter(|g| g[1] > g[0]));
     }
-    all
+    Gaps { count: spans.len(), total_length: spans.iter().map(|g| g[1] - g[0]).sum(), spans }
 }
 
 /// Sa and Sq of the track top: elevations sampled over the central `central` fraction of
@@ -523,8 +521,10 @@ mod tests {
         // D = 500 .. 580 um. Only the solid parts count: A, B and D's two solid ends of
         // 20 um each (500 .. 520, 560 .. 580); joined across the molten stations D would be
         // one gap of 80 um.
-        let low = |x: f64| (200e-6..260e-6).contains(&x) || (300e-6..340e-6).contains(&x) || (400e-6..430e-6).contains(&x) || (500e-6..580e-6).contains(&x);
-        let hot = |x: f64| (300e-6..=340e-6).contains(&x) || (520e-6..=560e-6).contains(&x);
+        // And a low stretch x = 610 .. 650 um, molten but for the one station at x = 630 um
+        // (between the columns at 629 and 631 um, both solid): alone, it spans no length.
+        let low = |x: f64| (200e-6..260e-6).contains(&x) || (300e-6..340e-6).contains(&x) || (400e-6..430e-6).contains(&x) || (500e-6..580e-6).contains(&x) || (610e-6..650e-6).contains(&x);
+        let hot = |x: f64| (300e-6..=340e-6).contains(&x) || (520e-6..=560e-6).contains(&x) || ((610e-6..=650e-6).contains(&x) && !(628e-6..632e-6).contains(&x));
         let mut m = map(400, 100, 2e-6, |x, y| if (y - 100e-6).abs() < 40e-6 && !low(x) { 30e-6 } else { 0.0 });
         for j in 0..m.ys.len() {
             for i in 0..m.xs.len() {
@@ -534,8 +534,9 @@ mod tests {
         let seg = Segment { start: [50e-6, 100e-6], end: [750e-6, 100e-6] };
         let t = track_surface(&m, &seg, 1e-6, 15e-6, [90e-6; 2], 0.8, f64::INFINITY);
         // Stations (2 um apart, between column centres) whose stencil holds a molten column:
-        // x = 300 .. 340 and 520 .. 560 um, 21 each.
-        assert_eq!(t.profile.iter().filter(|s| s.molten).count(), 42);
+        // x = 300 .. 340 and 520 .. 560 um, 21 each, and 610 .. 650 um but 630 (20).
+        assert_eq!(t.profile.iter().filter(|s| s.molten).count(), 62);
+        assert!(t.profile.iter().any(|s| !s.molten && (s.s - 580e-6).abs() < 1e-9 && s.elevation < 15e-6));
         let g = &t.discontinuities;
         assert_eq!(g.count, 4, "{:?}", g.spans);
         // (from, to) in s = x - 50 um. A gap's solid end next to a molten stretch is the
