@@ -8,7 +8,8 @@
 //! every figure that is out, with both values.
 //! Both are `--ignored` (not in the default suite): their wall times on the shared machine
 //! are in docs/paper-studies.md, tens of minutes per pair, above the suite's budget of a few
-//! minutes. Run them with
+//! minutes (the hatch pair passed on 2026-12-16 in 1,565 s of wall at load 11-13; the power
+//! pair fails its height figure). Run them with
 //! `cargo test --release -p slm-tests --test paper_trends -- --ignored --test-threads=1`.
 
 use slm_tests::*;
