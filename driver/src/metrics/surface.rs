@@ -372,7 +372,8 @@ pub fn gaps(p: &[(f64, f64)], level: f64, window: [f64; 2]) -> Gaps {
     if let Some(a) = open {
         spans.push([a, window[1].max(p.last().map_or(a, |q| q.0))]);
     }
-    Gaps { count: spans.len(), total_length: spans.iter().map(|s| s[1] - s[0]).sum(), spans }
+    // fold from +0.0: an empty f64 sum is -0.0, printed "-0.0 um"
+    Gaps { count: spans.len(), total_length: spans.iter().fold(0.0, |a, s| a + s[1] - s[0]), spans }
 }
 
 /// Gaps over the solid stations only: a station still molten is not yet track, so the
@@ -387,7 +388,8 @@ pub fn solid_gaps(profile: &[Station], level: f64) -> Gaps {
         let p: Vec<(f64, f64)> = run.iter().map(|s| (s.s, s.elevation)).collect();
         spans.extend(gaps(&p, level, [p[0].0, p[p.len() - 1].0]).spans.into_iter().filter(|g| g[1] > g[0]));
     }
-    Gaps { count: spans.len(), total_length: spans.iter().map(|g| g[1] - g[0]).sum(), spans }
+    // fold from +0.0: an empty f64 sum is -0.0, printed "-0.0 um"
+    Gaps { count: spans.len(), total_length: spans.iter().fold(0.0, |a, g| a + g[1] - g[0]), spans }
 }
 
 /// Sa and Sq of the track top: elevations sampled over the central `central` fraction of
