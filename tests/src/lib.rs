@@ -59,6 +59,58 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) {
     assert!(st.status.success(), "foamDictionary -set {entry} {value} {}: {}", file.display(), String::from_utf8_lossy(&st.stderr));
 }
 
+/// Set `name value;` of a blockMeshDict macro line (foamDictionary -set would write the
+/// expanded vertices back and freeze them).
+pub fn set_block_macro(file: &Path, name: &str, value: &str) {
+    let text = std::fs::read_to_string(file).unwrap();
+    let mut found = false;
+    let out: Vec<String> = text
+        .lines()
+        .map(|l| {
+            if !found && l.split_whitespace().next() == Some(name) && l.trim_end().ends_with(';') {
+                found = true;
+                format!("{name} {value};")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    assert!(found, "no macro {name} in {}", file.display());
+    std::fs::write(file, out.join("\n") + "\n").unwrap();
+}
+
+/// The 30 um Ti-6Al-4V foil of tests/tests/plan.rs (the bare-plate scene as a coupled case
+/// without particles, `dem no`, in `dir/name`): 0.25 x 0.1 mm, 10 um cells, 20 um of gas,
+/// an insulated bottom, `power` W at 0.3 m/s in two passes 20 um apart, under
+/// `physics { auto yes; }`, 1e-3 s.
+pub fn foil_case(dir: &Path, name: &str, power: &str) -> PathBuf {
+    let root = dir.join(name);
+    let cfd = root.join("CFD");
+    copy_tree(&repo().join("tutorials/validation/barePlate"), &cfd);
+    std::fs::remove_file(cfd.join("Allpre")).ok();
+    std::fs::write(
+        cfd.join("constant/couplingProperties"),
+        "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\ncouplingInterval 5e-5;\ndem no;\n",
+    )
+    .unwrap();
+    let b = cfd.join("system/blockMeshDict");
+    for (k, v) in [("nx", "25"), ("ny", "10"), ("nz", "5"), ("xmax", "0.25"), ("ymax", "0.1"), ("zmin", "-0.03"), ("zmax", "0.02")] {
+        set_block_macro(&b, k, v);
+    }
+    let s = cfd.join("constant/slmProperties");
+    set_entry(&s, "physics", "{ auto yes; }");
+    set_entry(&s, "laser/power", power);
+    set_entry(&s, "laser/path", "{ type tracks; start (5e-5 0); end (2e-4 0); speed 0.3; nTracks 2; hatch 2e-5; bidirectional yes; }");
+    // what recoil reads (Table 1; materialProperties Ti6Al4V)
+    for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
+        set_entry(&s, &format!("flow/{k}"), v);
+    }
+    let c = cfd.join("system/controlDict");
+    set_entry(&c, "endTime", "1e-3");
+    set_entry(&c, "writeInterval", "1e-3");
+    root
+}
+
 /// Every file below `dir` with its size and modification time, to prove nothing changed.
 pub fn snapshot(dir: &Path) -> Vec<(PathBuf, u64, std::time::SystemTime)> {
     let mut out = Vec::new();

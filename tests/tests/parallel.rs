@@ -119,6 +119,13 @@ fn parallel_equals_serial(end_time: &str, decompositions: &[(&str, Option<&str>)
         check(worst.0 <= 0.01, format!("particle {} ends {:.3} % of its diameter from its serial position", worst.1, 100.0 * worst.0));
     }
     eprintln!("{}", report.join("\n"));
+    // SLM_KEEP_SCRATCH keeps the runs (to compare their fields cell by cell)
+    if std::env::var_os("SLM_KEEP_SCRATCH").is_some() {
+        for (name, case, d) in cases {
+            eprintln!("kept {name}: {}", case.display());
+            std::mem::forget(d);
+        }
+    }
     assert!(failures.is_empty(), "{}\n{}", failures.join("\n"), report.join("\n"));
 }
 
@@ -138,11 +145,117 @@ fn the_main_job_on_two_plus_two_ranks_gives_the_serial_answer() {
     parallel_equals_serial("1.4e-4", &[("simple", Some("(2 1 1)")), ("scotch", None)]);
 }
 
-/// The whole main job, 28 coupling steps (2.8e-4 s), serial against 2+2 simple and 2+2
-/// scotch. Too long for the default suite here (docs/scaling.md has its figures):
-/// `cargo test --release -p slm-tests --test parallel -- --ignored --nocapture`.
+/// The whole main job, 28 coupling steps (2.8e-4 s), serial against 2+2 simple and against
+/// 2+2 scotch, one test each (each with its own serial run). Too long for the default suite
+/// here (docs/scaling.md has their figures):
+/// `cargo test --release -p slm-tests --test parallel -- --ignored --nocapture the_whole_main_job`.
 #[test]
 #[ignore]
-fn the_whole_main_job_on_two_plus_two_ranks_gives_the_serial_answer() {
-    parallel_equals_serial("2.8e-4", &[("simple", Some("(2 1 1)")), ("scotch", None)]);
+fn the_whole_main_job_on_two_plus_two_simple_ranks_gives_the_serial_answer() {
+    parallel_equals_serial("2.8e-4", &[("simple", Some("(2 1 1)"))]);
+}
+
+#[test]
+#[ignore]
+fn the_whole_main_job_on_two_plus_two_scotch_ranks_gives_the_serial_answer() {
+    parallel_equals_serial("2.8e-4", &[("scotch", None)]);
+}
+
+/// The CFD times of a run's log.slmFoam (`Time = t` lines), in order.
+fn log_times(root: &Path) -> Vec<f64> {
+    let log = std::fs::read_to_string(root.join("log.slmFoam")).unwrap();
+    log.lines().filter_map(|l| l.strip_prefix("Time = ")?.trim().parse().ok()).collect()
+}
+
+/// summary.json's plan.triggered entry of `term`: (time, value, threshold).
+fn triggered(root: &Path, term: &str) -> (f64, f64, f64) {
+    let s = summary(root);
+    let trig = s["plan"]["triggered"].as_array().unwrap_or_else(|| panic!("{}: no plan.triggered in summary.json", root.display()));
+    let r = trig.iter().find(|x| x["term"] == term).unwrap_or_else(|| panic!("{}: {term} never triggered: {trig:?}", root.display()));
+    (r["time"].as_f64().unwrap(), r["value"].as_f64().unwrap(), r["threshold"].as_f64().unwrap())
+}
+
+fn melt_pool(root: &Path) -> Vec<f64> {
+    let s = summary(root);
+    s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{}: no melt pool in the summary: {}", root.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
+}
+
+/// The solidus trigger on 2 CFD ranks (tests/tests/plan.rs runs it serial): plan.rs's 12 W
+/// Ti-6Al-4V foil under auto, where the flow waits for the solidus and the foil melts on the
+/// second pass. The trigger reads the largest metal T over the ranks (physicsTriggers.H), so
+/// on `simple (2 1 1)` (the cut at x = 125 um, across both passes) it must fire at the serial
+/// step, and the pool at the end must be the serial one within a cell (10 um).
+#[test]
+fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks() {
+    let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let serial = foil_case(d.path(), "serial", "12");
+    let par = foil_case(d.path(), "twoRanks", "12");
+    set_entry(&par.join("CFD/system/decomposeParDict"), "coeffs/n", "(2 1 1)");
+    let mut walls = Vec::new();
+    for (root, extra) in [(&serial, &[][..]), (&par, &["--cfd-procs", "2", "--mpi-yield", "on"][..])] {
+        let mut args = vec!["run", root.to_str().unwrap(), "--quiet"];
+        args.extend(extra);
+        let t = std::time::Instant::now();
+        let o = run(&args);
+        walls.push(t.elapsed().as_secs_f64());
+        assert!(o.status.success(), "run {} failed:\n{}", root.display(), text(&o));
+    }
+    assert_eq!(summary(&par)["programs"]["slmFoam"]["ranks"], 2);
+    let (ts, vs, th) = triggered(&serial, "flow");
+    let (tp, vp, thp) = triggered(&par, "flow");
+    // one CFD step at the trigger (serial log): the step that ends at the trigger's time
+    let times = log_times(&serial);
+    let k = times.iter().position(|&t| t >= ts * (1.0 - 1e-9)).expect("the trigger's time in the serial log");
+    let step = times[k] - if k > 0 { times[k - 1] } else { 0.0 };
+    let (ps, pp) = (melt_pool(&serial), melt_pool(&par));
+    let cell = 1e-5;
+    eprintln!(
+        "foil 12 W: flow on at t = {ts:e} s ({vs:.2} K) serial, {tp:e} s ({vp:.2} K) on 2 ranks (step {step:e} s); pool l w d {ps:?} serial, {pp:?} on 2 ranks; {:.0} s / {:.0} s wall",
+        walls[0], walls[1]
+    );
+    assert!((th - 1878.0).abs() < 0.5 && (thp - th).abs() < 1e-9, "thresholds {th} K serial, {thp} K on 2 ranks: Ti-6Al-4V's solidus 1878 K");
+    assert!(vs >= th && vp >= thp, "the trigger fired below its threshold: {vs} K serial, {vp} K on 2 ranks");
+    assert!((tp - ts).abs() <= step * (1.0 + 1e-6), "flow on at {tp} s on 2 ranks, {ts} s serial: more than one step ({step} s) apart");
+    for i in 0..3 {
+        assert!((pp[i] - ps[i]).abs() <= cell * (1.0 + 1e-9), "pool {pp:?} on 2 ranks against {ps:?} serial (cell {cell} m)");
+    }
+}
+
+/// The paper single track (tutorials/paper/singleTrack: 300 W, 8 um cells, every term on)
+/// on its own 2 CFD ranks (`simple (1 2 1)`, the cut on the track's axis: each rank holds
+/// half the pool) against 1, first 2 coupling steps (20 us: the metal passes the liquidus at
+/// about 9 us), written every coupling step as `study` and the validations write it. The
+/// summary's melt pool (cells at or above the liquidus, from the reconstructed last time)
+/// and surface heights must be the serial ones within one cell (8 um): #13's session
+/// reported no melt pool at all on 2 ranks (docs/scaling.md, "The melt pool on 2 CFD
+/// ranks").
+#[test]
+fn the_paper_track_on_two_cfd_ranks_has_the_serial_melt_pool() {
+    let (_d, serial) = scratch_case("paper/singleTrack");
+    let o = run(&["powder", serial.to_str().unwrap(), "-q"]);
+    assert!(o.status.success(), "powder failed:\n{}", text(&o));
+    let (_d2, par) = scratch_case("paper/singleTrack");
+    copy_tree(&serial.join("DEM/bed"), &par.join("DEM/bed"));
+    for case in [&serial, &par] {
+        set_entry(&case.join("CFD/system/controlDict"), "endTime", "2e-5");
+        set_entry(&case.join("CFD/system/controlDict"), "writeInterval", "1e-5");
+    }
+    for (case, procs) in [(&serial, "1"), (&par, "2")] {
+        let o = run(&["run", case.to_str().unwrap(), "--quiet", "--cfd-procs", procs, "--mpi-yield", "on"]);
+        assert!(o.status.success(), "run on {procs} CFD rank(s) failed:\n{}", text(&o));
+    }
+    assert_eq!(summary(&par)["programs"]["slmFoam"]["ranks"], 2);
+    let cell = 8e-6;
+    let vec_of = |case: &Path, k: &str| -> Vec<f64> {
+        let s = summary(case);
+        s["scene"][k].as_array().unwrap_or_else(|| panic!("{}: no {k} in the summary: {}", case.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
+    };
+    let (p1, p2) = (vec_of(&serial, "melt_pool"), vec_of(&par, "melt_pool"));
+    let (h1, h2) = (vec_of(&serial, "surface_height"), vec_of(&par, "surface_height"));
+    eprintln!("paper track 20 us: melt pool l w d {p1:?} m on 1 rank, {p2:?} m on 2; surface min mean max {h1:?} / {h2:?} m");
+    assert!(p1[0] > 0.0 && p1[1] > 0.0, "the serial run has no pool to compare: {p1:?}");
+    for k in 0..3 {
+        assert!((p2[k] - p1[k]).abs() <= cell * (1.0 + 1e-9), "melt pool {p2:?} on 2 ranks, {p1:?} on 1 (cell {cell} m)");
+        assert!((h2[k] - h1[k]).abs() <= cell, "surface heights {h2:?} on 2 ranks, {h1:?} on 1 (cell {cell} m)");
+    }
 }
