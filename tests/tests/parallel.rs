@@ -182,15 +182,23 @@ fn melt_pool(root: &Path) -> Vec<f64> {
 
 /// The solidus trigger on 2 CFD ranks (tests/tests/plan.rs runs it serial): plan.rs's 12 W
 /// Ti-6Al-4V foil under auto, where the flow waits for the solidus and the foil melts on the
-/// second pass. The trigger reads the largest metal T over the ranks (physicsTriggers.H), so
-/// on `simple (2 1 1)` (the cut at x = 125 um, across both passes) it must fire at the serial
-/// step, and the pool at the end must be the serial one within a cell (10 um).
+/// second pass (flow on at about 0.516 ms). The trigger reads the largest metal T over the
+/// ranks (physicsTriggers.H), so on `simple (2 1 1)` (the cut at x = 125 um, across both
+/// passes) it must fire at the serial step, and the growing pool at 0.6 ms must be the
+/// serial one within a cell (10 um).
 #[test]
 fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks() {
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
     let serial = foil_case(d.path(), "serial", "12");
     let par = foil_case(d.path(), "twoRanks", "12");
     set_entry(&par.join("CFD/system/decomposeParDict"), "coeffs/n", "(2 1 1)");
+    // to 0.6 ms: 84 us of flow after the trigger (the whole 1 ms, 484 us of flow, took 709 s
+    // on 2 ranks under load 13: docs/scaling.md)
+    for root in [&serial, &par] {
+        for e in ["endTime", "writeInterval"] {
+            set_entry(&root.join("CFD/system/controlDict"), e, "6e-4");
+        }
+    }
     let mut walls = Vec::new();
     for (root, extra) in [(&serial, &[][..]), (&par, &["--cfd-procs", "2", "--mpi-yield", "on"][..])] {
         let mut args = vec!["run", root.to_str().unwrap(), "--quiet"];
