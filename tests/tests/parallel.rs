@@ -4,6 +4,8 @@
 //! energy ledger's terms within 1 %, the unmelted particles' final positions within 1 % of
 //! their diameter. The decompositions: simple and scotch (scotch is built from OpenFOAM's
 //! source against Debian's libscotch by scripts/setup-scotch.sh: Debian ships its stub).
+//! Beside it: the paper single track's melt pool on its own 2 CFD ranks against 1, and the
+//! solidus trigger of plan.rs's foil on 2 CFD ranks against serial.
 
 use slm_tests::*;
 use std::collections::BTreeMap;
