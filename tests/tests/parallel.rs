@@ -234,7 +234,7 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks() {
 /// The paper single track (tutorials/paper/singleTrack: 300 W, 8 um cells, every term on)
 /// on its own 2 CFD ranks (`simple (1 2 1)`, the cut on the track's axis: each rank holds
 /// half the pool) against 1, first 2 coupling steps (20 us: the metal passes the liquidus at
-/// about 9 us), written every coupling step as `study` and the validations write it. The
+/// about 9 us), written every coupling step (two written times, the last reconstructed). The
 /// summary's melt pool (cells at or above the liquidus, from the reconstructed last time)
 /// and surface heights must be the serial ones within one cell (8 um): #13's session
 /// reported no melt pool at all on 2 ranks (docs/scaling.md, "The melt pool on 2 CFD
