@@ -86,10 +86,13 @@ impl Columns {
     }
 }
 
-/// Extent of the region where `t >= threshold`: (length in x, width in y, depth in z below
-/// `surface`), from the centres of the cells inside, each widened by half a cell.
-pub fn pool_extent(centres: &[[f64; 3]], t: &[f64], threshold: f64, surface: f64, cell: [f64; 3]) -> Option<[f64; 3]> {
-    let inside: Vec<&[f64; 3]> = centres.iter().zip(t).filter(|(_, &v)| v >= threshold).map(|(c, _)| c).collect();
+/// Extent of the molten metal, the cells where `t >= threshold` and the metal fraction
+/// (alpha' = alpha1 + 1 - eps) is at least one half: (length in x, width in y, depth in z
+/// below `surface`), from the centres of the cells inside, each widened by half a cell. Hot
+/// gas above the surface is not pool: without the metal filter a third of the main job's
+/// "pool" cells were gas (docs/scaling.md).
+pub fn pool_extent(centres: &[[f64; 3]], t: &[f64], metal: &[f64], threshold: f64, surface: f64, cell: [f64; 3]) -> Option<[f64; 3]> {
+    let inside: Vec<&[f64; 3]> = centres.iter().zip(t.iter().zip(metal)).filter(|(_, (&v, &m))| v >= threshold && m >= 0.5).map(|(c, _)| c).collect();
     if inside.is_empty() {
         return None;
     }
@@ -181,5 +184,32 @@ mod tests {
         assert_eq!(read_scalar(&p, 3).unwrap(), vec![300.0; 3]);
         std::fs::write(&p, "internalField   nonuniform List<scalar> \n3\n(\n1\n2\n3.5\n)\n;\n").unwrap();
         assert_eq!(read_scalar(&p, 3).unwrap(), vec![1.0, 2.0, 3.5]);
+    }
+
+    #[test]
+    fn the_pool_is_molten_metal_not_hot_gas() {
+        // A 4 x 1 x 3 block of 1 um cells, surface at z = 2 um. Melt (T 2000 K >= 1923 K) in
+        // the two metal cells at x = 0.5, 1.5 um of the top metal layer; hot gas (2500 K,
+        // metal 0.2) above them and beside them at x = 2.5, 3.5 um must not widen the pool.
+        let mut c = Vec::new();
+        let (mut t, mut m) = (Vec::new(), Vec::new());
+        for k in 0..3 {
+            for i in 0..4 {
+                c.push([i as f64 + 0.5, 0.5, k as f64 + 0.5]);
+                let (temp, metal) = if k == 1 && i < 2 {
+                    (2000.0, 1.0)
+                } else if k == 2 || (k == 1 && i >= 2) {
+                    (2500.0, 0.2)
+                } else {
+                    (1000.0, 1.0)
+                };
+                t.push(temp);
+                m.push(metal);
+            }
+        }
+        let p = pool_extent(&c, &t, &m, 1923.0, 2.0, [1.0; 3]).unwrap();
+        assert!((p[0] - 2.0).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12 && (p[2] - 1.0).abs() < 1e-12, "{p:?}");
+        // Without metal anywhere there is no pool, however hot the gas.
+        assert!(pool_extent(&c, &t, &vec![0.0; c.len()], 1923.0, 2.0, [1.0; 3]).is_none());
     }
 }

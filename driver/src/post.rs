@@ -94,7 +94,7 @@ pub fn surface(env: &Environment, case: &Case, scene: &mut Scene, pictures: &Pat
         mean,
         finite.iter().copied().fold(f64::MIN, f64::max),
     ]);
-    scene.melt_pool = melt_pool(env, case, &dir, &centres, &cols, mean);
+    scene.melt_pool = melt_pool(env, case, &dir, &centres, &cols, &metal, mean);
     let out = pictures.join("surface_height.png");
     let title = format!("metal height per column (melt + particles), t = {} s", dir.file_name().unwrap().to_string_lossy());
     crate::pictures::height_map(&cols.xs, &cols.ys, &h, &title, &out).map_err(|e| e.to_string())?;
@@ -135,11 +135,11 @@ fn liquidus(env: &Environment, case: &Case) -> Option<f64> {
     mat.scalar(&format!("{metal}/liquidus"), "K").ok()?
 }
 
-fn melt_pool(env: &Environment, case: &Case, dir: &Path, centres: &[[f64; 3]], cols: &Columns, surface: f64) -> Option<[f64; 3]> {
+fn melt_pool(env: &Environment, case: &Case, dir: &Path, centres: &[[f64; 3]], cols: &Columns, metal: &[f64], surface: f64) -> Option<[f64; 3]> {
     let t = read_scalar(&dir.join("T"), centres.len())?;
     let tl = liquidus(env, case)?;
     let spacing = |v: &[f64]| if v.len() > 1 { v[1] - v[0] } else { 0.0 };
     let mut zs: Vec<f64> = cols.columns.first()?.iter().map(|&i| cols.z[i]).collect();
     zs.dedup();
-    crate::fields::pool_extent(centres, &t, tl, surface, [spacing(&cols.xs), spacing(&cols.ys), spacing(&zs)])
+    crate::fields::pool_extent(centres, &t, metal, tl, surface, [spacing(&cols.xs), spacing(&cols.ys), spacing(&zs)])
 }
