@@ -26,6 +26,23 @@ fn um(v: Option<f64>) -> String {
     v.map_or("-".into(), |v| format!("{:.2}", v * 1e6))
 }
 
+/// A track's cells after its width and height, in both the report's and the comparison's
+/// table: remelt depth | ripple wavelength / amplitude | Sa / Sq | gaps: count, length |
+/// sticking particles (lengths in um).
+fn surface_cells(t: &super::TrackFigures) -> String {
+    format!(
+        "{} | {} / {} | {} / {} | {}, {:.1} | {}",
+        um(t.remelt_depth),
+        um(t.ripple_wavelength),
+        um(t.ripple_amplitude),
+        um(t.roughness_sa),
+        um(t.roughness_sq),
+        t.discontinuities.count,
+        t.discontinuities.total_length * 1e6,
+        t.sticking_particles
+    )
+}
+
 /// One line per figure, for the terminal.
 pub fn lines(m: &TrackMetrics) -> Vec<String> {
     let mut out = Vec::new();
@@ -153,21 +170,7 @@ pub fn markdown(env: &Environment, case: &Case, m: &TrackMetrics, pics: &[PathBu
     let _ = writeln!(s, "| --- | --- | --- | --- | --- | --- | --- | --- |");
     let st = |x: Option<super::surface::Stats>| x.map_or("-".into(), |x| format!("{:.1} / {:.1} / {:.1}", x.mean * 1e6, x.std * 1e6, x.min * 1e6));
     for (i, t) in m.tracks.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "| {} | {} | {} | {} | {} / {} | {} / {} | {}, {:.1} | {} |",
-            i + 1,
-            st(t.track_width),
-            st(t.track_height),
-            um(t.remelt_depth),
-            um(t.ripple_wavelength),
-            um(t.ripple_amplitude),
-            um(t.roughness_sa),
-            um(t.roughness_sq),
-            t.discontinuities.count,
-            t.discontinuities.total_length * 1e6,
-            t.sticking_particles
-        );
+        let _ = writeln!(s, "| {} | {} | {} | {} |", i + 1, st(t.track_width), st(t.track_height), surface_cells(t));
     }
     for (i, o) in m.overlap_remelt_depth.iter().enumerate() {
         let _ = writeln!(s, "\nOverlap remelt depth, tracks {}-{}: {} um", i + 1, i + 2, um(*o));
@@ -204,19 +207,12 @@ fn compare(env: &Environment, o: &ReportOptions) -> Result<(), Failure> {
         for (i, t) in m.tracks.iter().enumerate() {
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} | {} / {} | {} / {} | {}, {:.1} | {} | {} / {} / {} / {} / {} |",
+                "| {} | {} | {} | {} | {} | {} / {} / {} / {} / {} |",
                 dir.display(),
                 i + 1,
                 um(t.track_width.map(|w| w.mean)),
                 um(t.track_height.map(|w| w.mean)),
-                um(t.remelt_depth),
-                um(t.ripple_wavelength),
-                um(t.ripple_amplitude),
-                um(t.roughness_sa),
-                um(t.roughness_sq),
-                t.discontinuities.count,
-                t.discontinuities.total_length * 1e6,
-                t.sticking_particles,
+                surface_cells(t),
                 p.melted,
                 p.swept,
                 p.collided,
