@@ -63,25 +63,28 @@ const DSIGMA_DT: f64 = -2.6e-4; // N/(m K), Table 1
 // ------------------------------------------------------------------------------------------
 // a. Static drop
 
+/// The keys of a drop in gas, 2D here and 3D in flow/drop3d.rs: the resolution `r_dx` (its
+/// default and about differ per case), then the two fluids, the melt in air but for the
+/// drop's kinematic viscosity `nu_d` (1e-5 where the drop oscillates, see
+/// oscillating_drop_with).
+const fn drop_params(r_dx: Param, nu_d: &'static str) -> [Param; 6] {
+    [
+        r_dx,
+        Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
+        Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
+        Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
+        Param::new("nu_d", nu_d, "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
+        Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
+    ]
+}
+
 /// The keys of the 2D drops (`validate static-drop|oscillating-drop --set`): resolution and
 /// the two fluids; the drop radius (0.3 mm) and the 1 mm box stay.
-pub const STATIC_DROP_PARAMS: &[Param] = &[
-    Param::new("R/dx", "12", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)"),
-    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
-    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
-    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
-    Param::new("nu_d", "1e-6", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
-    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
-];
+pub const STATIC_DROP_PARAMS: &[Param] =
+    &drop_params(Param::new("R/dx", "12", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)"), "1e-6");
 
-pub const OSCILLATING_DROP_PARAMS: &[Param] = &[
-    Param::new("R/dx", "38.4", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)").quick("19.2"),
-    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
-    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
-    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
-    Param::new("nu_d", "1e-5", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
-    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
-];
+pub const OSCILLATING_DROP_PARAMS: &[Param] =
+    &drop_params(Param::new("R/dx", "38.4", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)").quick("19.2"), "1e-5");
 
 /// static-drop and oscillating-drop take parameters.
 pub const PARAMETERISED: &[Parameterised] = &[
@@ -102,7 +105,7 @@ fn drop_grid(p: &Values) -> Result<Grid, Failure> {
     Ok(Grid { nx: n, ny: n, d: DROP_BOX / n as f64 })
 }
 
-/// The fluids of the parameters into the scratch case.
+/// The fluids of the parameters (`drop_params`) into the scratch case of a 2D or 3D drop.
 fn set_fluids(case: &Path, p: &Values) -> Result<(), Failure> {
     let tp = "constant/transportProperties";
     set(case, tp, "sigma", &format!("{:e}", p.num("sigma")))?;
@@ -111,6 +114,12 @@ fn set_fluids(case: &Path, p: &Values) -> Result<(), Failure> {
     set(case, tp, "metal.nu", &format!("{:e}", p.num("nu_d")))?;
     set(case, tp, "gas.nu", &format!("{:e}", p.num("nu_o")))?;
     Ok(())
+}
+
+/// " key=value ..." of the set keys for the figure lines, empty without any.
+fn set_tag(p: &Values) -> String {
+    let t = p.set_text();
+    if t.is_empty() { t } else { format!(" {t}") }
 }
 
 fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
@@ -152,8 +161,7 @@ fn static_drop_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let early = u[n / 4..n / 2].iter().cloned().fold(0.0, f64::max);
     let late = u[3 * n / 4..].iter().cloned().fold(0.0, f64::max);
     let mu = p.num("rho_d") * p.num("nu_d");
-    let tag = p.set_text();
-    let tag = if tag.is_empty() { String::new() } else { format!(" {tag}") };
+    let tag = set_tag(p);
     let fig = |metric: &str, value: f64, reference: f64, tol: f64| Figure { name: "static-drop".into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall };
     let mut v = vec![
         fig(&format!("pressure_jump_2d_cylinder(sigma/R, R/dx {:.1}{tag})", r / grid.d), jump, sigma / r, 5.0),
@@ -208,6 +216,25 @@ fn decay_2d(n: f64, nu: f64, r: f64) -> f64 {
     2.0 * n * (n - 1.0) * nu / (r * r)
 }
 
+/// The damped period of a drop's mode 2 (undamped `period0`, decay rate `gamma`; 2D here,
+/// 3D in flow/drop3d.rs) and the reference it gives. The damping is the drop's own
+/// (irrotational, Lamb's method); with a damping ratio above 0.2 or an outer fluid of more
+/// than a tenth the drop's density its viscous share is not in it: no reference (NaN, said
+/// on stdout). From a ratio of 0.9 mode 2 hardly oscillates: nu_d is refused.
+fn damped_reference(name: &str, p: &Values, period0: f64, gamma: f64) -> Result<(f64, f64), Failure> {
+    let ratio = gamma * period0 / (2.0 * std::f64::consts::PI);
+    if ratio >= 0.9 {
+        return Err(p.refuse("nu_d", format!("damping ratio gamma / omega0 = {ratio:.2}: mode 2 hardly oscillates; lower nu_d")));
+    }
+    let period = damped_period(period0, gamma);
+    let (rho, rho_o) = (p.num("rho_d"), p.num("rho_o"));
+    let reference = if ratio <= 0.2 && rho_o <= 0.1 * rho { period } else { f64::NAN };
+    if reference.is_nan() {
+        println!("{name}: no reference: damping ratio {ratio:.3} (bound 0.2), rho_o / rho_d {:.3} (bound 0.1)", rho_o / rho);
+    }
+    Ok((period, reference))
+}
+
 fn oscillating_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
     oscillating_drop_with(quick, &Values::defaults("oscillating-drop", OSCILLATING_DROP_PARAMS, quick))
 }
@@ -228,26 +255,14 @@ fn oscillating_drop_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure
     set_fluids(&s.case, p)?;
     let period0 = lamb_2d(2.0, sigma, r, rho, rho_o);
     let gamma = decay_2d(2.0, nu, r);
-    // the damping is the drop's own (irrotational, Lamb's method); with a damping ratio
-    // above 0.2 or an outer fluid of more than a tenth the drop's density its viscous
-    // share is not in the reference
-    let ratio = gamma * period0 / (2.0 * std::f64::consts::PI);
-    if ratio >= 0.9 {
-        return Err(p.refuse("nu_d", format!("damping ratio gamma / omega0 = {ratio:.2}: mode 2 hardly oscillates; lower nu_d")));
-    }
-    let period = damped_period(period0, gamma);
-    let reference = if ratio <= 0.2 && rho_o <= 0.1 * rho { period } else { f64::NAN };
-    if reference.is_nan() {
-        println!("oscillating-drop: no reference: damping ratio {ratio:.3} (bound 0.2), rho_o / rho_d {:.3} (bound 0.1)", rho_o / rho);
-    }
+    let (period, reference) = damped_reference("oscillating-drop", p, period0, gamma)?;
     let end = if quick { 1.8 * period } else { 2.3 * period };
     set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{:e}", period / 50.0))?;
     let (log, _) = run_slm_foam(&s.case, 1, &[])?;
     let (got, nz) = drop_period(&s.case, grid)?;
     let wall = t0.elapsed().as_secs_f64();
-    let tag = p.set_text();
-    let tag = if tag.is_empty() { String::new() } else { format!(" {tag}") };
+    let tag = set_tag(p);
     let mut v = vec![Figure {
         name: "oscillating-drop".into(),
         metric: format!(
@@ -290,18 +305,22 @@ fn read_u(dir: &Path, n: usize) -> Result<Vec<[f64; 3]>, Failure> {
     Ok(v.chunks(3).map(|c| [c[0], c[1], c[2]]).collect())
 }
 
+/// A layer case run serially to `end`, written only there: the log, and U and alpha.metal
+/// of that last time.
+fn run_layer(case: &Path, grid: Grid, end: f64) -> Result<(String, Vec<[f64; 3]>, Vec<f64>), Failure> {
+    set(case, "system/controlDict", "endTime", &format!("{end:e}"))?;
+    set(case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
+    let (log, _) = run_slm_foam(case, 1, &[])?;
+    let last = times(case)?.last().cloned().ok_or_else(|| Failure::field(case, "no time folder"))?;
+    Ok((log, read_u(&last.1, grid.n())?, read_list(&last.1.join("alpha.metal"))?))
+}
+
 fn marangoni_layer(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let grid = Grid { nx: 100, ny: 15, d: 20e-6 };
     let (h, grad_t, mu) = (0.2e-3, 1e5, 4000.0 * 2.5e-5);
     let s = layer_case("marangoniLayer", grid, h, 2000.0, grad_t)?;
-    let end = if quick { 4e-3 } else { 8e-3 };
-    set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
-    set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
-    let (log, _) = run_slm_foam(&s.case, 1, &[])?;
-    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
-    let u = read_u(&last.1, grid.n())?;
-    let a = read_list(&last.1.join("alpha.metal"))?;
+    let (log, u, a) = run_layer(&s.case, grid, if quick { 4e-3 } else { 8e-3 })?;
     // the metal cells of the middle column
     let i = grid.nx / 2;
     let (mut z, mut ux) = (Vec::new(), Vec::new());
@@ -333,13 +352,7 @@ fn darcy_still(quick: bool) -> Result<Vec<Figure>, Failure> {
     let h = 0.2e-3;
     // 1000 K .. 1200 K, all below the solidus 1878 K; the Marangoni stress is still there
     let s = layer_case("darcyStill", grid, h, 1000.0, 1e5)?;
-    let end = if quick { 1e-3 } else { 2e-3 };
-    set(&s.case, "system/controlDict", "endTime", &format!("{end:e}"))?;
-    set(&s.case, "system/controlDict", "writeInterval", &format!("{end:e}"))?;
-    let (log, _) = run_slm_foam(&s.case, 1, &[])?;
-    let last = times(&s.case)?.last().cloned().ok_or_else(|| Failure::field(&s.case, "no time folder"))?;
-    let u = read_u(&last.1, grid.n())?;
-    let a = read_list(&last.1.join("alpha.metal"))?;
+    let (log, u, a) = run_layer(&s.case, grid, if quick { 1e-3 } else { 2e-3 })?;
     let umax = u
         .iter()
         .zip(&a)

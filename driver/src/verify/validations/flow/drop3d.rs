@@ -9,10 +9,11 @@ use crate::error::Failure;
 use crate::verify::harness::{Figure, Scratch};
 use crate::verify::harness::params::{print_cost_table, CostRow, Kind as ParamKind, Param, Values};
 use crate::verify::validations::{Parameterised, Validation};
+use super::{damped_reference, drop_params, set_fluids, set_tag};
 use crate::verify::harness::cases::grid2d::curvature_override;
 use crate::verify::harness::fields::{read_list, times, write_field};
 use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
-use crate::verify::harness::math::{crossings, damped_period};
+use crate::verify::harness::math::crossings;
 use crate::verify::harness::foam::{prepare, run_slm_foam, set, set_macro};
 use std::time::Instant;
 
@@ -35,26 +36,15 @@ pub const VALIDATIONS: &[Validation] = &[
 const R: f64 = 0.3e-3; // m
 const BOX: f64 = 0.6e-3; // m
 
-/// The keys of the 3D drops (`validate static-drop-3d|oscillating-drop-3d --set`), as the
-/// 2D drops': resolution and the two fluids; R and the box stay. R/dx is the coarsest mesh
-/// of the full form (which adds 1.5 and 2 x R/dx) and the one mesh of --quick.
-pub const STATIC_DROP_3D_PARAMS: &[Param] = &[
-    Param::new("R/dx", "8", "1", ParamKind::Positive, "cells per drop radius (octant box 0.6 mm, R 0.3 mm; full form: 1, 1.5, 2 x R/dx)"),
-    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
-    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
-    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
-    Param::new("nu_d", "1e-6", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
-    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
-];
+/// The keys of the 3D drops (`validate static-drop-3d|oscillating-drop-3d --set`), the 2D
+/// drops' (flow.rs, drop_params): resolution and the two fluids; R and the box stay. R/dx
+/// is the coarsest mesh of the full form (which adds 1.5 and 2 x R/dx) and the one mesh of
+/// --quick.
+const R_DX: Param = Param::new("R/dx", "8", "1", ParamKind::Positive, "cells per drop radius (octant box 0.6 mm, R 0.3 mm; full form: 1, 1.5, 2 x R/dx)");
 
-pub const OSCILLATING_DROP_3D_PARAMS: &[Param] = &[
-    Param::new("R/dx", "8", "1", ParamKind::Positive, "cells per drop radius (octant box 0.6 mm, R 0.3 mm; full form: 1, 1.5, 2 x R/dx)").quick("12"),
-    Param::new("sigma", "1.5", "N/m", ParamKind::Positive, "surface tension"),
-    Param::new("rho_d", "4000", "kg/m^3", ParamKind::Positive, "drop density"),
-    Param::new("rho_o", "1", "kg/m^3", ParamKind::Positive, "outer fluid density"),
-    Param::new("nu_d", "1e-5", "m^2/s", ParamKind::Positive, "drop kinematic viscosity"),
-    Param::new("nu_o", "1.5e-5", "m^2/s", ParamKind::Positive, "outer kinematic viscosity"),
-];
+pub const STATIC_DROP_3D_PARAMS: &[Param] = &drop_params(R_DX, "1e-6");
+
+pub const OSCILLATING_DROP_3D_PARAMS: &[Param] = &drop_params(R_DX.quick("12"), "1e-5");
 
 pub const PARAMETERISED: &[Parameterised] = &[
     Parameterised { name: "static-drop-3d", params: STATIC_DROP_3D_PARAMS, run: static_drop_3d_with },
@@ -71,23 +61,6 @@ fn meshes(p: &Values, quick: bool) -> Result<Vec<usize>, Failure> {
         return Err(p.refuse("R/dx", format!("{base} gives {} cells along the octant's edge; at least 8 (R/dx >= 4)", n[0])));
     }
     Ok(n)
-}
-
-/// The fluids of the parameters into the scratch case.
-fn set_fluids(case: &std::path::Path, p: &Values) -> Result<(), Failure> {
-    let tp = "constant/transportProperties";
-    set(case, tp, "sigma", &format!("{:e}", p.num("sigma")))?;
-    set(case, tp, "metal.rho", &format!("{:e}", p.num("rho_d")))?;
-    set(case, tp, "gas.rho", &format!("{:e}", p.num("rho_o")))?;
-    set(case, tp, "metal.nu", &format!("{:e}", p.num("nu_d")))?;
-    set(case, tp, "gas.nu", &format!("{:e}", p.num("nu_o")))?;
-    Ok(())
-}
-
-/// " key=value ..." of the set keys for the figure lines, empty without any.
-fn tag(p: &Values) -> String {
-    let t = p.set_text();
-    if t.is_empty() { t } else { format!(" {t}") }
 }
 
 /// Volume fraction of each cell of an n^3 block of edge `BOX` inside the drop
@@ -215,7 +188,7 @@ fn one_mesh(n: usize, end: f64, p: &Values) -> Result<(Vec<Figure>, f64), Failur
     let early = u[u.len() / 4..u.len() / 2].iter().cloned().fold(0.0, f64::max);
     let late = u[3 * u.len() / 4..].iter().cloned().fold(0.0, f64::max);
     let label = format!("R/dx {:.1}", R / d);
-    let tag = tag(p);
+    let tag = set_tag(p);
     let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "static-drop-3d".into(), metric, value, reference, tolerance_pct: tol, wall };
     let mut v = vec![
         fig(format!("pressure_jump(2 sigma/R, {label}, {} cells, {} steps, {wall:.1} s, mean of {} writes, spread {spread:.3e} Pa{tag})", n * n * n, u.len(), jumps.len()), jump, reference, 5.0),
@@ -282,21 +255,12 @@ fn oscillating_drop_3d_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
     let period0 = lamb_3d(2.0, sigma, R, rho, rho_gas);
     let gamma = decay_3d(2.0, nu, R);
     // as the 2D drop: the reference is the drop's own damping (Lamb's irrotational
-    // estimate); the outer fluid's viscous share is not in it, so a heavy outer fluid or a
-    // strong damping has no reference
-    let ratio = gamma * period0 / (2.0 * std::f64::consts::PI);
-    if ratio >= 0.9 {
-        return Err(p.refuse("nu_d", format!("damping ratio gamma / omega0 = {ratio:.2}: mode 2 hardly oscillates; lower nu_d")));
-    }
-    let period = damped_period(period0, gamma);
-    let reference = if ratio <= 0.2 && rho_gas <= 0.1 * rho { period } else { f64::NAN };
-    if reference.is_nan() {
-        println!("oscillating-drop-3d: no reference: damping ratio {ratio:.3} (bound 0.2), rho_o / rho_d {:.3} (bound 0.1)", rho_gas / rho);
-    }
+    // estimate), none for a heavy outer fluid or a strong damping
+    let (period, reference) = damped_reference("oscillating-drop-3d", p, period0, gamma)?;
     // quick: R/dx 12 (about 50 s); R/dx 8 puts the amplitude eps R under one cell
     let meshes = meshes(p, quick)?;
     let end = if quick { 1.8 * period } else { 2.3 * period };
-    let tag = tag(p);
+    let tag = set_tag(p);
     let mut all = Vec::new();
     let mut rows = Vec::new();
     for n in meshes {
