@@ -5,16 +5,9 @@
 #include "buoyancy.H"
 #include "momentumSourceList.H"
 #include "fvc.H"
-#include "addToRunTimeSelectionTable.H"
+#include "makeMomentumSource.H"
 
-namespace Foam
-{
-namespace momentumSources
-{
-    defineTypeNameAndDebug(buoyancy, 0);
-    addToRunTimeSelectionTable(momentumSource, buoyancy, dictionary);
-}
-}
+makeMomentumSource(buoyancy)
 
 
 Foam::momentumSources::buoyancy::buoyancy

@@ -6,16 +6,9 @@
 #include "momentumSourceList.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
-#include "addToRunTimeSelectionTable.H"
+#include "makeMomentumSource.H"
 
-namespace Foam
-{
-namespace momentumSources
-{
-    defineTypeNameAndDebug(darcy, 0);
-    addToRunTimeSelectionTable(momentumSource, darcy, dictionary);
-}
-}
+makeMomentumSource(darcy)
 
 Foam::momentumSources::darcy::darcy
 (

@@ -6,16 +6,9 @@
 #include "surfaceTension.H"
 #include "momentumSourceList.H"
 #include "fvc.H"
-#include "addToRunTimeSelectionTable.H"
+#include "makeMomentumSource.H"
 
-namespace Foam
-{
-namespace momentumSources
-{
-    defineTypeNameAndDebug(marangoni, 0);
-    addToRunTimeSelectionTable(momentumSource, marangoni, dictionary);
-}
-}
+makeMomentumSource(marangoni)
 
 Foam::momentumSources::marangoni::marangoni
 (

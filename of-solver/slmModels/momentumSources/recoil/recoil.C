@@ -5,16 +5,9 @@
 #include "recoil.H"
 #include "momentumSourceList.H"
 #include "fvc.H"
-#include "addToRunTimeSelectionTable.H"
+#include "makeMomentumSource.H"
 
-namespace Foam
-{
-namespace momentumSources
-{
-    defineTypeNameAndDebug(recoil, 0);
-    addToRunTimeSelectionTable(momentumSource, recoil, dictionary);
-}
-}
+makeMomentumSource(recoil)
 
 namespace
 {

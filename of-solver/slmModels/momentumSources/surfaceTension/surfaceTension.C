@@ -5,16 +5,9 @@
 #include "surfaceTension.H"
 #include "momentumSourceList.H"
 #include "fvc.H"
-#include "addToRunTimeSelectionTable.H"
+#include "makeMomentumSource.H"
 
-namespace Foam
-{
-namespace momentumSources
-{
-    defineTypeNameAndDebug(surfaceTension, 0);
-    addToRunTimeSelectionTable(momentumSource, surfaceTension, dictionary);
-}
-}
+makeMomentumSource(surfaceTension)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
