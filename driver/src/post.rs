@@ -115,16 +115,7 @@ fn reconstruct_latest(env: &Environment, case: &Case) -> Result<(), String> {
     if serial.join("alpha.metal").is_file() {
         return Ok(());
     }
-    let out = env
-        .foam_command(&env.foam_tool("reconstructPar"), &case.cfd)
-        .args(["-latestTime", "-fields", "(alpha.metal voidfraction T)", "-case"])
-        .arg(&case.cfd)
-        .output()
-        .map_err(|e| format!("cannot run reconstructPar: {e}"))?;
-    if !out.status.success() {
-        return Err(format!("reconstructPar -latestTime failed in {}: {}", case.cfd.display(), crate::solver::tail_text(&String::from_utf8_lossy(&out.stdout), 8)));
-    }
-    Ok(())
+    crate::metrics::reconstruct_par(env, case, "-latestTime")
 }
 
 /// The liquidus of the case's metal (slmProperties `metal`, materialProperties `<metal>/liquidus`).

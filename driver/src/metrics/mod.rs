@@ -170,14 +170,21 @@ pub fn reconstruct_all(env: &Environment, case: &Case) -> Result<(), String> {
     if case.cfd_procs < 2 || !case.cfd.join("processor0").is_dir() {
         return Ok(());
     }
+    reconstruct_par(env, case, "-newTimes")
+}
+
+/// OpenFOAM's reconstructPar on the CFD case at `times` (its time option: -newTimes,
+/// -latestTime), only the fields the metrics and the post-run pictures read; its output's
+/// tail in the error when it fails.
+pub fn reconstruct_par(env: &Environment, case: &Case, times: &str) -> Result<(), String> {
     let out = env
         .foam_command(&env.foam_tool("reconstructPar"), &case.cfd)
-        .args(["-newTimes", "-fields", "(alpha.metal voidfraction T)", "-case"])
+        .args([times, "-fields", "(alpha.metal voidfraction T)", "-case"])
         .arg(&case.cfd)
         .output()
         .map_err(|e| format!("cannot run reconstructPar: {e}"))?;
     if !out.status.success() {
-        return Err(format!("reconstructPar -newTimes failed in {}: {}", case.cfd.display(), crate::solver::tail_text(&String::from_utf8_lossy(&out.stdout), 8)));
+        return Err(format!("reconstructPar {times} failed in {}: {}", case.cfd.display(), crate::solver::tail_text(&String::from_utf8_lossy(&out.stdout), 8)));
     }
     Ok(())
 }
