@@ -29,6 +29,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("ibLoadViscosity", "slmFoam: momentum (default) or mixture: the viscosity of the IB load's viscous stress, the momentum equation's (Eq. 9 where the flow has it) or the two-phase mixture's"),
     ("particleDrag", "slmFoam: implicit (default) or explicit: the load's drag linearised and integrated by the DEM at every DEM step, or the whole load constant over the coupling step (docs/coupling.md)"),
     ("ibMomentumExchange", "slmFoam: stress (default) or reaction: the IB load is the stress over the painted volume, or minus the momentum the rigid velocity gives the fluid in the particle's cells (docs/contact.md)"),
+    ("ibSolidFaces", "slmFoam: free (default) or rigid: the faces of the cells more solid than fluid are projected like any face, or carry the particle's rigid flux so that melt cannot flow into a particle (docs/contact.md)"),
     ("ibMomentumLog", "slmFoam: yes/no (default no): log the fluid + particle momentum budget of every time step (docs/contact.md)"),
     ("loadTermsLog", "slmFoam: particles per coupling step whose load terms (pressure, viscous, surface) are logged, largest load/weight first (default 0: none)"),
     ("adaptiveCoupling", "on/off (default on): split a coupling step into shorter exchanges so that no particle moves more than maxDisplacementCells per exchange (docs/coupling.md)"),
@@ -145,6 +146,11 @@ impl Case {
         if let Some(m) = coupling.value("ibMomentumExchange")? {
             if m != "stress" && m != "reaction" {
                 return Err(CaseError::entry(&coupling.path, "ibMomentumExchange", format!("'{m}': expected stress or reaction")));
+            }
+        }
+        if let Some(m) = coupling.value("ibSolidFaces")? {
+            if m != "free" && m != "rigid" {
+                return Err(CaseError::entry(&coupling.path, "ibSolidFaces", format!("'{m}': expected free or rigid")));
             }
         }
         let cfd_procs = match ov.cfd_procs {

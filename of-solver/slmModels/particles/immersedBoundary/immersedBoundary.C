@@ -410,6 +410,13 @@ Foam::immersedBoundary::momentumExchangeNames
     { momentumExchange::reaction, "reaction" },
 });
 
+const Foam::Enum<Foam::immersedBoundary::solidFaces>
+Foam::immersedBoundary::solidFacesNames
+({
+    { solidFaces::free, "free" },
+    { solidFaces::rigid, "rigid" },
+});
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -464,6 +471,13 @@ Foam::immersedBoundary::immersedBoundary
             "ibMomentumExchange", couplingDict, momentumExchange::stress
         )
     ),
+    solidFaces_
+    (
+        solidFacesNames.getOrDefault
+        (
+            "ibSolidFaces", couplingDict, solidFaces::free
+        )
+    ),
     imposed_(),
     load_(),
     loadTime_(0),
@@ -501,6 +515,13 @@ Foam::immersedBoundary::immersedBoundary
             ? " (the load is minus the momentum the rigid velocity gives the"
               " fluid in the particle's cells, plus the ghost surface's rest)"
             : " (the load is the stress over the painted volume)")
+        << endl;
+
+    Info<< "Immersed-boundary solid faces: " << solidFacesNames[solidFaces_]
+        << (solidFaces_ == solidFaces::rigid
+            ? " (the faces of cells more solid than fluid carry the particle's"
+              " rigid flux: melt cannot flow into a particle)"
+            : " (projected like any face)")
         << endl;
 
     Info<< "Immersed boundary (rigid-body velocity in particles, projection):"
@@ -589,13 +610,31 @@ void Foam::immersedBoundary::correct
 
     // 2. projection: divergence-free flux and velocity
     const dimensionedScalar dt = mesh_.time().deltaT();
-    const surfaceScalarField rAUf("rAUIB", dt/fvc::interpolate(rho));
+    surfaceScalarField rAUf("rAUIB", dt/fvc::interpolate(rho));
 
     surfaceScalarField phiStar("phiStar", phi + fvc::flux(U - U0));
 
+    // ibSolidFaces rigid: the particle's volume (the cells more solid than
+    // fluid) is closed to the melt; without it the light fictitious gas
+    // inside lets the wetting melt soak into the particle (docs/contact.md)
+    volScalarField kSolid
+    (
+        IOobject("ibSolidDiag", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(rAUf.dimensions()/dimArea, Zero)
+    );
+    labelList closedBy;
+    if (solidFaces_ == solidFaces::rigid)
+    {
+        closedBy = rigidSolidFaces
+        (
+            particles, painter, rho, dt.value(), rAUf, phiStar, kSolid
+        );
+    }
+
     fvScalarMatrix pIBEqn
     (
-        fvm::laplacian(rAUf, pIB_) == fvc::div(phiStar)
+        fvm::laplacian(rAUf, pIB_) - fvm::Sp(kSolid, pIB_) == fvc::div(phiStar)
     );
     if (pIB_.needReference())
     {
@@ -612,6 +651,13 @@ void Foam::immersedBoundary::correct
 
     const surfaceScalarField dPhi(pIBEqn.flux());
     phi = phiStar - dPhi;
+    if (closedBy.size())
+    {
+        // The projection's p_IB pushes the fluid off the closed faces: the
+        // particle gets the push (its reaction), p_IB of the fluid cell on
+        // the face, so that the budget of fluid + particle still closes
+        bookClosedFacePressure(particles, closedBy, dt.value());
+    }
     U -= fvc::reconstruct(dPhi);
     U.correctBoundaryConditions();
 
@@ -640,6 +686,185 @@ void Foam::immersedBoundary::correct
     }
 
     lastContinuity_ = gMax(mag(fvc::div(phi))().primitiveField())*dt.value();
+}
+
+
+Foam::labelList Foam::immersedBoundary::rigidSolidFaces
+(
+    const std::vector<slm_particle>& particles,
+    const particlePainter& painter,
+    const volScalarField& rho,
+    const scalar dt,
+    surfaceScalarField& rAUf,
+    surfaceScalarField& phiStar,
+    volScalarField& kSolid
+) const
+{
+    // Per cell more solid than fluid (its particle's solid fraction above
+    // 1/2; two particles in one cell: the larger): that particle's rigid
+    // velocity at the cell centre and its spin; across coupled patches by
+    // the fields' patch neighbours
+    volVectorField uRigid
+    (
+        IOobject("ibRigidU", mesh_.time().timeName(), mesh_),
+        mesh_, dimensionedVector(dimVelocity, Zero)
+    );
+    volVectorField omRigid
+    (
+        IOobject("ibRigidOmega", mesh_.time().timeName(), mesh_),
+        mesh_, dimensionedVector(dimless/dimTime, Zero)
+    );
+    volScalarField inSolid
+    (
+        IOobject("ibInSolid", mesh_.time().timeName(), mesh_),
+        mesh_, dimensionedScalar(dimless, Zero)
+    );
+    const volVectorField& C = mesh_.C();
+    scalarField best(mesh_.nCells(), 0.5);
+    labelList closedBy(mesh_.nCells(), -1);
+    for (label pi = 0; pi < label(particles.size()); ++pi)
+    {
+        const slm_particle& prt = particles[pi];
+        const point xp(prt.x[0], prt.x[1], prt.x[2]);
+        const vector up(prt.v[0], prt.v[1], prt.v[2]);
+        const vector om(prt.omega[0], prt.omega[1], prt.omega[2]);
+        const DynamicList<label>& cells = painter.cells(pi);
+        const DynamicList<scalar>& solid = painter.solid(pi);
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            if (solid[i] > best[c])
+            {
+                best[c] = solid[i];
+                closedBy[c] = pi;
+                inSolid[c] = 1;
+                uRigid[c] = up + (om ^ (C[c] - xp));
+                omRigid[c] = om;
+            }
+        }
+    }
+    uRigid.correctBoundaryConditions();
+    omRigid.correctBoundaryConditions();
+    inSolid.correctBoundaryConditions();
+
+    forAll(kSolid, c)
+    {
+        if (inSolid[c] > 0.5)
+        {
+            // decouples the closed cells from the projection (p_IB = 0
+            // there: their faces' fluxes are the rigid ones, div-free)
+            kSolid[c] = dt/rho[c]/sqr(cbrt(mesh_.V()[c]));
+        }
+    }
+
+    // The rigid flux of a face of a closed cell: the linear rigid field at
+    // the face centre (from both sides where both are closed), so that a
+    // closed cell's fluxes sum to zero
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& Cf = mesh_.Cf();
+    const vectorField& Sf = mesh_.Sf();
+    forAll(own, f)
+    {
+        const label o = own[f], n = nei[f];
+        const bool so = inSolid[o] > 0.5, sn = inSolid[n] > 0.5;
+        if (!so && !sn) continue;
+        vector u(Zero);
+        scalar w = 0;
+        if (so) { u += uRigid[o] + (omRigid[o] ^ (Cf[f] - C[o])); w += 1; }
+        if (sn) { u += uRigid[n] + (omRigid[n] ^ (Cf[f] - C[n])); w += 1; }
+        phiStar[f] = (u/w) & Sf[f];
+        rAUf[f] = 0;
+    }
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        if (!fp.coupled()) continue;
+        const labelUList& fc = fp.faceCells();
+        const scalarField sNb(inSolid.boundaryField()[patchi].patchNeighbourField());
+        const vectorField uNb(uRigid.boundaryField()[patchi].patchNeighbourField());
+        const vectorField oNb(omRigid.boundaryField()[patchi].patchNeighbourField());
+        const vectorField d(fp.delta());
+        const vectorField& cf = fp.Cf();
+        const vectorField& sf = fp.Sf();
+        scalarField& phiP = phiStar.boundaryFieldRef()[patchi];
+        scalarField& rP = rAUf.boundaryFieldRef()[patchi];
+        forAll(fc, i)
+        {
+            const label o = fc[i];
+            const bool so = inSolid[o] > 0.5, sn = sNb[i] > 0.5;
+            if (!so && !sn) continue;
+            vector u(Zero);
+            scalar w = 0;
+            if (so) { u += uRigid[o] + (omRigid[o] ^ (cf[i] - C[o])); w += 1; }
+            if (sn) { u += uNb[i] + (oNb[i] ^ (cf[i] - (C[o] + d[i]))); w += 1; }
+            phiP[i] = (u/w) & sf[i];
+            rP[i] = 0;
+        }
+    }
+    return closedBy;
+}
+
+
+void Foam::immersedBoundary::bookClosedFacePressure
+(
+    const std::vector<slm_particle>& particles,
+    const labelList& closedBy,
+    const scalar dt
+)
+{
+    // Force on the particle through a face between a closed cell and a
+    // fluid cell: p_IB of the fluid cell on the face area, pointing into
+    // the particle; the fluid gets minus its impulse (imposed_)
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const vectorField& Cf = mesh_.Cf();
+    const vectorField& Sf = mesh_.Sf();
+    const scalarField& pI = pIB_.primitiveField();
+    auto book = [&](const label pi, const vector& F, const point& x)
+    {
+        const slm_particle& prt = particles[pi];
+        const point xp(prt.x[0], prt.x[1], prt.x[2]);
+        const vector L((x - xp) ^ F);
+        for (direction d = 0; d < 3; ++d)
+        {
+            imposed_[6*pi + d] -= dt*F[d];
+            imposed_[6*pi + 3 + d] -= dt*L[d];
+        }
+    };
+    forAll(own, f)
+    {
+        const label po = closedBy[own[f]], pn = closedBy[nei[f]];
+        if (po >= 0 && pn < 0)
+        {
+            // fluid on the neighbour side: Sf points out of the particle
+            book(po, -pI[nei[f]]*Sf[f], Cf[f]);
+        }
+        else if (pn >= 0 && po < 0)
+        {
+            book(pn, pI[own[f]]*Sf[f], Cf[f]);
+        }
+    }
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& fp = mesh_.boundary()[patchi];
+        if (!fp.coupled()) continue;
+        const labelUList& fc = fp.faceCells();
+        const scalarField pNb(pIB_.boundaryField()[patchi].patchNeighbourField());
+        const vectorField& sf = fp.Sf();
+        const vectorField& cf = fp.Cf();
+        // the closed cell on this side, fluid across (the other side books
+        // the faces whose closed cell is there); a closed cell across
+        // whose neighbour is also closed carries no p_IB (p_IB = 0 there)
+        forAll(fc, i)
+        {
+            const label pi = closedBy[fc[i]];
+            if (pi >= 0 && mag(pNb[i]) > 0)
+            {
+                book(pi, -pNb[i]*sf[i], cf[i]);
+            }
+        }
+    }
 }
 
 

@@ -155,6 +155,16 @@ public:
 
     static const Enum<momentumExchange> momentumExchangeNames;
 
+    //- What the projection does on the faces of the mostly solid cells
+    //  (ibSolidFaces)
+    enum class solidFaces
+    {
+        free,               //!< projected like any face (default)
+        rigid               //!< carry the particle's rigid flux: no melt in
+    };
+
+    static const Enum<solidFaces> solidFacesNames;
+
     //- Load record per particle: force, torque, viscous force, viscous
     //  torque (3 each), the face sums of c, c_w and their geometric parts
     //  G, G_w (summed over ranks before the Stokes bound is applied)
@@ -184,6 +194,9 @@ private:
 
         //- ibMomentumExchange
         momentumExchange exchange_;
+
+        //- ibSolidFaces
+        solidFaces solidFaces_;
 
         //- Per particle, this time step: the momentum (3) and angular
         //  momentum about the centre (3) the rigid velocity gave the fluid
@@ -298,6 +311,30 @@ public:
         {
             return active_ && exchange_ == momentumExchange::reaction;
         }
+
+        //- ibSolidFaces rigid: the faces of the cells more solid than
+        //  fluid get the particle's rigid flux and no projection
+        //  coefficient; those cells a diagonal that decouples them
+        //  Returns per cell the index of the particle that closes it (-1)
+        labelList rigidSolidFaces
+        (
+            const std::vector<slm_particle>& particles,
+            const particlePainter& painter,
+            const volScalarField& rho,
+            const scalar dt,
+            surfaceScalarField& rAUf,
+            surfaceScalarField& phiStar,
+            volScalarField& kSolid
+        ) const;
+
+        //- ibSolidFaces rigid: book on the particles the projection's
+        //  pressure on their closed faces (in imposed_)
+        void bookClosedFacePressure
+        (
+            const std::vector<slm_particle>& particles,
+            const labelList& closedBy,
+            const scalar dt
+        );
 
         //- Impose the rigid-body velocity inside the particles and project
         void correct

@@ -200,106 +200,139 @@ fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Resu
     }))
 }
 
+/// The particle's state at the start of each coupling step: particles.csv's row of step k
+/// holds the step's end time with the centre and velocity the CFD used over the step (the
+/// DEM's state at its start), so the state's time is the row before's (0 for the first).
+fn states_at_step_start(track: &[Row]) -> Vec<(f64, [f64; 3], [f64; 3])> {
+    let mut t_prev = 0.0;
+    track
+        .iter()
+        .map(|r| {
+            let s = (t_prev, r.x, r.v);
+            t_prev = r.t;
+            s
+        })
+        .collect()
+}
+
 /// (b) A Ti-6Al-4V droplet (R_d 12 um, 2000 K) set just touching a cold particle (R 15 um,
-/// 300 K; energy off, T held: nothing melts, sigma constant), no gravity (the particle is
-/// free in LIGGGHTS and nothing else holds it), 0.2 ms. Set as two spheres overlapping by
-/// one cell, the drop meets the particle at 130 deg; it spreads to the contactAngle of
-/// the case (60 deg). The angle is measured by fitting a sphere to the drop's interface
-/// cells away from the particle (drop_angle) and taking the angle between the two spheres
-/// where they meet; the figure is the mean over the last two snapshots (the capillary
-/// oscillation, period ~ sqrt(rho R_d^3/sigma) ~ 3 us, is damped on rho R_d^2/mu ~ 0.1 ms).
-/// Tolerance 10 deg (the brief's). The particle must not be pushed: displacement < 1 % R
-/// (the bound; momentum conservation alone moves a free particle ~0.15 R here), and
-/// the drop + particle centre of mass must not move: drift < 1 % R (it assumes the melt
-/// volume is kept: its largest change is a figure, bound 2 %).
-/// --quick: the first 20 us (about six capillary periods), snapshots every 5 us.
+/// 300 K; energy off, T held: nothing melts, sigma constant), no gravity, 0.2 ms. Set as two
+/// spheres overlapping by one cell, the drop meets the particle at 130 deg; it spreads to
+/// the contactAngle of the case (60 deg). The case takes ibSolidFaces rigid (the particle
+/// closed to the melt) and ibMomentumExchange reaction (docs/contact.md).
+///
+/// * Angle: a sphere fitted to the drop's interface cells away from the particle
+///   (drop_angle), the angle between the two spheres where they meet, in every snapshot
+///   (1 us apart); the figure is its time mean over the last part of the run (--quick: 15-30
+///   us; full: 100-200 us), because the drop oscillates (l = 2 period 2 pi / sqrt(8 sigma /
+///   (rho R_d^3)) ~ 5 us, damped on R_d^2 / (5 nu) ~ 25 us): one snapshot samples the
+///   oscillation (a 40 deg swing between snapshots 5 us apart in the quick run before).
+///   Tolerance 10 deg (the issue's).
+/// * No spurious push. The particle is free and no gravity holds it: a free particle that a
+///   drop wets is pulled in (a grain in a bed is not held either: capillary forces ~1e-4 N
+///   against a weight of 6e-10 N), so its own displacement is physical (~0.15-0.3 R here,
+///   printed). What may not move is the drop + particle centre of mass; the figure is the
+///   particle's displacement beyond what the melt's momentum gives it,
+///   |dx_p + (m_d/m_p) dx_d| = (m_p + m_d)/m_p |d COM|, bound 1 % R (the issue's).
+/// * The melt stays outside the particle: the largest melt volume in the particle's
+///   cells beyond their fluid part, sum max(0, alpha1 - eps) V, over the drop volume,
+///   bound 5 % (the painted surface cells: a partly covered cell holds melt up to its whole
+///   volume in alpha1 while its fluid part is only eps of it; measured 0.2-0.4 %).
+/// * The melt volume is kept (bound 2 %).
 fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
     let s = Scratch::of("validation/meltWetsParticle")?;
     let cfd = s.case.join("CFD");
     let theta_set: f64 = 60.0;
     set_entry(&cfd.join("constant/slmProperties"), "flow.contactAngle", &format!("{theta_set}"))?;
-    if quick {
-        set_entry(&cfd.join("system/controlDict"), "endTime", "2e-5")?;
-        set_entry(&cfd.join("system/controlDict"), "writeInterval", "5e-6")?;
-    }
+    let (t_end, t_avg) = if quick { (3e-5, 1.5e-5) } else { (2e-4, 1e-4) };
+    set_entry(&cfd.join("system/controlDict"), "endTime", &format!("{t_end:e}"))?;
+    set_entry(&cfd.join("system/controlDict"), "writeInterval", "1e-6")?;
     harness::run_case(&s.case, &[])?;
     let n = [28usize, 24, 24];
     let l = [70e-6, 60e-6, 60e-6];
     let dx = l[0] / n[0] as f64;
     let c = centres(&s.case, l, n)?;
     let track = rows(&s.case)?;
-    let r = 15e-6;
-    let x0 = track[0].x;
-    let disp = track.iter().map(|q| norm([q.x[0] - x0[0], q.x[1] - x0[1], q.x[2] - x0[2]])).fold(0.0, f64::max);
+    let states = states_at_step_start(&track);
+    let r: f64 = 15e-6;
+    let rho = 4420.0;
+    let m_p = rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let cell_v = dx * (l[1] / n[1] as f64) * (l[2] / n[2] as f64);
+    let x0 = states[0].1;
+    let disp = states.iter().map(|q| norm([q.1[0] - x0[0], q.1[1] - x0[1], q.1[2] - x0[2]])).fold(0.0, f64::max);
     let times = fields::times(&cfd)?;
+    if times.is_empty() {
+        return Err(Failure::output(&cfd, "melt-wets-particle: no time folder written"));
+    }
+    // The particle at a snapshot: the state whose time it is (a snapshot after the last
+    // step's start has none: left out)
+    let at = |t: f64| states.iter().find(|q| (q.0 - t).abs() < 1e-9).map(|q| q.1);
+    // The drop: its melt mass and centre of mass, the melt in the particle beyond the fluid
+    // part. At t = 0 (written before the first painting) the melt the painting displaces is
+    // left out as the solver does (alpha1 <= eps, eps of the first snapshot: the painting at
+    // the start position)
+    let eps_first = fields::read_scalar_in(&times[0].1, "voidfraction", c.len())?;
+    let drop = |a: &[f64], eps: &[f64]| -> (f64, [f64; 3], f64) {
+        let (mut v, mut vx, mut inside) = (0.0, [0.0; 3], 0.0);
+        for ((x, &al), &e) in c.iter().zip(a).zip(eps) {
+            let al = al.clamp(0.0, 1.0);
+            v += al * cell_v;
+            for k in 0..3 {
+                vx[k] += al * cell_v * x[k];
+            }
+            inside += (al - e).max(0.0) * cell_v;
+        }
+        (v, [vx[0] / v, vx[1] / v, vx[2] / v], inside)
+    };
+    let a0: Vec<f64> = fields::read_scalar_in(&cfd.join("0"), "alpha.metal", c.len())?.iter().zip(&eps_first).map(|(a, e)| a.min(*e)).collect();
+    let (vol0, xd0, _) = drop(&a0, &eps_first);
+    let m_d = rho * vol0;
+    let mut beyond: f64 = 0.0;
+    let mut vol_change: f64 = 0.0;
+    let mut inside_max: f64 = 0.0;
     let mut angles = Vec::new();
     for (t, dir) in &times {
-        // the particle's centre at that time (the record nearest to it)
-        let xp = track.iter().min_by(|a, b| (a.t - t).abs().partial_cmp(&(b.t - t).abs()).unwrap()).unwrap().x;
+        let Some(xp) = at(*t) else { continue };
+        let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
+        let eps = fields::read_scalar_in(dir, "voidfraction", c.len())?;
+        let (v, xd, inside) = drop(&a, &eps);
+        let b: Vec<f64> = (0..3).map(|k| (xp[k] - x0[k]) + m_d / m_p * (xd[k] - xd0[k])).collect();
+        beyond = beyond.max(norm([b[0], b[1], b[2]]));
+        let dv = v / vol0 - 1.0;
+        if dv.abs() > vol_change.abs() {
+            vol_change = dv;
+        }
+        inside_max = inside_max.max(inside / vol0);
         if let Some((th, rd)) = drop_angle(dir, &c, xp, r, dx)? {
             angles.push((*t, th, rd));
         }
     }
-    // The drop + particle centre of mass: with no gravity and nothing else on them it must
-    // stay where it was (momentum conservation: the physical "no spurious push"; a free
-    // particle that the drop wets is pulled in by ~0.15 R here, docs/contact.md). At the
-    // start the drop's melt inside the particle (the painting displaces it) is left out
-    let m_p = 4420.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-    let cell_v = dx * (l[1] / n[1] as f64) * (l[2] / n[2] as f64);
-    let centre_of_mass = |dir: &Path, xp: [f64; 3], skip_inside: bool| -> Result<[f64; 3], Failure> {
-        let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
-        let (mut m, mut mx) = (m_p, [m_p * xp[0], m_p * xp[1], m_p * xp[2]]);
-        for (x, &al) in c.iter().zip(&a) {
-            if skip_inside && norm([x[0] - xp[0], x[1] - xp[1], x[2] - xp[2]]) < r {
-                continue;
-            }
-            let dm = 4420.0 * al.clamp(0.0, 1.0) * cell_v;
-            m += dm;
-            for k in 0..3 {
-                mx[k] += dm * x[k];
-            }
-        }
-        Ok([mx[0] / m, mx[1] / m, mx[2] / m])
-    };
-    // The melt volume (the centre of mass above assumes it is kept)
-    let melt_volume = |dir: &Path, xp: [f64; 3], skip_inside: bool| -> Result<f64, Failure> {
-        let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
-        Ok(c.iter()
-            .zip(&a)
-            .filter(|(x, _)| !skip_inside || norm([x[0] - xp[0], x[1] - xp[1], x[2] - xp[2]]) >= r)
-            .map(|(_, &al)| al.clamp(0.0, 1.0) * cell_v)
-            .sum())
-    };
-    let com0 = centre_of_mass(&cfd.join("0"), x0, true)?;
-    let vol0 = melt_volume(&cfd.join("0"), x0, true)?;
-    let mut com_drift: f64 = 0.0;
-    let mut vol_change: f64 = 0.0;
-    for (t, dir) in &times {
-        if *t > track.last().unwrap().t + 1e-12 {
-            continue;
-        }
-        let xp = track.iter().min_by(|a, b| (a.t - t).abs().partial_cmp(&(b.t - t).abs()).unwrap()).unwrap().x;
-        let com = centre_of_mass(dir, xp, false)?;
-        com_drift = com_drift.max(norm([com[0] - com0[0], com[1] - com0[1], com[2] - com0[2]]));
-        let dv = melt_volume(dir, xp, false)? / vol0 - 1.0;
-        if dv.abs() > vol_change.abs() {
-            vol_change = dv;
-        }
-    }
-    // Only the snapshots while the particle is still in the box (a pushed particle leaves
-    // it, and LIGGGHTS drops it): a fit with no particle to meet means nothing
-    let t_last = track.last().unwrap().t;
-    angles.retain(|a| a.0 <= t_last + 1e-12);
-    let last: Vec<f64> = angles.iter().rev().take(2).map(|a| a.1).collect();
-    let theta = if last.is_empty() { f64::NAN } else { last.iter().sum::<f64>() / last.len() as f64 };
+    let window: Vec<f64> = angles.iter().filter(|a| a.0 >= t_avg - 1e-12).map(|a| a.1).collect();
+    let theta = if window.is_empty() { f64::NAN } else { window.iter().sum::<f64>() / window.len() as f64 };
+    let spread = window.iter().map(|th| (th - theta).abs()).fold(0.0, f64::max);
     let first = angles.first().map_or(f64::NAN, |a| a.1);
     // The angle as set up: drop R_d 12 um centred 24.5 um from the particle's centre
     let theta0 = cap_contact_angle_deg(r, 12e-6, 24.5e-6);
     let wall = t0.elapsed().as_secs_f64();
-    let series: Vec<String> = angles.iter().map(|(t, th, _)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
+    let step = (angles.len() / 10).max(1);
+    let series: Vec<String> = angles.iter().step_by(step).map(|(t, th, _)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
+    let t_last = states.last().unwrap().0;
     Ok(vec![
-        fig("melt-wets-particle", format!("contact_angle_deg(set {theta_set}; {})", series.join(" ")), theta, theta_set, 100.0 * 10.0 / theta_set, wall),
+        fig(
+            "melt-wets-particle",
+            format!(
+                "contact_angle_deg(set {theta_set}; mean of {} snapshots {:.0}-{:.0} us, largest deviation {spread:.0}; {})",
+                window.len(),
+                t_avg * 1e6,
+                t_last * 1e6,
+                series.join(" ")
+            ),
+            theta,
+            theta_set,
+            100.0 * 10.0 / theta_set,
+            wall,
+        ),
         fig(
             "melt-wets-particle",
             format!("gap_to_set_angle_left(|theta - set| / |theta0 - set|, theta0 {theta0:.0} as set up, first snapshot {first:.0}; < 1)"),
@@ -308,8 +341,23 @@ fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
             1.0,
             wall,
         ),
-        fig("melt-wets-particle", format!("particle_displacement_over_R(bound 0.01; tracked to {t_last:.1e}s)"), disp / r, 0.0, 0.01, wall),
-        fig("melt-wets-particle", "drop_and_particle_centre_of_mass_drift_over_R(bound 0.01)", com_drift / r, 0.0, 0.01, wall),
+        fig(
+            "melt-wets-particle",
+            "particle_displacement_beyond_the_melt_momentum_over_R(|dx_p + m_d/m_p dx_d|, bound 0.01)",
+            beyond / r,
+            0.0,
+            0.01,
+            wall,
+        ),
+        fig(
+            "melt-wets-particle",
+            format!("particle_displacement_over_R(info: the free particle pulled in; tracked to {t_last:.1e}s)"),
+            disp / r,
+            0.0,
+            1.0,
+            wall,
+        ),
+        fig("melt-wets-particle", "melt_in_the_particle_largest_over_drop_volume(bound 0.05)", inside_max, 0.0, 0.05, wall),
         fig("melt-wets-particle", "melt_volume_change_largest(bound 0.02)", vol_change, 0.0, 0.02, wall),
     ])
 }
