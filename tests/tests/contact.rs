@@ -18,11 +18,14 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md, ibMomentumExchange reaction): --quick 39.4 deg against 60 +- 10 (the angle series 35/77/40/38 is a capillary oscillation sampled every 5 us), particle displacement 0.37 R against 0.01 R (momentum conservation alone moves a free particle ~0.15 R), drop + particle centre of mass drift 0.064 R against 0.01 R (was 2.16 R and 1.85 R with the stress load, whose momentum budget gap was 90 % of the particle's)"]
+#[ignore = "target missed (docs/contact.md, ibSolidFaces rigid + ibMomentumExchange reaction): the particle moves beyond what the melt's momentum gives it, 0.115 R at 20 us and 0.69 R at 60 us against 0.01 R (a steady ~0.1 m/s push with the fluid momentum near zero, cause not separated); angle time mean 73.0 deg over 15-30 us, 70.6 deg over 35-65 us against 60 +- 10; melt in the particle 4.3 % of the drop (bound 5 %; 95 % without ibSolidFaces rigid)"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
-    // A drop set touching a particle spreads to the contact angle set (within 10 deg)
-    // and does not push the particle (displacement < 1 % of R; the drop + particle
-    // centre of mass moves < 1 % of R).
-    let lines = validate_quick("melt-wets-particle", 3);
-    assert!(lines.iter().any(|l| l.contains("contact_angle_deg")), "{lines:?}");
+    // A drop set touching a free particle spreads to the contact angle set (time mean
+    // within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives
+    // it, and the melt stays outside the particle (< 5 % of the drop).
+    let lines = validate_quick("melt-wets-particle", 6);
+    let value = |key: &str| lines.iter().find(|l| l.contains(key)).map(|l| figure_value(l));
+    assert!(value("contact_angle_deg").is_some_and(|v| (v - 60.0).abs() <= 10.0), "{lines:?}");
+    assert!(value("beyond_the_melt_momentum").is_some_and(|v| v < 0.01), "{lines:?}");
+    assert!(value("melt_in_the_particle").is_some_and(|v| v < 0.05), "{lines:?}");
 }

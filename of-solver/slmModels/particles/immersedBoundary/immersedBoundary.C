@@ -634,8 +634,12 @@ void Foam::immersedBoundary::correct
 
     fvScalarMatrix pIBEqn
     (
-        fvm::laplacian(rAUf, pIB_) - fvm::Sp(kSolid, pIB_) == fvc::div(phiStar)
+        fvm::laplacian(rAUf, pIB_) == fvc::div(phiStar)
     );
+    if (closedBy.size())
+    {
+        pIBEqn -= fvm::Sp(kSolid, pIB_);
+    }
     if (pIB_.needReference())
     {
         pIBEqn.setReference(pRefCell, 0);

@@ -22,7 +22,7 @@ pub const VALIDATIONS: &[Validation] = &[
     },
     Validation {
         name: "melt-wets-particle",
-        about: "melt droplet set touching a particle (R 15 um) spreads to the contact angle set (within 10 deg), particle displacement < 1 % of R, drop + particle centre of mass drift < 1 % of R",
+        about: "melt droplet set touching a free particle (R 15 um) spreads to the contact angle set (time mean within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives it, the melt stays outside the particle (< 5 % of the drop)",
         run: melt_wets_particle,
     },
 ];
@@ -236,8 +236,10 @@ fn states_at_step_start(track: &[Row]) -> Vec<(f64, [f64; 3], [f64; 3])> {
 ///   |dx_p + (m_d/m_p) dx_d| = (m_p + m_d)/m_p |d COM|, bound 1 % R (the issue's).
 /// * The melt stays outside the particle: the largest melt volume in the particle's
 ///   cells beyond their fluid part, sum max(0, alpha1 - eps) V, over the drop volume,
-///   bound 5 % (the painted surface cells: a partly covered cell holds melt up to its whole
-///   volume in alpha1 while its fluid part is only eps of it; measured 0.2-0.4 %).
+///   bound 5 % (a partly covered cell, eps 0.5-1, is fluid for the flow and holds melt up to
+///   its whole volume in alpha1 while its fluid part is eps of it: under the wetted patch of
+///   a 60 deg cap, ~80 such cells at a mean solid share of ~0.25, ~300 um^3, 4 % of the drop;
+///   measured 2.5 % with ibSolidFaces rigid, 95 % after 72 us without it).
 /// * The melt volume is kept (bound 2 %).
 fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
