@@ -8,7 +8,8 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
     // One particle (R 15 um) with its equator in a flat pool, one temperature, gravity on:
     // particle speed < 1e-3 m/s and melt speed < 0.05 m/s over the run (--quick: 40 us).
     // With the melt extended into the particle (ghostMetalIndicator) and the reaction load
-    // (ibMomentumExchange reaction) measured 3.3e-5 and 1.9e-4 m/s; the union
+    // (ibMomentumExchange reaction) measured 3.3e-5 and 1.9e-4 m/s, with the particle
+    // closed to the melt (ibSolidFaces rigid) 1.2e-4 and 5.5e-3 m/s; the union
     // alpha1 + (1 - eps) gave 0.42 and 7.3 m/s (docs/contact.md).
     let lines = validate_quick("particle-on-melt", 3);
     let speed = lines.iter().find(|l| l.contains("particle_speed_max")).map(|l| figure_value(l));
