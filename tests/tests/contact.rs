@@ -19,7 +19,7 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md, ibSolidFaces rigid + ibMomentumExchange reaction): the particle moves beyond what the melt's momentum gives it, 0.115 R at 20 us and 0.69 R at 60 us against 0.01 R (a steady ~0.1 m/s push with the fluid momentum near zero, cause not separated); angle time mean 73.0 deg over 15-30 us, 70.6 deg over 35-65 us against 60 +- 10; melt in the particle 4.3 % of the drop (bound 5 %; 95 % without ibSolidFaces rigid)"]
+#[ignore = "target missed (docs/contact.md, ibSolidFaces rigid + ibMomentumExchange reaction): --quick (30 us) 73.1 deg against 60 +- 10, particle displacement beyond the melt's momentum 0.25 R against 0.01 R, melt in the particle 2.5 % (bound 5 %); by hand to 65 us: beyond the melt's momentum 0.115 R at 20 us and 0.69 R at 60 us against 0.01 R (a steady ~0.1 m/s push with the fluid momentum near zero, cause not separated); angle time mean 73.0 deg over 15-30 us, 70.6 deg over 35-65 us against 60 +- 10; melt in the particle 4.3 % of the drop (bound 5 %; 95 % without ibSolidFaces rigid)"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a free particle spreads to the contact angle set (time mean
     // within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives
