@@ -283,8 +283,9 @@ if [ "$BUILD" = 1 ]; then
             exit 1
         }
         if ! run; then
-            if grep -q 'No rule to make target' "$log"; then
-                # a header was removed or renamed: stale dependency files, build afresh
+            if grep -qE 'No rule to make target|fatal error: .*\.H: No such file' "$log"; then
+                # a header was added, removed or renamed: stale lnInclude links or
+                # dependency files, build afresh
                 rm -rf "$dir/Make/$WM_OPTIONS" "$dir/lnInclude"
                 run || failed
             else

@@ -167,6 +167,15 @@ impl Case {
         if dem && dem_procs < 1 {
             return Err(CaseError::entry(&coupling.path, "demProcs", format!("{dem_procs}: expected >= 1 (or dem no;)")));
         }
+        // The rigid solid faces' processor-face path is written but has never been run, so
+        // it is refused rather than trusted (parallel must equal serial or refuse).
+        if cfd_procs > 1 && coupling.value("ibSolidFaces")?.as_deref() == Some("rigid") {
+            return Err(CaseError::entry(
+                &coupling.path,
+                "ibSolidFaces",
+                format!("rigid is not verified on a decomposed mesh ({cfd_procs} slmFoam ranks): use cfdProcs 1, or ibSolidFaces free"),
+            ));
+        }
         if cfd_procs > 1 {
             // decomposePar takes the rank count from its dictionary; it must agree.
             let dp = FoamDict::open(env, &cfd.join("system/decomposeParDict"))?;

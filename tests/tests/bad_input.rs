@@ -159,6 +159,13 @@ fn bad_switch_in_slm_properties() {
 }
 
 #[test]
+fn rigid_solid_faces_on_a_decomposed_mesh() {
+    let (_d, case) = scratch_case("fallingParticles");
+    set_entry(&case.join("CFD/constant/couplingProperties"), "ibSolidFaces", "rigid");
+    expect_bad_with(&case, &["--cfd-procs", "2"], &["couplingProperties", "ibSolidFaces", "decomposed", "cfdProcs 1"]);
+}
+
+#[test]
 fn a_decomposition_method_whose_library_is_a_stub() {
     // Debian's OpenFOAM v1912 links decomposePar to stub scotch/metis/kahip libraries;
     // scripts/setup-scotch.sh replaces scotch's (build/lib), metis stays the stub.
