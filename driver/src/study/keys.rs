@@ -213,6 +213,64 @@ pub fn parse_vary(arg: &str, case: &Path, kind: CaseKind) -> Result<Vary, Failur
     Ok(Vary { key: key.to_string(), values, settings })
 }
 
+/// The coupling steps one couplingInterval gives, checked as the driver checks it when the
+/// run starts (case.rs): the run time endTime - startTime is kept, so the interval must split
+/// it into whole coupling steps, each a whole number of DEM time steps (`dem_dt`, when the
+/// case has a DEM script). Checked before anything runs, so that a study of intervals does
+/// not find out one run at a time.
+pub fn coupling_steps(interval: f64, span: f64, dem_dt: Option<f64>) -> Result<i64, String> {
+    let n = crate::case::whole_ratio(span, interval)
+        .filter(|n| *n >= 1)
+        .ok_or_else(|| format!("{interval:e} s does not divide the run time endTime - startTime = {span:e} s into whole coupling steps (the study keeps the case's end time)"))?;
+    if let Some(dt) = dem_dt {
+        crate::case::whole_ratio(interval, dt)
+            .filter(|k| *k >= 1)
+            .ok_or_else(|| format!("{interval:e} s is not a whole number of DEM time steps (timestep {dt:e} s): {} steps", interval / dt))?;
+    }
+    Ok(n)
+}
+
+/// Every run's couplingInterval (coupled case) against that run's end time and DEM time
+/// step (a run may also vary system/controlDict:endTime or startTime); the number of
+/// coupling steps of each run, None where the run keeps the case's interval.
+pub fn check_coupling_intervals(case: &Path, runs: &[Vec<Setting>]) -> Result<Vec<Option<i64>>, Failure> {
+    let cfd = case.join("CFD");
+    let control = cfd.join("system/controlDict");
+    let coupling = cfd.join("constant/couplingProperties");
+    let read = |f: &Path, e: &str| crate::verify::harness::foam::entry(f, e).ok();
+    let number = |file: &Path, e: &str, v: &str| -> Result<f64, Failure> {
+        v.parse::<f64>().map_err(|_| Failure::Entry { file: file.to_path_buf(), entry: e.into(), message: format!("'{v}' is not a number; expected seconds") })
+    };
+    let mut out = Vec::with_capacity(runs.len());
+    for settings in runs {
+        let set = |file: &str, e: &str| {
+            settings.iter().find_map(|s| match s {
+                Setting::Entry { file: f, entry, value } if f == Path::new(file) && entry == e => Some(value.clone()),
+                _ => None,
+            })
+        };
+        let Some(interval) = set("constant/couplingProperties", "couplingInterval") else {
+            out.push(None);
+            continue;
+        };
+        let interval = number(&coupling, "couplingInterval", &interval)?;
+        let end = set("system/controlDict", "endTime").or_else(|| read(&control, "endTime")).ok_or_else(|| Failure::Entry {
+            file: control.clone(),
+            entry: "endTime".into(),
+            message: "missing; expected the end time in s (the coupling steps are counted from it)".into(),
+        })?;
+        let start = set("system/controlDict", "startTime").or_else(|| read(&control, "startTime")).unwrap_or_else(|| "0".into());
+        let span = number(&control, "endTime", &end)? - number(&control, "startTime", &start)?;
+        let script = set("constant/couplingProperties", "demScript").or_else(|| read(&coupling, "demScript")).unwrap_or_else(|| "in.liggghts_run".into());
+        let script = case.join("DEM").join(script);
+        // no script: the driver says so when the run starts
+        let dem_dt = if script.is_file() { Some(crate::liggghts_script::timestep(&script)?) } else { None };
+        let n = coupling_steps(interval, span, dem_dt).map_err(|m| bad(format!("--vary couplingInterval: {m} (run time from {}, DEM timestep from {})", control.display(), script.display())))?;
+        out.push(Some(n));
+    }
+    Ok(out)
+}
+
 /// Set one run's settings in its copy of the case (`cfd`: its OpenFOAM directory).
 pub fn apply(cfd: &Path, settings: &[Setting]) -> Result<(), Failure> {
     for s in settings {
@@ -392,6 +450,23 @@ mod tests {
         let o = replace_top_level_entry(t, "blocks", "( hex ( 0 1 2 3 4 5 6 7 ) ( 6 4 4 ) simpleGrading ( 1 1 1 ) )").unwrap();
         assert!(o.starts_with("// blocks (old);\nnx 3;\nblocks ( hex"), "{o}");
         assert!(o.ends_with(");\nboundary ();\n"), "{o}");
+    }
+
+    /// The main job (2.8e-4 s, DEM step 1e-8 s): the intervals of its study give 28, 14, 56
+    /// and 112 steps; one that leaves a part-step, or is not a whole number of DEM steps,
+    /// or is longer than the run, is refused with the reason.
+    #[test]
+    fn coupling_intervals_keep_the_end_time() {
+        assert_eq!(coupling_steps(1e-5, 2.8e-4, Some(1e-8)), Ok(28));
+        assert_eq!(coupling_steps(2e-5, 2.8e-4, Some(1e-8)), Ok(14));
+        assert_eq!(coupling_steps(5e-6, 2.8e-4, Some(1e-8)), Ok(56));
+        assert_eq!(coupling_steps(2.5e-6, 2.8e-4, Some(1e-8)), Ok(112));
+        assert_eq!(coupling_steps(2.5e-6, 2.8e-4, None), Ok(112));
+        let e = coupling_steps(3e-5, 2.8e-4, Some(1e-8)).unwrap_err();
+        assert!(e.contains("does not divide the run time") && e.contains("2.8e-4"), "{e}");
+        let e = coupling_steps(1.5e-8, 3e-8, Some(1e-8)).unwrap_err();
+        assert!(e.contains("not a whole number of DEM time steps"), "{e}");
+        assert!(coupling_steps(5.6e-4, 2.8e-4, None).is_err());
     }
 
     #[test]

@@ -138,8 +138,6 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
     if out.starts_with(&case) || out.canonicalize().is_ok_and(|p| p.starts_with(&case)) {
         return Err(bad(format!("--out {}: inside the case; the case is copied, not written into", out.display())));
     }
-    std::fs::create_dir_all(out.join("runs"))?;
-    let out = out.canonicalize()?;
 
     // every combination, the last key varying fastest
     let mut combos: Vec<Vec<(String, String, Setting)>> = vec![Vec::new()];
@@ -155,7 +153,21 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
         combos = next;
     }
     let n = combos.len();
+    let coupling_steps = if kind == CaseKind::Coupled {
+        let runs: Vec<Vec<Setting>> = combos.iter().map(|c| c.iter().map(|(_, _, s)| s.clone()).collect()).collect();
+        keys::check_coupling_intervals(&case, &runs)?
+    } else {
+        vec![None; n]
+    };
+    std::fs::create_dir_all(out.join("runs"))?;
+    let out = out.canonicalize()?;
     println!("study: {} runs of {} in {} ({} at a time)", n, case.display(), out.display(), o.jobs.min(n));
+    for (i, steps) in coupling_steps.iter().enumerate() {
+        if let Some(k) = steps {
+            // the end time stays: a shorter interval is more coupling steps, not a shorter run
+            println!("study: run-{:02}: {k} coupling steps", i + 1);
+        }
+    }
     let (source, preparation) = prepare_base(&case, kind, &out)?;
     let case_for_runs = source.clone();
 
