@@ -225,7 +225,7 @@ pub fn coupling_steps(interval: f64, span: f64, dem_dt: Option<f64>) -> Result<i
     if let Some(dt) = dem_dt {
         crate::case::whole_ratio(interval, dt)
             .filter(|k| *k >= 1)
-            .ok_or_else(|| format!("{interval:e} s is not a whole number of DEM time steps (timestep {dt:e} s): {} steps", interval / dt))?;
+            .ok_or_else(|| format!("{interval:e} s is not a whole number of DEM time steps (timestep {dt:e} s): {:.4} steps", interval / dt))?;
     }
     Ok(n)
 }
