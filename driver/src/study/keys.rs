@@ -73,6 +73,17 @@ pub const NAMED_KEYS: &[(&str, &str)] = &[
     ("FILE:ENTRY", "any value foamDictionary -set accepts; FILE relative to the case (or its CFD/)"),
 ];
 
+/// Which way a named key refines the run: Some(true) when a smaller value is finer (an
+/// interval, a Courant limit), Some(false) when a larger one is (samples, correctors); None
+/// for keys without one (refine has its own analysis; physics switches, FILE:ENTRY).
+pub fn finer_when_smaller(key: &str) -> Option<bool> {
+    match key {
+        "couplingInterval" | "maxCo" | "maxAlphaCo" | "maxCapillaryCo" => Some(true),
+        "voidFractionSamples" | "nOuterCorrectors" => Some(false),
+        _ => None,
+    }
+}
+
 /// One key with its value in one run.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Setting {

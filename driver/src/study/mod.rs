@@ -69,6 +69,9 @@ pub struct Row {
     pub estimated_error_pct: BTreeMap<String, f64>,
     /// Error against the validation's reference, %.
     pub reference_error_pct: BTreeMap<String, f64>,
+    /// Difference to the finest run, % (one key with a direction of refinement varied
+    /// alone, e.g. couplingInterval: the smallest interval is the finest).
+    pub finest_error_pct: BTreeMap<String, f64>,
     /// On the Pareto front of (core-seconds, worst error over the target metrics).
     pub pareto: bool,
 }
@@ -97,6 +100,9 @@ pub struct Study {
     pub groups: Vec<Group>,
     pub target_pct: Option<f64>,
     pub target: Option<String>,
+    /// The run the others are compared with when one key other than refine is varied alone
+    /// (finest_error_pct), as "id (key=value)".
+    pub finest: Option<String>,
     /// What was done once for every run (the powder bed of a coupled case that has none)
     /// and its wall time, s; not in the runs' cost.
     pub preparation: Option<(String, f64)>,
@@ -205,6 +211,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
                         .iter()
                         .filter_map(|(k, rv)| r.metrics.get(k).map(|v| (k.clone(), error_pct(*v, *rv))))
                         .collect(),
+                    finest_error_pct: BTreeMap::new(),
                     pareto: false,
                 };
                 match &r.error {
@@ -309,6 +316,7 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
             }
         }
     }
+    let finest = against_the_finest(o, &mut rows);
     // cost order, failed runs last (in their order)
     rows.sort_by(|a, b| b.ok.cmp(&a.ok).then(if a.ok && b.ok { a.core_seconds.partial_cmp(&b.core_seconds).unwrap() } else { a.id.cmp(&b.id) }));
     let worst = |r: &Row| -> f64 {
@@ -325,7 +333,13 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
     }
     let target = o.target.map(|pct| {
         let hit = rows.iter().zip(&pts).find(|(r, (_, e))| r.ok && e.is_finite() && *e <= pct);
-        let kind_of = if rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "estimated, against the Richardson value" } else { "against the reference" };
+        let kind_of = if rows.iter().any(|r| !r.estimated_error_pct.is_empty()) {
+            "estimated, against the Richardson value"
+        } else if rows.iter().any(|r| !r.reference_error_pct.is_empty()) {
+            "against the reference"
+        } else {
+            "difference to the finest run"
+        };
         match hit {
             Some((r, (_, e))) => format!(
                 "target {pct} %: {} (run {}) is the cheapest within it: error {:.3} % ({}) at most on {}, {:.1} core-seconds ({:.1} s wall)",
@@ -383,13 +397,39 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
         groups,
         target_pct: o.target,
         target,
+        finest,
         preparation: None,
     }
 }
 
-/// The error a row is judged by: against its Richardson value, else against the reference.
+/// With one key varied alone that has a direction of refinement (keys::finer_when_smaller;
+/// not refine, which gets Richardson values), each run's difference to the finest run, in %:
+/// an interval study has no extrapolation, but how far a setting is from the finest one run
+/// is what says whether it is fine enough. "id (key=value)" of the finest run, if any.
+fn against_the_finest(o: &StudyOptions, rows: &mut [Row]) -> Option<String> {
+    let [one] = o.vary.as_slice() else { return None };
+    let key = one.split_once('=')?.0.trim();
+    let smaller = keys::finer_when_smaller(key)?;
+    let value = |r: &Row| r.settings.get(key).and_then(|v| v.parse::<f64>().ok());
+    let finest = rows.iter().filter(|r| r.ok && value(r).is_some()).min_by(|a, b| {
+        let (x, y) = (value(a).unwrap(), value(b).unwrap());
+        if smaller { x.total_cmp(&y) } else { y.total_cmp(&x) }
+    })?;
+    let (id, label, reference) = (finest.id.clone(), finest.label.clone(), finest.metrics.clone());
+    for r in rows.iter_mut().filter(|r| r.ok) {
+        for (m, f) in &reference {
+            if let (Some(v), true) = (r.metrics.get(m), *f != 0.0) {
+                r.finest_error_pct.insert(m.clone(), error_pct(*v, *f));
+            }
+        }
+    }
+    Some(format!("{id} ({label})"))
+}
+
+/// The error a row is judged by: against its Richardson value, else against the reference,
+/// else against the finest run of a one-key study.
 pub fn error_of(r: &Row, metric: &str) -> Option<f64> {
-    r.estimated_error_pct.get(metric).or_else(|| r.reference_error_pct.get(metric)).copied()
+    r.estimated_error_pct.get(metric).or_else(|| r.reference_error_pct.get(metric)).or_else(|| r.finest_error_pct.get(metric)).copied()
 }
 
 #[cfg(test)]
@@ -411,8 +451,36 @@ mod tests {
             metrics: m.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
             estimated_error_pct: BTreeMap::new(),
             reference_error_pct: BTreeMap::new(),
+            finest_error_pct: BTreeMap::new(),
             pareto: false,
         }
+    }
+
+    /// A couplingInterval study (no refine): each run against the smallest interval, and
+    /// --target names the cheapest interval within it on the pool (the walled main job's
+    /// shape, docs/accuracy-cost.md: 2e-5 a cell short, 1e-5 the finest's pool).
+    #[test]
+    fn an_interval_study_is_judged_against_the_finest_interval() {
+        let o = StudyOptions { case: "c".into(), vary: vec!["couplingInterval=2e-5,1e-5,2.5e-6".into()], metric: vec![], target: Some(5.0), jobs: 1, out: None };
+        let run = |id: &str, dt: &str, cost: f64, l: f64, w: f64, d: f64| {
+            let mut r = row(id, 1, cost, &[("melt_pool_length", l), ("melt_pool_width", w), ("melt_pool_depth", d)]);
+            r.settings = [("couplingInterval".to_string(), dt.to_string())].into_iter().collect();
+            r.label = format!("couplingInterval={dt}");
+            r
+        };
+        let rows = vec![run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362), run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354), run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351)];
+        let st = analyse(Path::new("c"), CaseKind::Coupled, &o, rows, None);
+        assert_eq!(st.finest.as_deref(), Some("run-03 (couplingInterval=2.5e-6)"));
+        let r1 = st.rows.iter().find(|r| r.id == "run-01").unwrap();
+        assert!((r1.finest_error_pct["melt_pool_width"] - 20.0).abs() < 1e-9);
+        let r2 = st.rows.iter().find(|r| r.id == "run-02").unwrap();
+        assert!((r2.finest_error_pct["melt_pool_depth"] - 100.0 * 0.003 / 0.351).abs() < 1e-9);
+        let t = st.target.unwrap();
+        assert!(t.contains("couplingInterval=1e-5 (run run-02) is the cheapest") && t.contains("difference to the finest run"), "{t}");
+        // two keys varied: no single direction, no comparison
+        let o2 = StudyOptions { vary: vec!["couplingInterval=2e-5,1e-5".into(), "maxCo=0.5,0.25".into()], ..o };
+        let st2 = analyse(Path::new("c"), CaseKind::Coupled, &o2, vec![run("run-01", "2e-5", 1.0, 1.0, 1.0, 1.0)], None);
+        assert!(st2.finest.is_none() && st2.rows[0].finest_error_pct.is_empty());
     }
 
     /// --target when one pool metric has no estimate (its changes grow with refinement):

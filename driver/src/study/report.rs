@@ -34,6 +34,10 @@ pub fn markdown(st: &Study) -> String {
     }
     let has_est = |m: &String| st.rows.iter().any(|r| r.estimated_error_pct.contains_key(m));
     let has_ref = |m: &String| st.rows.iter().any(|r| r.reference_error_pct.contains_key(m));
+    let has_fin = |m: &String| st.rows.iter().any(|r| r.finest_error_pct.contains_key(m));
+    if let Some(f) = &st.finest {
+        s += &format!("Differences (\"vs finest %\") are against the finest run, {f}: not an extrapolation, the finest run carries its own error.\n\n");
+    }
     let mut head = vec!["run".to_string(), "settings".into()];
     for m in &st.metrics {
         head.push(m.clone());
@@ -42,6 +46,9 @@ pub fn markdown(st: &Study) -> String {
         }
         if has_ref(m) {
             head.push(format!("{m} ref. err %"));
+        }
+        if has_fin(m) {
+            head.push(format!("{m} vs finest %"));
         }
     }
     head.extend(["wall (s)".to_string(), "core-s".into(), "CPU-s".into(), "Pareto".into()]);
@@ -60,6 +67,9 @@ pub fn markdown(st: &Study) -> String {
             }
             if has_ref(m) {
                 c.push(r.reference_error_pct.get(m).map_or("-".into(), |v| format!("{v:.3}")));
+            }
+            if has_fin(m) {
+                c.push(r.finest_error_pct.get(m).map_or("-".into(), |v| format!("{v:.3}")));
             }
         }
         c.push(format!("{:.2}", r.wall_seconds));
@@ -135,7 +145,7 @@ pub fn summary_lines(st: &Study) -> String {
     s
 }
 
-/// Error (estimated, else against the reference) against core-seconds, log-log, one line
+/// Error (estimated, else against the reference, else the difference to the finest run) against core-seconds, log-log, one line
 /// per metric through the runs in order of cost; the Pareto front of the worst error over
 /// the target metrics in black. Without any error, a note in place of the plot.
 fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
@@ -157,7 +167,7 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
     if series.is_empty() {
         root.draw(&Text::new(
-            "no error to plot: vary refine over 3 or more levels, or study a validation scene",
+            "no error to plot: vary refine over 3 or more levels, study a validation scene, or vary one interval or limit alone",
             (40, 290),
             ("sans-serif", 20),
         ))?;
@@ -168,7 +178,16 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     let (c0, c1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.0), b.max(p.0)));
     let (e0, e1) = all.iter().fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let mut chart = ChartBuilder::on(&root)
-        .caption(if st.rows.iter().any(|r| !r.estimated_error_pct.is_empty()) { "error against the Richardson value, by cost" } else { "error against the reference, by cost" }, ("sans-serif", 22))
+        .caption(
+            if st.rows.iter().any(|r| !r.estimated_error_pct.is_empty()) {
+                "error against the Richardson value, by cost"
+            } else if st.rows.iter().any(|r| !r.reference_error_pct.is_empty()) {
+                "error against the reference, by cost"
+            } else {
+                "difference to the finest run, by cost"
+            },
+            ("sans-serif", 22),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(70)
