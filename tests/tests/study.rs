@@ -140,6 +140,8 @@ fn bad_input_is_refused_before_anything_runs() {
         (&et, vec!["--vary", "refine=1,2", "--metric", "pool_width"], vec!["--metric 'pool_width'", "melt_pool_width"]),
         (&st, vec!["--vary", "nOuterCorrectors=1,1.5"], vec!["nOuterCorrectors", "'1.5' is not a whole number"]),
         (&st, vec!["--vary", "couplingInterval=1e-5,abc"], vec!["couplingInterval", "'abc' is not a number > 0"]),
+        // the end time stays 2.8e-4 s: an interval that leaves a part-step is refused up front
+        (&st, vec!["--vary", "couplingInterval=1e-5,3e-5"], vec!["couplingInterval", "3e-5 s does not divide the run time", "controlDict"]),
     ] {
         let mut a: Vec<&str> = vec![case.as_str()];
         a.extend(args.iter());
