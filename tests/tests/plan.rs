@@ -112,55 +112,14 @@ fn bare_plate_run_case(dir: &Path, name: &str, edit: impl Fn(&Path)) -> PathBuf 
     root
 }
 
-/// Set `name value;` of a blockMeshDict macro line (foamDictionary -set would write the
-/// expanded vertices back and freeze them).
-fn set_macro(file: &Path, name: &str, value: &str) {
-    let text = std::fs::read_to_string(file).unwrap();
-    let mut found = false;
-    let out: Vec<String> = text
-        .lines()
-        .map(|l| {
-            if !found && l.split_whitespace().next() == Some(name) && l.trim_end().ends_with(';') {
-                found = true;
-                format!("{name} {value};")
-            } else {
-                l.to_string()
-            }
-        })
-        .collect();
-    assert!(found, "no macro {name} in {}", file.display());
-    std::fs::write(file, out.join("\n") + "\n").unwrap();
-}
-
 fn run_case(root: &Path) -> (Output, String) {
     let o = run(&["run", root.to_str().unwrap()]);
     let t = text(&o);
     (o, t)
 }
 
-/// A 30 um Ti-6Al-4V foil on an insulated bottom (0.25 x 0.1 mm, 10 um cells, 20 um of gas
-/// above) at `power` W, 0.3 m/s, two passes 20 um apart: the Eagar-Tsai estimate is one pass
-/// on a half-space at T0, but the foil keeps the heat of the first pass, which the
-/// half-space would conduct away, so the run gets hotter than the estimate.
-fn foil_case(dir: &Path, power: &str) -> PathBuf {
-    bare_plate_run_case(dir, &format!("foil{power}W"), |cfd| {
-        let b = cfd.join("system/blockMeshDict");
-        for (k, v) in [("nx", "25"), ("ny", "10"), ("nz", "5"), ("xmax", "0.25"), ("ymax", "0.1"), ("zmin", "-0.03"), ("zmax", "0.02")] {
-            set_macro(&b, k, v);
-        }
-        let s = cfd.join("constant/slmProperties");
-        auto_only(&s);
-        set_entry(&s, "laser/power", power);
-        set_entry(&s, "laser/path", "{ type tracks; start (5e-5 0); end (2e-4 0); speed 0.3; nTracks 2; hatch 2e-5; bidirectional yes; }");
-        // what recoil reads (Table 1; materialProperties Ti6Al4V)
-        for (k, v) in [("Lv", "4.7e6"), ("molarMass", "0.0446"), ("Tboil", "3133"), ("p0", "101325")] {
-            set_entry(&s, &format!("flow/{k}"), v);
-        }
-        let c = cfd.join("system/controlDict");
-        set_entry(&c, "endTime", "1e-3");
-        set_entry(&c, "writeInterval", "1e-3");
-    })
-}
+// The 30 um foil (a one-pass Eagar-Tsai estimate below the solidus that the run's second
+// pass exceeds) is tests/src/lib.rs's `foil_case`, shared with tests/tests/parallel.rs.
 
 /// The run's trigger of `term`: its log line, and (time, value, threshold) of summary.json.
 fn trigger_of(root: &Path, run_text: &str, term: &str) -> (String, f64, f64, f64) {
@@ -187,7 +146,7 @@ fn recoil_left_off_by_its_pressure_switches_on_when_the_foil_reaches_it() {
     // there (554 Pa) is below 1 % of it, so recoil waits for the surface temperature where
     // it reaches 1 % (2131 K); the foil runs hotter than the half-space
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
-    let root = foil_case(d.path(), "16");
+    let root = foil_case(d.path(), "foil16W", "16");
     let (o, p) = plan(&root);
     assert!(o.status.success(), "{p}");
     assert_eq!(state(&p, "recoil"), "on-when(recoil-pressure)", "the estimate must leave recoil off:\n{p}");
@@ -213,7 +172,7 @@ fn evaporation_left_off_by_the_estimate_switches_on_when_the_foil_boils() {
     // 22 W: estimate 2631 K < 0.9 T_boil = 2820 K: evaporation waits for boiling; recoil is
     // on from the start (its pressure at 2631 K is 0.23 x sigma/L)
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
-    let root = foil_case(d.path(), "22");
+    let root = foil_case(d.path(), "foil22W", "22");
     let (o, p) = plan(&root);
     assert!(o.status.success(), "{p}");
     assert_eq!(state(&p, "evaporation"), "on-when(boiling)", "the estimate must leave evaporation off:\n{p}");
@@ -246,7 +205,7 @@ fn step_maxima_before(log: &str, line: &str) -> Vec<f64> {
 #[test]
 fn a_foil_estimated_below_the_solidus_switches_the_flow_on_when_it_melts() {
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
-    let auto = foil_case(d.path(), "12");
+    let auto = foil_case(d.path(), "foil12W", "12");
     let (o, p) = plan(&auto);
     assert!(o.status.success(), "{p}");
     for term in ["flow", "surfaceTension", "marangoni", "darcy"] {
@@ -280,7 +239,7 @@ fn a_foil_estimated_below_the_solidus_switches_the_flow_on_when_it_melts() {
     assert!(ledger.abs() < 0.01, "ledger error {ledger} across the trigger");
 
     // the same foil with every term on from the start
-    let all = foil_case(&d.path().join("allOn"), "12");
+    let all = foil_case(&d.path().join("allOn"), "foil12W", "12");
     set_entry(
         &all.join("CFD/constant/slmProperties"),
         "physics",
@@ -436,11 +395,11 @@ fn slm_foam_under_auto_without_a_plan_says_how_to_write_one() {
 /// surface z = 0), ahead of the beam (x 175 um, y 25 um): the coupling waits for it
 /// (on-when(particles)) and the flow waits for the solidus.
 fn foil_with_a_falling_particle(dir: &Path) -> PathBuf {
-    let root = foil_case(dir, "12");
+    let root = foil_case(dir, "foil12W", "12");
     let cfd = root.join("CFD");
     // 30 um of gas, 10 um cells: the resting particle (top at 20 um) lies inside
     for (k, v) in [("nz", "6"), ("zmax", "0.03")] {
-        set_macro(&cfd.join("system/blockMeshDict"), k, v);
+        set_block_macro(&cfd.join("system/blockMeshDict"), k, v);
     }
     std::fs::write(
         cfd.join("constant/couplingProperties"),
