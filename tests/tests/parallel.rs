@@ -149,7 +149,9 @@ fn the_main_job_on_two_plus_two_ranks_gives_the_serial_answer() {
 
 /// The whole main job, 28 coupling steps (2.8e-4 s), serial against 2+2 simple and against
 /// 2+2 scotch, one test each (each with its own serial run). Too long for the default suite
-/// here (docs/scaling.md has their figures):
+/// here (docs/scaling.md has their figures). Since the melt pool counts molten metal only,
+/// simple fails the pool length's one-cell bound (62.5 against 87.5 um: one isolated tail
+/// cell 1.27 K over the liquidus serial, below it on 2+2; docs/scaling.md):
 /// `cargo test --release -p slm-tests --test parallel -- --ignored --nocapture the_whole_main_job`.
 #[test]
 #[ignore]
