@@ -19,6 +19,28 @@
 namespace
 {
 
+// A particle's rigid motion (centre, velocity, spin) as OpenFOAM vectors, and
+// the rigid velocity it imposes at a point: one reading of the DEM's arrays
+// for the rigid-velocity forcing and for the closed (rigid) solid faces.
+struct rigidMotion
+{
+    Foam::point x;
+    Foam::vector v;
+    Foam::vector omega;
+
+    explicit rigidMotion(const slm_particle& p)
+    :
+        x(p.x[0], p.x[1], p.x[2]),
+        v(p.v[0], p.v[1], p.v[2]),
+        omega(p.omega[0], p.omega[1], p.omega[2])
+    {}
+
+    Foam::vector at(const Foam::point& c) const
+    {
+        return v + (omega ^ (c - x));
+    }
+};
+
 // The values of the cells across each coupled patch (processor: the
 // neighbouring rank's cells; cyclic: the other side's), from the cell values
 // value(celli) of this side's patch cells. The patches swap them as they swap
@@ -576,10 +598,8 @@ void Foam::immersedBoundary::correct
 
     for (label pi = 0; pi < n; ++pi)
     {
-        const slm_particle& prt = particles[pi];
-        const point xp(prt.x[0], prt.x[1], prt.x[2]);
-        const vector up(prt.v[0], prt.v[1], prt.v[2]);
-        const vector om(prt.omega[0], prt.omega[1], prt.omega[2]);
+        const rigidMotion rigid(particles[pi]);
+        const point& xp = rigid.x;
 
         const DynamicList<label>& cells = painter.cells(pi);
         const DynamicList<scalar>& solid = painter.solid(pi);
@@ -587,7 +607,7 @@ void Foam::immersedBoundary::correct
         {
             const label celli = cells[i];
             const scalar f = min(solid[i], scalar(1));
-            const vector uRigid = up + (om ^ (C[celli] - xp));
+            const vector uRigid = rigid.at(C[celli]);
             // the momentum this gives the fluid of the cell (a cell two
             // particles share: each books its own change in turn)
             const vector dP(rhoi[celli]*V[celli]*f*(uRigid - Ui[celli]));
@@ -728,10 +748,7 @@ Foam::labelList Foam::immersedBoundary::rigidSolidFaces
     labelList closedBy(mesh_.nCells(), -1);
     for (label pi = 0; pi < label(particles.size()); ++pi)
     {
-        const slm_particle& prt = particles[pi];
-        const point xp(prt.x[0], prt.x[1], prt.x[2]);
-        const vector up(prt.v[0], prt.v[1], prt.v[2]);
-        const vector om(prt.omega[0], prt.omega[1], prt.omega[2]);
+        const rigidMotion rigid(particles[pi]);
         const DynamicList<label>& cells = painter.cells(pi);
         const DynamicList<scalar>& solid = painter.solid(pi);
         forAll(cells, i)
@@ -742,8 +759,8 @@ Foam::labelList Foam::immersedBoundary::rigidSolidFaces
                 best[c] = solid[i];
                 closedBy[c] = pi;
                 inSolid[c] = 1;
-                uRigid[c] = up + (om ^ (C[c] - xp));
-                omRigid[c] = om;
+                uRigid[c] = rigid.at(C[c]);
+                omRigid[c] = rigid.omega;
             }
         }
     }
