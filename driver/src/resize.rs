@@ -33,9 +33,12 @@ pub struct ResizeOptions {
     pub procs: Option<i64>,
 }
 
-/// slmFoam CPU per cell and CFD step, core-s: 1.1 s a step of 50,000 cells on this
-/// project's 2-core Xeon at 2.6 GHz (tutorials/paper/singleTrack, docs/paper-track.md).
-pub const CPU_PER_CELL_STEP: f64 = 1.1 / 50_000.0;
+/// slmFoam CPU per cell and CFD step, core-s: 0.5 s a step of 50,000 cells on this
+/// project's 2-core Xeon at 2.6 GHz, the work CPU (outside MPI waits) of the whole paper
+/// track, 492.7 / 509.7 / 574.8 s over 996 / 1056 / 1121 steps at 150 / 200 / 300 W
+/// (tutorials/paper/singleTrack, docs/paper-track.md). The 1.1 s used before included the
+/// ranks' polling under a load of 15-20 and was about 2.2x high.
+pub const CPU_PER_CELL_STEP: f64 = 0.5 / 50_000.0;
 /// Memory per cell and per slmFoam rank, bytes: the line through two peak resident sizes
 /// (VmHWM) of slmFoam ranks measured here (docs/track-metrics.md, "resize"): 204 MB for
 /// 8,000 cells (tutorials/fallingParticles, 1 rank) and 380 MB for 36,000 cells a rank
