@@ -186,27 +186,72 @@ fn melt_pool(root: &Path) -> Vec<f64> {
     s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{}: no melt pool in the summary: {}", root.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
 }
 
-/// The solidus trigger on 2 CFD ranks (tests/tests/plan.rs runs it serial): plan.rs's 12 W
-/// Ti-6Al-4V foil under auto, where the flow waits for the solidus and the foil melts on the
-/// second pass (flow on at about 0.516 ms). The trigger reads the largest metal T over the
-/// ranks (physicsTriggers.H), so on `simple (2 1 1)` (the cut at x = 125 um, across both
-/// passes) it must fire at the serial step, and the growing pool at 0.6 ms must be the
-/// serial one within a cell (10 um).
+/// `slm-couple run ROOT ARGS`, stopped by SIGTERM once slmFoam's log shows coupling step
+/// `step` once more than before it started (a continued run appends to the log).
+fn stopped_at_step(root: &Path, args: &[&str], step: u32) -> std::process::Output {
+    let mut c = std::process::Command::new(slm_couple());
+    foam_env(&mut c).args(["run", root.to_str().unwrap(), "--progress-every", "1"]).args(args);
+    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
+    let marker = format!("Coupling: step {step} ");
+    let seen = || std::fs::read_to_string(root.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
+    let before = seen();
+    let mut child = c.spawn().unwrap();
+    // 2-rank steps of the flow take up to a minute each under this machine's load
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(900);
+    while seen() <= before {
+        assert!(std::time::Instant::now() < deadline, "{}: slmFoam did not reach coupling step {step}", root.display());
+        assert!(child.try_wait().unwrap().is_none(), "{}: the run ended before the signal", root.display());
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    child.wait_with_output().unwrap()
+}
+
+/// summary.json's plan.triggered as (term, time, value), in its order.
+fn trigger_list(root: &Path) -> Vec<(String, f64, f64)> {
+    let s = summary(root);
+    let trig = s["plan"]["triggered"].as_array().unwrap_or_else(|| panic!("{}: no plan.triggered in summary.json", root.display()));
+    trig.iter().map(|x| (x["term"].as_str().unwrap().to_string(), x["time"].as_f64().unwrap(), x["value"].as_f64().unwrap())).collect()
+}
+
+/// The solidus trigger on 2 CFD ranks, straight through and across `--restart` (issue 14
+/// item 2, issue 11 item 4). plan.rs's 12 W Ti-6Al-4V foil under auto: the flow and its
+/// terms wait for the solidus and fire on the second pass (about 0.516 ms, coupling step 10
+/// of 13 here, to 0.65 ms). Three runs share this test:
+/// * serial, straight through;
+/// * 2 CFD ranks (`simple (2 1 1)`, the cut at x = 125 um, across both passes), straight
+///   through. The trigger reads the largest metal T over the ranks (physicsTriggers.H), so it
+///   must fire at the serial step (within one CFD step), and the growing pool at the end must
+///   be the serial one within a cell (10 um);
+/// * 2 CFD ranks stopped by SIGTERM twice: while step 4 runs (before any trigger: the
+///   continued part must fire them itself, at the uninterrupted run's time) and while step
+///   10 runs (the trigger's step: the checkpoint's processorN/<time>/uniform/physicsTriggers
+///   hold them, and the last part carries them over on both ranks), then continued to the
+///   end. Its trigger list must be the uninterrupted 2-rank run's term for term and time for
+///   time, with its peak, pool (one cell) and a closed ledger. The foil has no particles, so
+///   there is no melted count here; the main job's 2-rank restart (restart.rs) has it.
 #[test]
-fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks() {
+fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_restart() {
     let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
     let serial = foil_case(d.path(), "serial", "12");
     let par = foil_case(d.path(), "twoRanks", "12");
-    set_entry(&par.join("CFD/system/decomposeParDict"), "coeffs/n", "(2 1 1)");
-    // to 0.6 ms: 84 us of flow after the trigger (the whole 1 ms, 484 us of flow, took 709 s
-    // on 2 ranks under load 13: docs/scaling.md)
-    for root in [&serial, &par] {
+    let parted = foil_case(d.path(), "twoRanksParted", "12");
+    // to 0.65 ms: 134 us of flow after the trigger (the whole 1 ms, 484 us of flow, took 709 s
+    // on 2 ranks under load 13: docs/scaling.md), and one step after the second stop
+    for root in [&serial, &par, &parted] {
         for e in ["endTime", "writeInterval"] {
-            set_entry(&root.join("CFD/system/controlDict"), e, "6e-4");
+            set_entry(&root.join("CFD/system/controlDict"), e, "6.5e-4");
         }
     }
+    for root in [&par, &parted] {
+        set_entry(&root.join("CFD/system/decomposeParDict"), "coeffs/n", "(2 1 1)");
+        // in couplingProperties, not --cfd-procs: the continued parts read the same count
+        set_entry(&root.join("CFD/constant/couplingProperties"), "cfdProcs", "2");
+    }
+    // yield: the timing only (2 spinning ranks run several times slower on the loaded machine)
+    let yield_on = ["--mpi-yield", "on"];
     let mut walls = Vec::new();
-    for (root, extra) in [(&serial, &[][..]), (&par, &["--cfd-procs", "2", "--mpi-yield", "on"][..])] {
+    for (root, extra) in [(&serial, &[][..]), (&par, &yield_on[..])] {
         let mut args = vec!["run", root.to_str().unwrap(), "--quiet"];
         args.extend(extra);
         let t = std::time::Instant::now();
@@ -232,6 +277,98 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks() {
     assert!((tp - ts).abs() <= step * (1.0 + 1e-6), "flow on at {tp} s on 2 ranks, {ts} s serial: more than one step ({step} s) apart");
     for i in 0..3 {
         assert!((pp[i] - ps[i]).abs() <= cell * (1.0 + 1e-9), "pool {pp:?} on 2 ranks against {ps:?} serial (cell {cell} m)");
+    }
+    let terms_serial: Vec<String> = trigger_list(&serial).into_iter().map(|t| t.0).collect();
+    let whole = trigger_list(&par);
+    let terms_par: Vec<String> = whole.iter().map(|t| t.0.clone()).collect();
+    assert_eq!(terms_par, terms_serial, "the terms triggered on 2 ranks against serial");
+
+    // the parted 2-rank run; part 1: stopped while step 4 runs, before any trigger
+    let t = std::time::Instant::now();
+    let log_of = |r: &Path| std::fs::read_to_string(r.join("log.slmFoam")).unwrap();
+    let o = stopped_at_step(&parted, &yield_on, 4);
+    assert_eq!(o.status.code(), Some(5), "part 1: expected exit 5 (interrupted):\n{}", text(&o));
+    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    let log1 = log_of(&parted);
+    assert!((5..7).contains(&first) && !log1.contains("Physics trigger: "), "part 1 completed {first} steps; its triggers: {:?}", log1.lines().filter(|l| l.starts_with("Physics trigger: ")).collect::<Vec<_>>());
+    // part 2: continued, stopped while step 10 runs (the trigger's step: the checkpoint is
+    // after it)
+    let o = stopped_at_step(&parted, &["--restart", "--mpi-yield", "on"], 10);
+    assert_eq!(o.status.code(), Some(5), "part 2: expected exit 5 (interrupted):\n{}", text(&o));
+    let s2 = summary(&parted);
+    let second = s2["steps_completed"].as_i64().unwrap();
+    assert_eq!(s2["continued"][0]["from_step"].as_i64(), Some(first), "part 2 did not continue from part 1's checkpoint");
+    let t2 = s2["t_completed"].as_f64().unwrap();
+    let log2 = log_of(&parted);
+    let part2 = &log2[log1.len()..];
+    let part3_start = log2.len();
+    assert!(second > 10 && second < 13, "part 2 ended after {second} steps");
+    // each trigger of the uninterrupted run: fired by part 2 itself if it came before part
+    // 2's checkpoint (the flow and its terms at about 0.514 ms), then carried over by part
+    // 3; else fired by part 3 itself (recoil at about 0.575 ms, when part 2 ended at 0.55 ms)
+    let lines_of = |part: &str, term: &str| -> Vec<String> {
+        part.lines().filter(|l| l.starts_with(&format!("Physics trigger: {term} on at t = "))).map(str::to_string).collect()
+    };
+    let before_stop: Vec<&(String, f64, f64)> = whole.iter().filter(|w| w.1 <= t2 * (1.0 + 1e-9)).collect();
+    assert!(before_stop.iter().any(|w| w.0 == "flow"), "the flow fired after part 2's checkpoint ({t2} s): {whole:?}");
+    for (term, time, _) in &whole {
+        let own = lines_of(part2, term);
+        if *time <= t2 * (1.0 + 1e-9) {
+            assert!(own.len() == 1 && !own[0].contains("carried over"), "{term}: part 2 must fire it itself once; its lines {own:?}");
+        } else {
+            assert!(own.is_empty(), "{term} fired in part 2 (to {t2} s), at {time} s uninterrupted: {own:?}");
+        }
+    }
+    // the decomposed checkpoint: each rank's time directory holds the triggers so far
+    let ck = parted.join(format!("checkpoints/{second}/CFD"));
+    for r in 0..2 {
+        let proc = ck.join(format!("processor{r}"));
+        let name = std::fs::read_dir(&proc).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).find(|n| n.parse::<f64>().is_ok_and(|v| v > 0.0)).unwrap_or_else(|| panic!("{}: no time directory", proc.display()));
+        let f = proc.join(&name).join("uniform/physicsTriggers");
+        let text = std::fs::read_to_string(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        for (term, _, _) in &before_stop {
+            assert!(text.contains(&format!("Physics trigger: {term} on at t = ")), "{}: no {term}:\n{text}", f.display());
+        }
+    }
+    // part 3: to the end, the triggers so far carried over on both ranks
+    let o = run(&["run", parted.to_str().unwrap(), "--restart", "--quiet", "--mpi-yield", "on"]);
+    assert!(o.status.success(), "part 3 failed:\n{}", text(&o));
+    let wall_parted = t.elapsed().as_secs_f64();
+    let s = summary(&parted);
+    let s0 = summary(&par);
+    assert_eq!(s["programs"]["slmFoam"]["ranks"], 2);
+    assert_eq!(s["continued"][1]["from_step"].as_i64(), Some(second));
+    assert!(s["interrupted"].is_null(), "the finished run still says interrupted: {}", s["interrupted"]);
+    assert_eq!((s["steps_completed"].clone(), s["t_completed"].as_f64()), (s0["steps_completed"].clone(), s0["t_completed"].as_f64()));
+    let part3 = log_of(&parted)[part3_start..].to_string();
+    for (term, time, _) in &whole {
+        let own = lines_of(&part3, term);
+        let carried = *time <= t2 * (1.0 + 1e-9);
+        assert!(own.len() == 1 && own[0].ends_with("(carried over from the checkpoint)") == carried, "{term} (at {time} s; part 2 to {t2} s): part 3's lines {own:?}");
+    }
+    let continued = trigger_list(&parted);
+    let sc = |s: &serde_json::Value, k: &str| s["scene"][k].as_f64().unwrap_or_else(|| panic!("scene.{k}: {}", s["scene"]));
+    let (p0, p1) = (sc(&s0, "peak_metal_temperature"), sc(&s, "peak_metal_temperature"));
+    let (a0, a1) = (sc(&s0, "laser_energy_absorbed_j"), sc(&s, "laser_energy_absorbed_j"));
+    let (e0, e1) = (sc(&s0, "energy_ledger_error"), sc(&s, "energy_ledger_error"));
+    let (m0, m1) = (melt_pool(&par), melt_pool(&parted));
+    eprintln!(
+        "2 ranks, stopped after steps {first} and {second} and continued / uninterrupted: triggers {continued:?} / {whole:?}; peak {p1} / {p0} K; absorbed {a1:e} / {a0:e} J; ledger {e1:e} / {e0:e}; pool {m1:?} / {m0:?} m; {wall_parted:.0} s / {:.0} s wall",
+        walls[1]
+    );
+    let terms_times = |l: &[(String, f64, f64)]| l.iter().map(|t| (t.0.clone(), t.1)).collect::<Vec<_>>();
+    assert_eq!(terms_times(&continued), terms_times(&whole), "the continued run's triggers (term, time) against the uninterrupted 2-rank run's");
+    // the same solve from the checkpoint's fields (written with writePrecision 10): the
+    // trigger's value and the peak to 1e-6 of their size, far below a CFD step's rise
+    for (c, w) in continued.iter().zip(&whole) {
+        assert!((c.2 - w.2).abs() <= 1e-6 * w.2, "{}: fired at {} K continued, {} K uninterrupted", c.0, c.2, w.2);
+    }
+    assert!((p1 - p0).abs() <= 1e-6 * p0, "peak {p1} K continued, {p0} K uninterrupted");
+    assert!((a1 - a0).abs() <= 1e-6 * a0, "absorbed {a1} J continued, {a0} J uninterrupted");
+    // the ledger (its error a fraction of the energy absorbed) closes over the whole parted run
+    assert!(e1.abs() < 0.01, "ledger {e1} continued, {e0} uninterrupted");
+    for i in 0..3 {
+        assert!((m1[i] - m0[i]).abs() <= cell * (1.0 + 1e-9), "pool {m1:?} continued, {m0:?} uninterrupted (cell {cell} m)");
     }
 }
 
