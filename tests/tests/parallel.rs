@@ -5,7 +5,8 @@
 //! their diameter. The decompositions: simple and scotch (scotch is built from OpenFOAM's
 //! source against Debian's libscotch by scripts/setup-scotch.sh: Debian ships its stub).
 //! Beside it: the paper single track's melt pool on its own 2 CFD ranks against 1, and the
-//! solidus trigger of plan.rs's foil on 2 CFD ranks against serial.
+//! solidus trigger of plan.rs's foil on 2 CFD ranks against serial, straight through and
+//! stopped and continued with --restart.
 
 use slm_tests::*;
 use std::collections::BTreeMap;
@@ -278,10 +279,19 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     for i in 0..3 {
         assert!((pp[i] - ps[i]).abs() <= cell * (1.0 + 1e-9), "pool {pp:?} on 2 ranks against {ps:?} serial (cell {cell} m)");
     }
-    let terms_serial: Vec<String> = trigger_list(&serial).into_iter().map(|t| t.0).collect();
+    // every trigger (recoil's too, after 60 us of flow) at the serial time, within the
+    // serial CFD step that ends there: the ranks reduce the same hottest cell, but the flow's
+    // solve on 2 ranks differs from serial's in its last digits (the pool above: 1e-8 m), so
+    // a threshold crossed within that of a step's end may fall one step apart
+    let ser = trigger_list(&serial);
     let whole = trigger_list(&par);
-    let terms_par: Vec<String> = whole.iter().map(|t| t.0.clone()).collect();
-    assert_eq!(terms_par, terms_serial, "the terms triggered on 2 ranks against serial");
+    eprintln!("triggers serial {ser:?}");
+    assert_eq!(whole.iter().map(|t| &t.0).collect::<Vec<_>>(), ser.iter().map(|t| &t.0).collect::<Vec<_>>(), "the terms triggered on 2 ranks against serial");
+    for (w, s1) in whole.iter().zip(&ser) {
+        let k = times.iter().position(|&t| t >= s1.1 * (1.0 - 1e-9)).expect("the trigger's time in the serial log");
+        let step = times[k] - if k > 0 { times[k - 1] } else { 0.0 };
+        assert!((w.1 - s1.1).abs() <= step * (1.0 + 1e-6), "{} on at {} s on 2 ranks, {} s serial: more than one step ({step} s) apart", w.0, w.1, s1.1);
+    }
 
     // the parted 2-rank run; part 1: stopped while step 4 runs, before any trigger
     let t = std::time::Instant::now();
@@ -358,13 +368,15 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     );
     let terms_times = |l: &[(String, f64, f64)]| l.iter().map(|t| (t.0.clone(), t.1)).collect::<Vec<_>>();
     assert_eq!(terms_times(&continued), terms_times(&whole), "the continued run's triggers (term, time) against the uninterrupted 2-rank run's");
-    // the same solve from the checkpoint's fields (written with writePrecision 10): the
-    // trigger's value and the peak to 1e-6 of their size, far below a CFD step's rise
+    // the same solve on the same cut from the checkpoint's fields (written at 17 digits,
+    // which give each double back): the triggers' values, the peak and the energy absorbed
+    // to 1e-9 of their size, room for round-off grown over the steps after the stops (2e-16
+    // seen), far below a CFD step's rise at a trigger (0.01-1 K)
     for (c, w) in continued.iter().zip(&whole) {
-        assert!((c.2 - w.2).abs() <= 1e-6 * w.2, "{}: fired at {} K continued, {} K uninterrupted", c.0, c.2, w.2);
+        assert!((c.2 - w.2).abs() <= 1e-9 * w.2, "{}: fired at {} K continued, {} K uninterrupted", c.0, c.2, w.2);
     }
-    assert!((p1 - p0).abs() <= 1e-6 * p0, "peak {p1} K continued, {p0} K uninterrupted");
-    assert!((a1 - a0).abs() <= 1e-6 * a0, "absorbed {a1} J continued, {a0} J uninterrupted");
+    assert!((p1 - p0).abs() <= 1e-9 * p0, "peak {p1} K continued, {p0} K uninterrupted");
+    assert!((a1 - a0).abs() <= 1e-9 * a0, "absorbed {a1} J continued, {a0} J uninterrupted");
     // the ledger (its error a fraction of the energy absorbed) closes over the whole parted run
     assert!(e1.abs() < 0.01, "ledger {e1} continued, {e0} uninterrupted");
     for i in 0..3 {
