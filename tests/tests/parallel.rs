@@ -329,8 +329,12 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
             assert!(own.is_empty(), "{term} fired in part 2 (to {t2} s), at {time} s uninterrupted: {own:?}");
         }
     }
-    // the decomposed checkpoint: each rank's time directory holds the triggers so far
+    // the decomposed checkpoint: each rank's time directory holds the triggers so far, the
+    // same on both. slmFoam reads processor0's back and broadcasts it (an IOdictionary is a
+    // global object, and OpenFOAM's etc/controlDict has fileModificationChecking
+    // timeStampMaster); under timeStamp each rank would read its own, hence equal files
     let ck = parted.join(format!("checkpoints/{second}/CFD"));
+    let mut per_rank = Vec::new();
     for r in 0..2 {
         let proc = ck.join(format!("processor{r}"));
         let name = std::fs::read_dir(&proc).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).find(|n| n.parse::<f64>().is_ok_and(|v| v > 0.0)).unwrap_or_else(|| panic!("{}: no time directory", proc.display()));
@@ -339,7 +343,9 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
         for (term, _, _) in &before_stop {
             assert!(text.contains(&format!("Physics trigger: {term} on at t = ")), "{}: no {term}:\n{text}", f.display());
         }
+        per_rank.push(text);
     }
+    assert_eq!(per_rank[0], per_rank[1], "the two ranks' physicsTriggers in {}", ck.display());
     // part 3: to the end, the triggers so far carried over on both ranks
     let o = run(&["run", parted.to_str().unwrap(), "--restart", "--quiet", "--mpi-yield", "on"]);
     assert!(o.status.success(), "part 3 failed:\n{}", text(&o));
