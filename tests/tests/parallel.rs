@@ -217,8 +217,9 @@ fn trigger_list(root: &Path) -> Vec<(String, f64, f64)> {
 
 /// The solidus trigger on 2 CFD ranks, straight through and across `--restart` (issue 14
 /// item 2, issue 11 item 4). plan.rs's 12 W Ti-6Al-4V foil under auto: the flow and its
-/// terms wait for the solidus and fire on the second pass (about 0.516 ms, coupling step 10
-/// of 13 here, to 0.65 ms). Three runs share this test:
+/// terms (latent heat, flow, surface tension, Marangoni, Darcy) wait for the solidus and fire
+/// on the second pass (0.514 ms, coupling step 10 of 13 here, to 0.65 ms), recoil waits for
+/// its pressure (0.575 ms, step 11). Three runs share this test:
 /// * serial, straight through;
 /// * 2 CFD ranks (`simple (2 1 1)`, the cut at x = 125 um, across both passes), straight
 ///   through. The trigger reads the largest metal T over the ranks (physicsTriggers.H), so it
@@ -226,9 +227,10 @@ fn trigger_list(root: &Path) -> Vec<(String, f64, f64)> {
 ///   be the serial one within a cell (10 um);
 /// * 2 CFD ranks stopped by SIGTERM twice: while step 4 runs (before any trigger: the
 ///   continued part must fire them itself, at the uninterrupted run's time) and while step
-///   10 runs (the trigger's step: the checkpoint's processorN/<time>/uniform/physicsTriggers
-///   hold them, and the last part carries them over on both ranks), then continued to the
-///   end. Its trigger list must be the uninterrupted 2-rank run's term for term and time for
+///   10 runs (the solidus triggers' step: each rank's checkpoint
+///   processorN/<time>/uniform/physicsTriggers holds them, and the last part carries them
+///   over on both ranks and fires recoil itself if the stop came before it), then continued
+///   to the end. Its trigger list must be the uninterrupted 2-rank run's term for term and time for
 ///   time, with its peak, pool (one cell) and a closed ledger. The foil has no particles, so
 ///   there is no melted count here; the main job's 2-rank restart (restart.rs) has it.
 #[test]
