@@ -105,6 +105,22 @@ int main(int argc, char *argv[])
             runTime, thermo.valid(), ledger, flowTerms, watch, painter,
             paintedIds, firstPainting
         );
+        if (restart.active())
+        {
+            // alpha' as the run being continued held it at the checkpoint's
+            // step end (TEqn.H, enthalpyTransport.H), from the painting just
+            // restored: createHeatFields made it on the unpainted void
+            // fraction, and the first step's triggers (physicsTriggers.H: the
+            // hottest metal cell, a latent switch's enthalpy) read it before
+            // TEqn.H makes it again. Without this a trigger due at the first
+            // step after a --restart missed the particles' cells (evaporation
+            // one CFD step late; docs/physics-auto.md)
+            alphaMetal = metalFraction(alpha1, voidfraction);
+            if (thermo.valid())
+            {
+                thermo->correct(T, alphaMetal, alpha1);
+            }
+        }
 
         if (slmCheckCase::requested(args))
         {

@@ -225,3 +225,25 @@ pub fn particle_rows(case: &Path) -> Vec<(i64, i64, [f64; 3], f64)> {
         })
         .collect()
 }
+
+/// `slm-couple run CASE ARGS` (ARGS e.g. `--restart`, `--mpi-yield on`), stopped by SIGTERM
+/// once slmFoam's log shows coupling step `step` once more than before it started (a
+/// continued run appends to the log; step numbers count the whole run).
+pub fn run_with_sigterm_at_step(case: &Path, args: &[&str], step: u32) -> Output {
+    let mut c = Command::new(slm_couple());
+    foam_env(&mut c).args(["run", case.to_str().unwrap(), "--progress-every", "1"]).args(args);
+    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
+    let marker = format!("Coupling: step {step} ");
+    let seen = || std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
+    let before = seen();
+    let mut child = c.spawn().unwrap();
+    // 2-rank steps of the flow take up to a minute each under this machine's load
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(900);
+    while seen() <= before {
+        assert!(std::time::Instant::now() < deadline, "{}: slmFoam did not reach coupling step {step}", case.display());
+        assert!(child.try_wait().unwrap().is_none(), "{}: the run ended before the signal", case.display());
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    child.wait_with_output().unwrap()
+}

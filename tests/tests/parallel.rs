@@ -187,27 +187,6 @@ fn melt_pool(root: &Path) -> Vec<f64> {
     s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{}: no melt pool in the summary: {}", root.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
 }
 
-/// `slm-couple run ROOT ARGS`, stopped by SIGTERM once slmFoam's log shows coupling step
-/// `step` once more than before it started (a continued run appends to the log).
-fn stopped_at_step(root: &Path, args: &[&str], step: u32) -> std::process::Output {
-    let mut c = std::process::Command::new(slm_couple());
-    foam_env(&mut c).args(["run", root.to_str().unwrap(), "--progress-every", "1"]).args(args);
-    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
-    let marker = format!("Coupling: step {step} ");
-    let seen = || std::fs::read_to_string(root.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
-    let before = seen();
-    let mut child = c.spawn().unwrap();
-    // 2-rank steps of the flow take up to a minute each under this machine's load
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(900);
-    while seen() <= before {
-        assert!(std::time::Instant::now() < deadline, "{}: slmFoam did not reach coupling step {step}", root.display());
-        assert!(child.try_wait().unwrap().is_none(), "{}: the run ended before the signal", root.display());
-        std::thread::sleep(std::time::Duration::from_millis(100));
-    }
-    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-    child.wait_with_output().unwrap()
-}
-
 /// summary.json's plan.triggered as (term, time, value), in its order.
 fn trigger_list(root: &Path) -> Vec<(String, f64, f64)> {
     let s = summary(root);
@@ -298,14 +277,14 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     // the parted 2-rank run; part 1: stopped while step 4 runs, before any trigger
     let t = std::time::Instant::now();
     let log_of = |r: &Path| std::fs::read_to_string(r.join("log.slmFoam")).unwrap();
-    let o = stopped_at_step(&parted, &yield_on, 4);
+    let o = run_with_sigterm_at_step(&parted, &yield_on, 4);
     assert_eq!(o.status.code(), Some(5), "part 1: expected exit 5 (interrupted):\n{}", text(&o));
     let first = summary(&parted)["steps_completed"].as_i64().unwrap();
     let log1 = log_of(&parted);
     assert!((5..7).contains(&first) && !log1.contains("Physics trigger: "), "part 1 completed {first} steps; its triggers: {:?}", log1.lines().filter(|l| l.starts_with("Physics trigger: ")).collect::<Vec<_>>());
     // part 2: continued, stopped while step 10 runs (the trigger's step: the checkpoint is
     // after it)
-    let o = stopped_at_step(&parted, &["--restart", "--mpi-yield", "on"], 10);
+    let o = run_with_sigterm_at_step(&parted, &["--restart", "--mpi-yield", "on"], 10);
     assert_eq!(o.status.code(), Some(5), "part 2: expected exit 5 (interrupted):\n{}", text(&o));
     let s2 = summary(&parted);
     let second = s2["steps_completed"].as_i64().unwrap();

@@ -654,3 +654,151 @@ fn the_coupling_trigger_fires_at_the_serial_time_on_two_cfd_ranks() {
     assert_eq!(kp, ks);
     assert_eq!(cp, cs, "cells painted on 2 ranks against serial");
 }
+
+/// `foil_with_a_falling_particle` with its particle made by a DEM script of its own and read
+/// from a bed (`read_restart`, as the main job reads its powder): a run whose DEM script
+/// makes particles cannot be continued (docs/run-control.md). The bed is written by slm-dem
+/// stand-alone (`DEM/in.liggghts_init`: the same sphere, place and velocity); the run reads
+/// `bed/restart.bed`. The DEM settings are the falling particle's.
+fn foil_with_a_falling_particle_from_a_bed(dir: &Path) -> PathBuf {
+    let root = foil_with_a_falling_particle(dir);
+    let dem = root.join("DEM");
+    let script = std::fs::read_to_string(dem.join("in.liggghts_run")).unwrap();
+    let (head, rest) = script.split_once("region domain").unwrap();
+    let (_, after_box) = rest.split_once("create_box 1 domain\n").unwrap();
+    let (settings, particle) = after_box.split_once("create_atoms").unwrap();
+    let (particle, coupled) = particle.split_once("fix integr all nve/sphere\n").unwrap();
+    let head = head.replace("variable slm_coupled index 0\n", "");
+    std::fs::write(
+        dem.join("in.liggghts_init"),
+        format!(
+            "variable bed_dir index bed\n{head}region domain{}create_box 1 domain\n{settings}create_atoms{particle}fix integr all nve/sphere\nrun 0\nwrite_restart ${{bed_dir}}/restart.bed\n",
+            rest.split_once("create_box").unwrap().0
+        ),
+    )
+    .unwrap();
+    std::fs::write(
+        dem.join("in.liggghts_run"),
+        format!("variable slm_coupled index 0\nvariable slm_continued index 0\n{head}read_restart bed/restart.bed\n{settings}fix integr all nve/sphere\n{coupled}"),
+    )
+    .unwrap();
+    std::fs::create_dir_all(dem.join("bed")).unwrap();
+    let mut c = std::process::Command::new(repo().join("target/release/slm-dem"));
+    let o = foam_env(&mut c)
+        .current_dir(&dem)
+        .args(["--case", root.to_str().unwrap(), "--script", "in.liggghts_init", "--log", "bed/log.in.liggghts_init"])
+        .output()
+        .unwrap();
+    assert!(o.status.success() && dem.join("bed/restart.bed").is_file(), "slm-dem {}:\n{}", dem.join("in.liggghts_init").display(), text(&o));
+    root
+}
+
+/// Triggers with a particle across `--restart` on 2 CFD ranks (issue 14 item 2, issue 11
+/// item 4): the falling particle (from its bed) to 0.5 ms, serial, on 2 CFD ranks straight
+/// through, and on 2 ranks stopped by SIGTERM while step 4 runs (after the driver's coupling
+/// trigger at 83 us, before the solidus at 0.356 ms) and while step 7 runs (after the
+/// solidus triggers and recoil's; the particle melts at the start of step 8 and evaporation
+/// fires right after, at 0.4 ms), then continued. The parted run must end as the
+/// uninterrupted 2-rank run: its trigger list term for term and time for time (the coupling
+/// carried by the driver, the others by slmFoam or fired again by the continued part), the
+/// same melt event, the steps before the second stop equal, after it the issue's bounds; the
+/// 2-rank run against serial: the same triggers within one CFD step, the same melt event.
+///
+/// Before the fix in slmFoam.C (alpha' remade from the restored painting), a stop after 8
+/// steps lost the particle's cells from the first step's trigger check: evaporation fired one
+/// CFD step late (4.00610e-4 s, 4939.9 K, against 4e-4 s, 4978.4 K), and the run's peak
+/// was 4895.0 K against 4823.5 K.
+#[test]
+fn a_falling_particle_on_two_cfd_ranks_stopped_and_continued_keeps_its_triggers_and_melt() {
+    let d = tempfile::Builder::new().prefix("slm-test-").tempdir().unwrap();
+    let serial = foil_with_a_falling_particle_from_a_bed(&d.path().join("serial"));
+    let whole = foil_with_a_falling_particle_from_a_bed(&d.path().join("whole"));
+    let parted = foil_with_a_falling_particle_from_a_bed(&d.path().join("parted"));
+    for root in [&serial, &whole, &parted] {
+        for e in ["endTime", "writeInterval"] {
+            set_entry(&root.join("CFD/system/controlDict"), e, "5e-4");
+        }
+    }
+    for root in [&whole, &parted] {
+        set_entry(&root.join("CFD/system/decomposeParDict"), "coeffs/n", "(2 1 1)");
+        // in couplingProperties, not --cfd-procs: the continued parts read the same count
+        set_entry(&root.join("CFD/constant/couplingProperties"), "cfdProcs", "2");
+    }
+    let t0 = std::time::Instant::now();
+    let o = run(&["run", serial.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "serial:\n{}", text(&o));
+    let o = run(&["run", whole.to_str().unwrap(), "--quiet", "--mpi-yield", "on"]);
+    assert!(o.status.success(), "2 ranks:\n{}", text(&o));
+    let t1 = std::time::Instant::now();
+    let o = run_with_sigterm_at_step(&parted, &["--mpi-yield", "on"], 4);
+    assert_eq!(o.status.code(), Some(5), "part 1:\n{}", text(&o));
+    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    let o = run_with_sigterm_at_step(&parted, &["--restart", "--mpi-yield", "on"], 7);
+    assert_eq!(o.status.code(), Some(5), "part 2:\n{}", text(&o));
+    let second = summary(&parted)["steps_completed"].as_i64().unwrap();
+    let o = run(&["run", parted.to_str().unwrap(), "--restart", "--quiet", "--mpi-yield", "on"]);
+    assert!(o.status.success(), "part 3:\n{}", text(&o));
+    let (wall_whole, wall_parted) = ((t1 - t0).as_secs_f64(), t1.elapsed().as_secs_f64());
+
+    let triggers = |r: &Path| -> Vec<(String, f64, f64)> {
+        summary(r)["plan"]["triggered"].as_array().unwrap().iter().map(|x| (x["term"].as_str().unwrap().to_string(), x["time"].as_f64().unwrap(), x["value"].as_f64().unwrap())).collect()
+    };
+    let melts = |r: &Path| -> Vec<i64> { summary(r)["steps"].as_array().unwrap().iter().map(|x| x["n_melted"].as_i64().unwrap()).collect() };
+    let sc = |r: &Path, k: &str| summary(r)["scene"][k].as_f64().unwrap_or_else(|| panic!("{}: scene.{k}", r.display()));
+    let (ts, tw, tp) = (triggers(&serial), triggers(&whole), triggers(&parted));
+    let (ms, mw, mp) = (melts(&serial), melts(&whole), melts(&parted));
+    let peak = |r: &Path| sc(r, "peak_metal_temperature");
+    let absorbed = |r: &Path| sc(r, "laser_energy_absorbed_j");
+    eprintln!(
+        "falling particle, stops after {first} and {second} steps; triggers serial {ts:?}\n 2 ranks {tw:?}\n parted {tp:?}\n melts {ms:?} / {mw:?} / {mp:?}; peak {} / {} / {} K; absorbed {:e} / {:e} / {:e} J; ledger {:e} / {:e} / {:e}; wall serial + 2 ranks {wall_whole:.0} s, parted {wall_parted:.0} s",
+        peak(&serial), peak(&whole), peak(&parted), absorbed(&serial), absorbed(&whole), absorbed(&parted),
+        sc(&serial, "energy_ledger_error"), sc(&whole, "energy_ledger_error"), sc(&parted, "energy_ledger_error")
+    );
+    assert_eq!(summary(&parted)["programs"]["slmFoam"]["ranks"], 2);
+    assert!((5..7).contains(&first) && (8..10).contains(&second), "stops after {first} and {second} steps");
+    let t_first = 5e-5 * first as f64;
+    let t_second = 5e-5 * second as f64;
+    let flow = tw.iter().find(|t| t.0 == "flow").expect("the flow never fired on 2 ranks");
+    let coupling = tw.iter().find(|t| t.0 == "coupling").expect("the coupling never fired on 2 ranks");
+    assert!(coupling.1 < t_first && flow.1 > t_first && flow.1 <= t_second, "the stops ({t_first} s, {t_second} s) are not around the flow's trigger {flow:?} and after the coupling's {coupling:?}");
+    assert!(ms.iter().sum::<i64>() == 1 && mw == ms && mp == mw, "melt events per step: serial {ms:?}, 2 ranks {mw:?}, parted {mp:?}");
+    // the parted run against the uninterrupted one. The triggers: their times equal and
+    // their values to 1e-9 (each fires from the fields of its step, and every step up to
+    // the second stop is the same solve: the checkpoint's fields at 17 digits, the LIGGGHTS
+    // restart's doubles, the last loads from state.json)
+    let tt = |l: &[(String, f64, f64)]| l.iter().map(|t| (t.0.clone(), t.1)).collect::<Vec<_>>();
+    assert_eq!(tt(&tp), tt(&tw), "the parted 2-rank run's triggers against the uninterrupted one's");
+    for (p, w) in tp.iter().zip(&tw) {
+        assert!((p.2 - w.2).abs() <= 1e-9 * w.2.abs().max(1e-30), "{}: value {} continued, {} uninterrupted", p.0, p.2, w.2);
+    }
+    let steps = |r: &Path| summary(r)["steps"].as_array().unwrap().clone();
+    let (sw, sp) = (steps(&whole), steps(&parted));
+    for k in 0..second as usize {
+        for key in ["peak_metal_temperature", "laser_absorbed_w", "max_metal_speed", "n_melted"] {
+            assert_eq!(sp[k][key], sw[k][key], "step {k}: {key} continued against uninterrupted");
+        }
+    }
+    // the steps after the second stop are not the same solve to round-off (2026-12-17: the
+    // largest metal speed of the first one 6.396 against 6.490 m/s, the absorbed power
+    // 2.1e-8 apart; docs/physics-auto.md, open): the issue's bounds there, absorbed and the
+    // ledger within 1 %, and the last step's peak within 0.5 % (the serial restart test's)
+    let last = |s: &[serde_json::Value]| s.last().unwrap()["peak_metal_temperature"].as_f64().unwrap();
+    eprintln!(
+        "after the second stop, continued / uninterrupted: first step max metal speed {} / {} m/s, absorbed {} / {} W; last step peak {} / {} K",
+        sp[second as usize]["max_metal_speed"], sw[second as usize]["max_metal_speed"], sp[second as usize]["laser_absorbed_w"], sw[second as usize]["laser_absorbed_w"], last(&sp), last(&sw)
+    );
+    assert!((last(&sp) - last(&sw)).abs() <= 0.005 * last(&sw), "last step's peak {} K continued, {} K uninterrupted", last(&sp), last(&sw));
+    assert!((absorbed(&parted) - absorbed(&whole)).abs() <= 0.01 * absorbed(&whole));
+    assert!(sc(&parted, "energy_ledger_error").abs() < 0.01 && sc(&whole, "energy_ledger_error").abs() < 0.01);
+    // 2 ranks against serial: the same terms, each within the serial CFD step that ends at
+    // its time (the driver's coupling trigger from the DEM's states alone: equal)
+    assert_eq!(tw.iter().map(|t| &t.0).collect::<Vec<_>>(), ts.iter().map(|t| &t.0).collect::<Vec<_>>());
+    let log = std::fs::read_to_string(serial.join("log.slmFoam")).unwrap();
+    let times: Vec<f64> = log.lines().filter_map(|l| l.strip_prefix("Time = ")?.trim().parse().ok()).collect();
+    for (w, s) in tw.iter().zip(&ts) {
+        let k = times.iter().position(|&t| t >= s.1 * (1.0 - 1e-9)).unwrap_or(times.len() - 1);
+        let step = times[k] - if k > 0 { times[k - 1] } else { 0.0 };
+        assert!((w.1 - s.1).abs() <= step * (1.0 + 1e-6), "{}: {} s on 2 ranks, {} s serial (step {step} s)", w.0, w.1, s.1);
+    }
+    assert!((peak(&whole) - peak(&serial)).abs() <= 0.01 * peak(&serial), "peak {} K on 2 ranks, {} K serial", peak(&whole), peak(&serial));
+}
