@@ -779,9 +779,11 @@ fn a_falling_particle_on_two_cfd_ranks_stopped_and_continued_keeps_its_triggers_
         }
     }
     // the steps after the second stop are not the same solve to round-off (2026-12-17: the
-    // largest metal speed of the first one 6.396 against 6.490 m/s, the absorbed power
-    // 2.1e-8 apart; docs/physics-auto.md, open): the bounds there, absorbed and the
-    // ledger within 1 %, and the last step's peak within 0.5 % (the serial restart test's)
+    // largest metal speed of the first one, where the particle melts, 6.396 against 6.490
+    // m/s, the absorbed power 2.1e-8 apart; serial and 2 ranks differ there by 9.29 against
+    // 6.49 m/s from 1e-11 the step before; docs/physics-auto.md, open): the bounds
+    // there, absorbed and the ledger within 1 %, and the last step's peak within 0.5 % (the
+    // serial restart test's)
     let last = |s: &[serde_json::Value]| s.last().unwrap()["peak_metal_temperature"].as_f64().unwrap();
     eprintln!(
         "after the second stop, continued / uninterrupted: first step max metal speed {} / {} m/s, absorbed {} / {} W; last step peak {} / {} K",
