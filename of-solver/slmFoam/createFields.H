@@ -155,6 +155,7 @@ isoAdvection advector(alpha1, phi, U);
 // energy, momentum sources (keep last: they need T and the mixture)
 #include "createCouplingFields.H"
 #include "createHeatFields.H"
+#include "peakTemperature.H"
 #include "createMomentumSources.H"
 
 // The flow waiting for the solidus (physics.auto): its fields are built above

@@ -63,6 +63,8 @@ if (coupling.active())
     watch.sample(alpha1, voidfraction, U, T, p_rgh);
 }
 
+updatePeakTemperature();
+
 // a step the watchdog stopped is not written: the last time written stays good
 if (!watch.tripped())
 {
