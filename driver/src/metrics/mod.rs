@@ -26,8 +26,8 @@ pub struct TrackFigures {
     pub end: [f64; 2],
     pub track_width: Option<Stats>,
     pub track_height: Option<Stats>,
-    /// Deepest melt (T at or above the liquidus) below the original substrate surface over
-    /// the written time folders, m; 0 when the melt never went below it.
+    /// Deepest melt below the original substrate surface over the whole run, m (the melt
+    /// envelope's pool bottom, `MeltEnvelope`); 0 when the melt never went below it.
     pub remelt_depth: Option<f64>,
     pub ripple_wavelength: Option<f64>,
     pub ripple_amplitude: Option<f64>,
@@ -48,6 +48,9 @@ pub struct TrackMetrics {
     pub time: f64,
     /// Time folders searched for the remelt depth.
     pub times_searched: usize,
+    /// What the remelt depth saw: "Tpeak" (slmFoam's per-cell running maximum, every time
+    /// step) or "written times" (a run without Tpeak: only the written time folders).
+    pub remelt_source: &'static str,
     pub tracks: Vec<TrackFigures>,
     /// Between neighbouring tracks i, i+1: the deepest melt below the original substrate
     /// in the strip both tracks' mean widths cover (None: they do not overlap).
@@ -171,16 +174,31 @@ pub fn reconstruct_all(env: &Environment, case: &Case) -> Result<(), String> {
     if case.cfd_procs < 2 || !case.cfd.join("processor0").is_dir() {
         return Ok(());
     }
-    reconstruct_par(env, case, "-newTimes")
+    reconstruct_par(env, case, "-newTimes")?;
+    // A time reconstructed before Tpeak was read here (an older slm-couple's report on this
+    // case) is not new: its Tpeak, which the remelt depth reads, is reconstructed on its own.
+    if let Some((t, dir)) = time_dirs(&case.cfd).into_iter().rev().find(|(_, p)| p.join("alpha.metal").is_file()) {
+        let name = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if !dir.join("Tpeak").is_file() && case.cfd.join("processor0").join(&name).join("Tpeak").is_file() {
+            return reconstruct_fields(env, case, &["-time", &name], "(Tpeak)").map_err(|e| format!("{e} (Tpeak at t = {t:e})"));
+        }
+    }
+    Ok(())
 }
 
 /// OpenFOAM's reconstructPar on the CFD case at `times` (its time option: -newTimes,
 /// -latestTime), only the fields the metrics and the post-run pictures read; its output's
 /// tail in the error when it fails.
 pub fn reconstruct_par(env: &Environment, case: &Case, times: &str) -> Result<(), String> {
+    reconstruct_fields(env, case, &[times], "(alpha.metal voidfraction T Tpeak)")
+}
+
+fn reconstruct_fields(env: &Environment, case: &Case, time_args: &[&str], fields: &str) -> Result<(), String> {
+    let times = time_args.join(" ");
     let out = env
         .foam_command(&env.foam_tool("reconstructPar"), &case.cfd)
-        .args([times, "-fields", "(alpha.metal voidfraction T)", "-case"])
+        .args(time_args)
+        .args(["-fields", fields, "-case"])
         .arg(&case.cfd)
         .output()
         .map_err(|e| format!("cannot run reconstructPar: {e}"))?;
@@ -205,8 +223,8 @@ pub struct Inputs {
     pub gap_level: f64,
     pub cell: [f64; 3],
     pub paths: Vec<particles::Path>,
-    /// Per time folder (t, deepest liquid cell's depth below z0 per column; NaN none).
-    pub melt_depths: Vec<(f64, Vec<f64>)>,
+    /// The highest metal temperature per cell over the run (None: no liquidus or no T).
+    pub melt: Option<MeltEnvelope>,
     /// Per time folder, the melt pool's size (the pool-vs-time picture).
     pub pool_history: Vec<PoolAt>,
     /// y-z sections of the last time folder across the first track (the cross-section picture).
@@ -242,6 +260,46 @@ pub struct Section {
 /// Fractions of the first track's length where the cross-sections are taken.
 pub const SECTION_FRACTIONS: [f64; 3] = [0.25, 0.5, 0.75];
 
+/// The melt envelope: per cell the highest temperature it had while it held metal (alpha'
+/// >= 0.5), K, 0 where it never did. From slmFoam's `Tpeak` (a running maximum over every
+/// time step, written with the fields) where the run has it, raised by every written time's
+/// metal T (`raise_envelope`); an older run without Tpeak has only its written times.
+/// The remelt depth is this envelope's pool bottom (`deepest_melt`): the pool measure of
+/// the history (`fields::pool_extent`) applied to the envelope, so that it is never above
+/// any written time's pool bottom and equals the deepest of them when a write caught the
+/// pool at its deepest.
+pub struct MeltEnvelope {
+    pub centres: std::sync::Arc<Vec<[f64; 3]>>,
+    /// Each cell's column (`Columns::columns` index, = the height map's `iy * nx + ix`).
+    pub column_of: Vec<usize>,
+    pub peak: Vec<f64>,
+    pub liquidus: f64,
+    /// The original substrate surface (mean of the first written time's metal heights), m.
+    pub surface: f64,
+    pub source: &'static str,
+    /// Written time folders read.
+    pub times: usize,
+}
+
+/// Raise the envelope `peak` by one time's T where the cell holds metal (alpha' >= 0.5,
+/// `fields::metal_fraction`), as slmFoam's Tpeak does every time step.
+pub fn raise_envelope(peak: &mut [f64], temp: &[f64], metal: &[f64]) {
+    for ((p, t), a) in peak.iter_mut().zip(temp).zip(metal) {
+        if *a >= 0.5 && *t > *p {
+            *p = *t;
+        }
+    }
+}
+
+/// The deepest melt below the original substrate surface among the columns `keep` selects,
+/// m: the envelope's pool (`fields::pool_extent` on the cells of those columns that ever
+/// held metal) and its interpolated bottom below `surface`; 0 when it stays above it or
+/// nothing there reached the liquidus.
+pub fn deepest_melt(env: &MeltEnvelope, keep: &dyn Fn(usize) -> bool) -> f64 {
+    let ever: Vec<f64> = env.peak.iter().zip(&env.column_of).map(|(p, &k)| if *p > 0.0 && k != usize::MAX && keep(k) { 1.0 } else { 0.0 }).collect();
+    crate::fields::pool_extent(&env.centres[..], &env.peak, &ever, env.liquidus).map_or(0.0, |p| p.depth_below(env.surface))
+}
+
 /// The pool's size from one time folder's fields (see `PoolAt`); `surface` is the original
 /// substrate surface's height.
 pub fn pool_at(t: f64, centres: &[[f64; 3]], temp: &[f64], metal: &[f64], liquidus: f64, surface: f64) -> PoolAt {
@@ -274,23 +332,31 @@ pub fn read_inputs(env: &Environment, case: &Case) -> Result<Option<Inputs>, Str
         (Some(ts), Some(t)) => cols.columns.iter().map(|c| c.iter().any(|&i| a_last[i] > 0.5 && t[i] >= ts)).collect(),
         _ => vec![false; cols.columns.len()],
     };
-    let mut melt_depths = Vec::new();
     let mut pool_history = Vec::new();
     let z0_finite: Vec<f64> = z0.iter().copied().filter(|v| v.is_finite()).collect();
     let surface = z0_finite.iter().sum::<f64>() / z0_finite.len().max(1) as f64;
+    let mut melt = None;
     if let Some(tl) = liquidus {
+        // slmFoam's running maximum (every time step) where the run wrote it; each written
+        // time's metal T as well, which is all an older run without Tpeak has
+        let tpeak = read_scalar(&last.join("Tpeak"), n);
+        let source = if tpeak.is_some() { "Tpeak" } else { "written times" };
+        let mut peak = tpeak.unwrap_or_else(|| vec![0.0; n]);
+        let mut searched = 0;
         for (t, dir) in &times {
             let (Some(temp), Some(a)) = (read_scalar(&dir.join("T"), n), read_scalar(&dir.join("alpha.metal"), n)) else { continue };
-            let d: Vec<f64> = cols
-                .columns
-                .iter()
-                .zip(&z0)
-                .map(|(c, z0)| c.iter().filter(|&&i| temp[i] >= tl && a[i] > 0.5).map(|&i| z0 - (cols.z[i] - 0.5 * cell[2])).fold(f64::NAN, f64::max))
-                .collect();
             let metal = crate::fields::metal_fraction(&a, read_scalar(&dir.join("voidfraction"), n).as_deref());
             pool_history.push(pool_at(*t, &centres[..], &temp, &metal, tl, surface));
-            melt_depths.push((*t, d));
+            raise_envelope(&mut peak, &temp, &metal);
+            searched += 1;
         }
+        let mut column_of = vec![usize::MAX; n];
+        for (k, c) in cols.columns.iter().enumerate() {
+            for &i in c {
+                column_of[i] = k;
+            }
+        }
+        melt = Some(MeltEnvelope { centres: centres.clone(), column_of, peak, liquidus: tl, surface, source, times: searched });
     }
     let sections = match read_scalar(&last.join("T"), n) {
         Some(temp) => sections(&cols, &path, &a_last, &temp),
@@ -303,7 +369,7 @@ pub fn read_inputs(env: &Environment, case: &Case) -> Result<Option<Inputs>, Str
     let powder_volume: f64 = rows.iter().filter(|r| r.t <= t0).map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.radius.powi(3)).sum();
     let threshold = 0.5 * cell[2];
     let gap_level = if area > 0.0 && powder_volume > 0.0 { powder_volume / area } else { threshold };
-    Ok(Some(Inputs { map: HeightMap { xs: cols.xs.clone(), ys: cols.ys.clone(), h, z0, molten }, path, time, threshold, gap_level, cell, paths, melt_depths, pool_history, sections }))
+    Ok(Some(Inputs { map: HeightMap { xs: cols.xs.clone(), ys: cols.ys.clone(), h, z0, molten }, path, time, threshold, gap_level, cell, paths, melt, pool_history, sections }))
 }
 
 /// The y-z sections at `SECTION_FRACTIONS` of the first track's length (x of the nearest
@@ -381,13 +447,7 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
             .min_by(|a, b| a.1 .1.abs().total_cmp(&b.1 .1.abs()))
             .map(|(i, (_, n))| (i, n))
     };
-    let deepest = |keep: &dyn Fn(usize) -> bool| -> Option<f64> {
-        if inp.melt_depths.is_empty() {
-            return None;
-        }
-        let d = inp.melt_depths.iter().flat_map(|(_, d)| d.iter().enumerate().filter(|(k, _)| keep(*k)).map(|(_, v)| *v)).fold(f64::NAN, f64::max);
-        Some(if d.is_finite() { d.max(0.0) } else { 0.0 })
-    };
+    let deepest = |keep: &dyn Fn(usize) -> bool| -> Option<f64> { inp.melt.as_ref().filter(|m| m.times > 0).map(|m| deepest_melt(m, keep)) };
     let mut tracks = Vec::new();
     for (i, (seg, t)) in inp.path.segments.iter().zip(&surfaces).enumerate() {
         let sticking = inp
@@ -430,7 +490,8 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
     (
         TrackMetrics {
             time: inp.time,
-            times_searched: inp.melt_depths.len(),
+            times_searched: inp.melt.as_ref().map_or(0, |m| m.times),
+            remelt_source: inp.melt.as_ref().map_or("none", |m| m.source),
             tracks,
             overlap_remelt_depth,
             particles: counts,
@@ -559,6 +620,20 @@ mod tests {
             }
         }
         let n = h.len();
+        // The substrate's cells, z -40..0 um, as the melt envelope: in a molten column the peak
+        // T falls linearly with depth through the liquidus at z = -depth (400 K per cell, so
+        // the projection is that line where it crosses), elsewhere 1000 K.
+        let (tl, grad) = (1923.0, 1e8);
+        let (mut centres, mut column_of, mut peak) = (Vec::new(), Vec::new(), Vec::new());
+        for kz in 0..10 {
+            let z = -40e-6 + (kz as f64 + 0.5) * d;
+            for (k, dep) in depth.iter().enumerate() {
+                centres.push([xs[k % nx], ys[k / nx], z]);
+                column_of.push(k);
+                peak.push(if dep.is_finite() { tl + grad * (z + dep) } else { 1000.0 });
+            }
+        }
+        let melt = MeltEnvelope { centres: std::sync::Arc::new(centres), column_of, peak, liquidus: tl, surface: 0.0, source: "Tpeak", times: 1 };
         let map = HeightMap { xs: xs.clone(), ys: ys.clone(), h, z0: vec![0.0; n], molten: vec![false; n] };
         let segs: Vec<Segment> = axes.iter().map(|a| Segment { start: [20e-6, *a], end: [380e-6, *a] }).collect();
         // One particle of 10 um radius beside the first track's outer edge (y = 50 um), its
@@ -572,7 +647,7 @@ mod tests {
             gap_level: 10e-6,
             cell: [d, d, d],
             paths: vec![p(1, 39e-6), p(2, 345e-6)],
-            melt_depths: vec![(1e-4, depth)],
+            melt: Some(melt),
             pool_history: vec![],
             sections: vec![],
         };
@@ -582,13 +657,62 @@ mod tests {
         // from their axes on the shared sides: 40 + 50 and 40 + 40 um.
         let w: Vec<f64> = m.tracks.iter().map(|t| t.track_width.unwrap().mean).collect();
         assert!((w[0] - 90e-6).abs() <= d && (w[1] - 80e-6).abs() <= d && (w[2] - 90e-6).abs() <= d, "{w:?}");
-        assert!((m.tracks[0].remelt_depth.unwrap() - 12e-6).abs() < 1e-12);
-        assert!((m.tracks[1].remelt_depth.unwrap() - 20e-6).abs() < 1e-12);
+        assert!((m.tracks[0].remelt_depth.unwrap() - 12e-6).abs() < 1e-12, "{:?}", m.tracks[0].remelt_depth);
+        assert!((m.tracks[1].remelt_depth.unwrap() - 20e-6).abs() < 1e-12, "{:?}", m.tracks[1].remelt_depth);
+        assert!((m.tracks[2].remelt_depth.unwrap() - 20e-6).abs() < 1e-12, "{:?}", m.tracks[2].remelt_depth);
         assert_eq!(m.tracks[0].sticking_particles, 1);
         assert_eq!(m.particles.sticking_particles, 1);
         assert_eq!(m.tracks.iter().map(|t| t.discontinuities.count).sum::<usize>(), 0);
         assert_eq!(m.overlap_remelt_depth.len(), 2);
         assert!((m.overlap_remelt_depth[1].unwrap() - 20e-6).abs() < 1e-12, "{:?}", m.overlap_remelt_depth);
+    }
+
+    #[test]
+    fn remelt_depth_is_the_deepest_melt_of_the_run_not_of_the_written_times() {
+        // A column of 2 um cells, z -40..20 um, metal below z = 0 (the substrate surface),
+        // 3 x 3 columns. The melt's peak T falls 300 K per cell (1.5e8 K/m) through the
+        // liquidus (1923 K) at a depth D: written time 1 caught it at D = 12 um, the pool then
+        // went down to 20 um between the writes, and at the last write (time 2) only 4 um
+        // below the surface was still molten. slmFoam's Tpeak held every step's highest
+        // metal T: the line through 1923 K at 20 um, capped by nothing. Known answers: the
+        // pool history's depths 12 and 4 um, the remelt depth 20 um from Tpeak, and from the
+        // written times alone (an older run) the deepest of the history, 12 um. The hot gas
+        // above the metal (3000 K) is never melt.
+        let (d, tl, grad) = (2e-6, 1923.0, 1.5e8);
+        let mut centres = Vec::new();
+        let mut column_of = Vec::new();
+        for kz in 0..30 {
+            for k in 0..9 {
+                centres.push([(k % 3) as f64 * d + 0.5 * d, (k / 3) as f64 * d + 0.5 * d, -40e-6 + (kz as f64 + 0.5) * d]);
+                column_of.push(k);
+            }
+        }
+        let n = centres.len();
+        let metal: Vec<f64> = centres.iter().map(|c| if c[2] < 0.0 { 1.0 } else { 0.0 }).collect();
+        let at = |depth: f64| -> Vec<f64> { centres.iter().map(|c| if c[2] < 0.0 { (tl + grad * (c[2] + depth)).max(300.0) } else { 3000.0 }).collect() };
+        let (t1, t2) = (at(12e-6), at(4e-6));
+        let mut tpeak = at(20e-6);
+        for (p, a) in tpeak.iter_mut().zip(&metal) {
+            if *a < 0.5 {
+                *p = 0.0; // slmFoam: 0 where a cell never held metal
+            }
+        }
+        let history: Vec<PoolAt> = [(1e-4, &t1), (2e-4, &t2)].iter().map(|(t, temp)| pool_at(*t, &centres, temp, &metal, tl, 0.0)).collect();
+        assert!((history[0].depth - 12e-6).abs() < 1e-12 && (history[1].depth - 4e-6).abs() < 1e-12, "{history:?}");
+        let envelope = |start: Vec<f64>, source| {
+            let mut peak = start;
+            for temp in [&t1, &t2] {
+                raise_envelope(&mut peak, temp, &metal);
+            }
+            MeltEnvelope { centres: std::sync::Arc::new(centres.clone()), column_of: column_of.clone(), peak, liquidus: tl, surface: 0.0, source, times: 2 }
+        };
+        let with_tpeak = deepest_melt(&envelope(tpeak, "Tpeak"), &|_| true);
+        assert!((with_tpeak - 20e-6).abs() < 1e-12, "remelt depth from Tpeak {with_tpeak:e}, expected 20 um");
+        let written = deepest_melt(&envelope(vec![0.0; n], "written times"), &|_| true);
+        let deepest_written = history.iter().map(|p| p.depth).fold(0.0, f64::max);
+        assert!((written - deepest_written).abs() < 1e-12 && (written - 12e-6).abs() < 1e-12, "from the written times {written:e}, the history's deepest {deepest_written:e}");
+        // a column the track does not own sees nothing
+        assert_eq!(deepest_melt(&envelope(at(20e-6), "Tpeak"), &|_| false), 0.0);
     }
 }
 
@@ -625,7 +749,7 @@ mod definition_pictures {
             p(4, [120e-6, 60e-6, 12e-6], [125e-6, 60e-6, 12e-6], true),
             p(5, [280e-6, 90e-6, 12e-6], [290e-6, 95e-6, 45e-6], true),
         ];
-        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.0, starts: vec![0.0], hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt_depths: vec![], pool_history: vec![], sections: vec![] };
+        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.0, starts: vec![0.0], hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt: None, pool_history: vec![], sections: vec![] };
         let (m, surfaces, classes) = compute(&inp);
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/pictures/track-metrics");
         std::fs::create_dir_all(&dir).unwrap();

@@ -457,7 +457,7 @@ mod side_by_side_tests {
             gap_level: 10e-6,
             cell: [d; 3],
             paths: vec![],
-            melt_depths: vec![],
+            melt: None,
             pool_history: vec![],
             sections: vec![],
         }
