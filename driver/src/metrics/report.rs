@@ -53,7 +53,8 @@ pub fn lines(m: &TrackMetrics) -> Vec<String> {
         let k = i + 1;
         out.push(format!("track {k} track_width: {}", st(t.track_width)));
         out.push(format!("track {k} track_height: {}", st(t.track_height)));
-        out.push(format!("track {k} remelt_depth: {}", o(t.remelt_depth)));
+        let from = if m.remelt_source == "Tpeak" { String::new() } else { format!(" (the {} written times only: no Tpeak)", m.times_searched) };
+        out.push(format!("track {k} remelt_depth: {}{from}", o(t.remelt_depth)));
         out.push(format!("track {k} ripple_wavelength: {}  ripple_amplitude: {}", o(t.ripple_wavelength), o(t.ripple_amplitude)));
         out.push(format!("track {k} roughness_sa: {}  roughness_sq: {}", o(t.roughness_sa), o(t.roughness_sq)));
         out.push(format!("track {k} discontinuities: {} gaps, {:.4e} m in all", t.discontinuities.count, t.discontinuities.total_length));
@@ -176,7 +177,11 @@ pub fn markdown(env: &Environment, case: &Case, m: &TrackMetrics, pics: &[PathBu
     for (k, v) in scene_rows(env, case) {
         let _ = writeln!(s, "| {k} | {v} |");
     }
-    let _ = writeln!(s, "\n## Track metrics (fields at t = {:e} s; remelt depth over {} time folders)\n", m.time, m.times_searched);
+    let remelt_from = match m.remelt_source {
+        "Tpeak" => "remelt depth over every time step (Tpeak)".to_string(),
+        _ => format!("remelt depth over {} written time folders only: no Tpeak in the fields", m.times_searched),
+    };
+    let _ = writeln!(s, "\n## Track metrics (fields at t = {:e} s; {remelt_from})\n", m.time);
     let _ = writeln!(s, "| track | width mean / std / min (um) | height mean / std / min (um) | remelt depth (um) | ripple wavelength / amplitude (um) | Sa / Sq (um) | gaps: count, length (um) | sticking |");
     let _ = writeln!(s, "| --- | --- | --- | --- | --- | --- | --- | --- |");
     let st = |x: Option<super::surface::Stats>| x.map_or("-".into(), |x| format!("{:.1} / {:.1} / {:.1}", x.mean * 1e6, x.std * 1e6, x.min * 1e6));

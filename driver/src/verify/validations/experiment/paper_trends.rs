@@ -57,7 +57,9 @@ const QUICK_CELL: f64 = 16e-6; // m
 const QUICK_POWER_DOMAIN: [[f64; 2]; 3] = [[0.0, 4.0e-4], [0.0, 3.2e-4], [-1.28e-4, 1.28e-4]];
 const QUICK_POWER_PATH: &str = "{ type line; start (1e-4 1.6e-4); end (3e-4 1.6e-4); speed 0.6; }";
 const QUICK_POWER_END: f64 = 6.4e-4; // s: the track ends at 3.33e-4 s; 32 coupling steps of 2e-5 s
-const QUICK_POWER_WRITE: f64 = 4e-5; // s: the remelt depth is the deepest melt over the writes
+// s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
+// since 2026-12-17; before, the deepest melt over these writes)
+const QUICK_POWER_WRITE: f64 = 4e-5;
 /// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
 /// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track
 /// (the tutorial's 6.2e-4 s leaves it 20 us: molten, as the power scene's 67 us left its
@@ -223,13 +225,14 @@ fn print_metrics(r: &Run) {
     for (i, t) in tracks.iter().enumerate() {
         let g = |k: &str| t[k].as_f64().or_else(|| t[k]["mean"].as_f64()).map_or("none".to_string(), fmt_m);
         println!(
-            "{} track {}: width {} (min {}), height {}, remelt depth {}, ripple {} / {}, Sa {}, Sq {}, gaps {} ({}), sticking {}, molten stations {}",
+            "{} track {}: width {} (min {}), height {}, remelt depth {} ({}), ripple {} / {}, Sa {}, Sq {}, gaps {} ({}), sticking {}, molten stations {}",
             r.label,
             i + 1,
             g("track_width"),
             t["track_width"]["min"].as_f64().map_or("none".into(), fmt_m),
             g("track_height"),
             g("remelt_depth"),
+            r.summary["track_metrics"]["remelt_source"].as_str().unwrap_or("written times"),
             g("ripple_wavelength"),
             g("ripple_amplitude"),
             g("roughness_sa"),
