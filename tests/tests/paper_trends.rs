@@ -1,6 +1,6 @@
 //! Issue 12, test (b): `slm-couple validate paper-power-trend --quick`: the paper's single
 //! track (tutorials/paper/singleTrack on 16 um cells, its 0.2 mm track on a 0.4 x 0.32 mm bed,
-//! 307 us of cooling after the beam, slmFoam on one rank) at 150 and 300 W; track width,
+//! 367 us of cooling after the beam, slmFoam on one rank) at 150 and 300 W; track width,
 //! remelt depth and track height each grow with power (a strict comparison of the track
 //! metrics in summary.json). Test (c): `validate paper-hatch-trend --quick` (multiTrack at
 //! 175 and 105 um hatch, 16 um cells, 280 us of cooling): the gaps' length and the sticking

@@ -47,23 +47,27 @@ const PAPER_HATCH: &str = "Yu & Zhao, section 3.2 (Fig. 5): at 125 % hatch disco
 const QUICK_CELL: f64 = 16e-6; // m
 /// The quick power scene: x 0..0.4 mm, y 0..0.32 mm, z -0.128..0.128 mm (25 x 20 x 16 =
 /// 8,000 cells); the tutorial's track, x 0.1 -> 0.3 mm (0.2 mm, 3.33e-4 s at 0.6 m/s), along
-/// y = 0.16 mm, then 307 us without the beam for the metal behind the pool to solidify. At
+/// y = 0.16 mm, then 367 us without the beam for the metal behind the pool to solidify. At
 /// 8 um cells the 300 W pool was as wide as the tutorial's 0.2 mm domain after 160 us
 /// (docs/paper-studies.md): the bed is widened to 0.32 mm. A longer track (0.4 mm, 12,800
 /// cells) costs more per us than cooling does (the melt's speed sets the step while the
 /// beam is on). Cooling: the earlier 67 us (endTime 4e-4 s) left 338 metal cells at or
 /// above the solidus at 300 W, down from 467 at 3.5e-4 s (129 per 50 us): some 130 us more
 /// at that rate, so 6.4e-4 s leaves about twice that (the rate falls as the bed warms).
+/// 6.4e-4 s still left 9 metal cells at or above the solidus at 300 W (5 of the 11 stations
+/// mushy, left out of the height); at 6.8e-4 s none (the same scene run on, 2026-12-17):
+/// 7e-4 s, so that both powers are measured on all 11 stations. The crests did not move
+/// (within 0.1 um from 6.4e-4 to 7e-4 s): only which stations count changed.
 const QUICK_POWER_DOMAIN: [[f64; 2]; 3] = [[0.0, 4.0e-4], [0.0, 3.2e-4], [-1.28e-4, 1.28e-4]];
 const QUICK_POWER_PATH: &str = "{ type line; start (1e-4 1.6e-4); end (3e-4 1.6e-4); speed 0.6; }";
-const QUICK_POWER_END: f64 = 6.4e-4; // s: the track ends at 3.33e-4 s; 32 coupling steps of 2e-5 s
+const QUICK_POWER_END: f64 = 7e-4; // s: the track ends at 3.33e-4 s; 35 coupling steps of 2e-5 s
 // s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
 // since 2026-12-17; before, the deepest melt over these writes)
 const QUICK_POWER_WRITE: f64 = 4e-5;
 /// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
 /// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track
 /// (the tutorial's 6.2e-4 s leaves it 20 us: molten, as the power scene's 67 us left its
-/// track; 280 us is near the 307 us the power scene gives 300 W, more than 200 W should need).
+/// track; 280 us is near the 307 us the power scene first gave 300 W, more than 200 W should need).
 const QUICK_HATCH_END: f64 = 8.8e-4; // s: the third track ends at 6.0e-4 s
 const POWERS: [f64; 2] = [150.0, 300.0];
 const HATCHES: [(f64, &str); 2] = [(1.75e-4, "125 %"), (1.05e-4, "75 %")];
