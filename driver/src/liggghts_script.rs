@@ -91,8 +91,9 @@ pub fn restart_files(script: &Path) -> Result<Vec<(usize, String)>, CaseError> {
 }
 
 /// Can a run with this script be continued from a LIGGGHTS restart? Its particles must
-/// come from `read_restart` (slm-dem reads the checkpoint's restart there instead); a
-/// script that creates particles itself would create them again.
+/// come from `read_restart` or from a plain `read_data FILE` (slm-dem reads the checkpoint's
+/// restart on that line instead); a script that creates particles otherwise would create
+/// them again.
 pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
     let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
         file: script.to_path_buf(),
@@ -102,10 +103,13 @@ pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
     let creates: Vec<String> = lines
         .iter()
         .filter_map(|(n, l)| {
-            let w: Vec<&str> = l.split_whitespace().collect();
+            let w: Vec<&str> = l.split('#').next().unwrap_or("").split_whitespace().collect();
             let what = match w.as_slice() {
                 ["create_atoms", ..] => "create_atoms",
-                ["read_data", ..] => "read_data",
+                // `read_data FILE` alone is the particles' source, as read_restart is; with
+                // keywords (add, offset, ...) its meaning would not carry to read_restart
+                ["read_data", _] => return None,
+                ["read_data", ..] => "read_data with keywords",
                 ["read_dump", ..] => "read_dump",
                 ["fix", _, _, style, ..] if style.starts_with("insert/") => "an insertion fix",
                 _ => return None,
@@ -113,15 +117,18 @@ pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
             Some(format!("line {n}: {what}"))
         })
         .collect();
-    let reads = lines.iter().any(|(_, l)| l.split_whitespace().next() == Some("read_restart"));
+    let reads = lines.iter().any(|(_, l)| {
+        let w: Vec<&str> = l.split('#').next().unwrap_or("").split_whitespace().collect();
+        matches!(w.as_slice(), ["read_restart", ..] | ["read_data", _])
+    });
     if !creates.is_empty() || !reads {
         return Err(CaseError::File {
             file: script.to_path_buf(),
             message: format!(
                 "this DEM script cannot be continued from a checkpoint: {}; a continued run reads the \
-                 checkpoint's LIGGGHTS restart where the script says read_restart, so its particles must come from \
-                 read_restart alone (docs/run-control.md)",
-                if creates.is_empty() { "it has no read_restart".to_string() } else { format!("it creates particles ({})", creates.join(", ")) }
+                 checkpoint's LIGGGHTS restart where the script says read_restart or read_data FILE, so its particles \
+                 must come from one of those alone (docs/run-control.md)",
+                if creates.is_empty() { "it has neither read_restart nor read_data".to_string() } else { format!("it creates particles ({})", creates.join(", ")) }
             ),
         });
     }
@@ -166,6 +173,13 @@ mod tests {
         assert!(e.contains("line 2: an insertion fix") && e.contains("read_restart"), "{e}");
         std::fs::write(&p, "read_restart a\ncreate_atoms 1 single 0 0 0\n").unwrap();
         assert!(check_continuable(&p).unwrap_err().to_string().contains("line 2: create_atoms"));
+        // the paper tutorials' bed: a plain read_data is the particles' source
+        std::fs::write(&p, "boundary f f f\nread_data bed/bed.data # the bed\n").unwrap();
+        assert!(check_continuable(&p).is_ok());
+        std::fs::write(&p, "read_data bed/bed.data add append\n").unwrap();
+        assert!(check_continuable(&p).unwrap_err().to_string().contains("line 1: read_data with keywords"));
+        std::fs::write(&p, "region box block 0 1 0 1 0 1\n").unwrap();
+        assert!(check_continuable(&p).unwrap_err().to_string().contains("neither read_restart nor read_data"));
     }
 }
 

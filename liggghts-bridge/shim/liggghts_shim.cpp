@@ -549,8 +549,9 @@ int slm_lig_restart_from(slm_lig *h, const char *file)
 namespace
 {
 
-// The script with every `read_restart ...` line replaced by `read_restart <file>` (the
-// newlines kept); "" in err if it has none.
+// The script with every `read_restart ...` line, and every plain `read_data FILE` line (the
+// particles' source of a bed written as data), replaced by `read_restart <file>` (the
+// newlines kept); err is set if it has neither.
 std::string substituteRestart(FILE *fp, const std::string &file, const char *path, std::string &err)
 {
     std::string out;
@@ -565,7 +566,14 @@ std::string substituteRestart(FILE *fp, const std::string &file, const char *pat
             if (!feof(fp)) continue;
         }
         char word[16] = {0};
-        if (sscanf(line.c_str(), " %15s", word) == 1 && strcmp(word, "read_restart") == 0)
+        char arg[4096] = {0};
+        char more[16] = {0};
+        const std::string code = line.substr(0, line.find('#'));
+        const int nw = sscanf(code.c_str(), " %15s %4095s %15s", word, arg, more);
+        const bool readsRestart = nw >= 1 && strcmp(word, "read_restart") == 0;
+        // read_data with keywords (add, offset, ...) is not a bed source: the driver refuses it
+        const bool readsData = nw == 2 && strcmp(word, "read_data") == 0;
+        if (readsRestart || readsData)
         {
             const bool nl = !line.empty() && line.back() == '\n';
             line = "read_restart " + file + (nl ? "\n" : "");
@@ -576,7 +584,7 @@ std::string substituteRestart(FILE *fp, const std::string &file, const char *pat
     }
     if (n == 0)
     {
-        err = std::string(path) + ": has no read_restart line, so it cannot be continued from the restart "
+        err = std::string(path) + ": has no read_restart or read_data line, so it cannot be continued from the restart "
             + file + " (a script that creates its particles itself cannot)";
     }
     return out;

@@ -44,8 +44,9 @@ int slm_lig_open(int32_t comm_f, const char *log_file, int screen_to_stdout, slm
 int slm_lig_file(slm_lig *h, const char *path);
 
 /* Continue from a restart file: in the next slm_lig_file, every line whose first word is
- * `read_restart` reads `file` instead (the line count stays, so errors name the script's
- * lines). A script without read_restart is then refused. NULL or "": no substitution. */
+ * `read_restart`, and every plain `read_data FILE` line, becomes `read_restart file` (the
+ * line count stays, so errors name the script's lines). A script with neither is then
+ * refused. NULL or "": no substitution. */
 int slm_lig_restart_from(slm_lig *h, const char *file);
 
 /* One LIGGGHTS command. */

@@ -32,8 +32,8 @@ const USAGE: &str = "usage: slm-dem --case <case dir> --script <file relative to
   --var  defines `variable NAME index VALUE` before the script (like liggghts -var):\n\
          the script's own `variable NAME index ...` then keeps VALUE\n\
   --restart  continue from the LIGGGHTS restart FILE (a coupled checkpoint's): every\n\
-         `read_restart` line of the script reads FILE instead; a script without one\n\
-         is refused";
+         `read_restart` line, and every plain `read_data FILE` line, of the script reads\n\
+         FILE with read_restart instead; a script with neither is refused";
 
 struct Args {
     case: PathBuf,
@@ -120,7 +120,7 @@ impl Dem {
         let p = CString::new(path).map_err(|_| Failure::bridge("script name has a NUL"))?;
         check(unsafe { shim::slm_lig_file(self.h, p.as_ptr()) })
     }
-    /// Every `read_restart` of the next script reads `file` instead.
+    /// Every `read_restart` (and plain `read_data FILE`) of the next script reads `file` instead.
     fn restart_from(&self, file: &str) -> Result<(), Failure> {
         let p = CString::new(file).map_err(|_| Failure::bridge("restart name has a NUL"))?;
         check(unsafe { shim::slm_lig_restart_from(self.h, p.as_ptr()) })

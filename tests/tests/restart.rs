@@ -427,3 +427,59 @@ fn assert_continued_as_uninterrupted(s0: &serde_json::Value, s: &serde_json::Val
     }
     format!("melted {m} / {m0}; pool {pool1:?} / {pool0:?}; absorbed {a} / {a0} J; ledger {e}")
 }
+
+/// A DEM script whose bed comes from `read_data FILE` (as the paper tutorials read theirs,
+/// without the softened bed's contact history) can be continued: slm-dem reads the
+/// checkpoint's restart on that line. The main job's first 8 coupling steps (melt events at
+/// steps 6 and 7) with its bed read as data, straight through and stopped by SIGTERM at
+/// step 4 and continued: equal step count and time, every step before the stop equal to the
+/// digit, the melted count equal, the ledger and the absorbed energy within 1 %, and the
+/// particles where the straight run has them (1 % of a diameter).
+#[test]
+fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
+    let ((_d, whole), (_d2, parted)) = two_copies_of_the_main_job("8e-5");
+    for case in [&whole, &parted] {
+        let p = case.join("DEM/in.liggghts_run");
+        let t = std::fs::read_to_string(&p).unwrap();
+        let from = "read_restart    bed/restart.bed";
+        assert!(t.contains(from), "{}: no `{from}` line", p.display());
+        // the data file carries no boundary; the restart did (f f f, in.liggghts_init)
+        std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
+    }
+    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
+    let s0 = summary(&whole);
+
+    let o = run_stopped_by_sigterm_at_step(&parted, 4);
+    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
+    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    assert!((4..7).contains(&first), "part 1 completed {first} steps");
+    let s = continue_run(&parted, None, 0);
+    assert_eq!(s["continued"][0]["from_step"].as_i64(), Some(first));
+    assert_eq!(s["steps_completed"], s0["steps_completed"]);
+    assert_eq!(s["t_completed"].as_f64(), s0["t_completed"].as_f64());
+    for k in 0..first as usize {
+        for key in ["n_particles", "n_melted", "cfd_sub_steps", "peak_metal_temperature", "ledger_error"] {
+            assert_eq!(s["steps"][k][key], s0["steps"][k][key], "step {k}: {key}");
+        }
+    }
+    let (m0, m) = (scene(&s0, "particles_melted"), scene(&s, "particles_melted"));
+    assert!(m0 > 0.0, "no melt event in the uninterrupted run");
+    assert_eq!(m, m0, "melted: {m} continued, {m0} uninterrupted");
+    let e = scene(&s, "energy_ledger_error");
+    assert!(e.abs() <= 0.01, "ledger error {e} over the continued run");
+    let (a0, a) = (scene(&s0, "laser_energy_absorbed_j"), scene(&s, "laser_energy_absorbed_j"));
+    assert!((a - a0).abs() <= 0.01 * a0, "absorbed {a} J continued, {a0} J uninterrupted");
+    let (p0, _) = final_positions(&whole);
+    let (p, _) = final_positions(&parted);
+    let mut worst = (0.0f64, 0i64);
+    for (id, (x0, r)) in &p0 {
+        let (x, _) = p.get(id).unwrap_or_else(|| panic!("particle {id} missing from the continued run"));
+        let d = ((0..3).map(|i| (x[i] - x0[i]).powi(2)).sum::<f64>()).sqrt() / (2.0 * r);
+        if d > worst.0 {
+            worst = (d, *id);
+        }
+    }
+    eprintln!("bed read as data: stop after step {first}; melted {m} / {m0}; absorbed {a} / {a0} J; ledger {e}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
+    assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
+}
