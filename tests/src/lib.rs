@@ -79,11 +79,9 @@ pub fn set_block_macro(file: &Path, name: &str, value: &str) {
     std::fs::write(file, out.join("\n") + "\n").unwrap();
 }
 
-/// The 30 um Ti-6Al-4V foil of tests/tests/plan.rs (the bare-plate scene as a coupled case
-/// without particles, `dem no`, in `dir/name`): 0.25 x 0.1 mm, 10 um cells, 20 um of gas,
-/// an insulated bottom, `power` W at 0.3 m/s in two passes 20 um apart, under
-/// `physics { auto yes; }`, 1e-3 s.
-pub fn foil_case(dir: &Path, name: &str, power: &str) -> PathBuf {
+/// tutorials/validation/barePlate as the CFD/ of a coupled case without particles
+/// (`dem no`, couplingInterval 5e-5 s) in `dir/name`; returns the case's root.
+pub fn coupled_bare_plate(dir: &Path, name: &str) -> PathBuf {
     let root = dir.join(name);
     let cfd = root.join("CFD");
     copy_tree(&repo().join("tutorials/validation/barePlate"), &cfd);
@@ -93,6 +91,16 @@ pub fn foil_case(dir: &Path, name: &str, power: &str) -> PathBuf {
         "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\ncouplingInterval 5e-5;\ndem no;\n",
     )
     .unwrap();
+    root
+}
+
+/// The 30 um Ti-6Al-4V foil of tests/tests/plan.rs (the bare-plate scene as a coupled case
+/// without particles, `dem no`, in `dir/name`): 0.25 x 0.1 mm, 10 um cells, 20 um of gas,
+/// an insulated bottom, `power` W at 0.3 m/s in two passes 20 um apart, under
+/// `physics { auto yes; }`, 1e-3 s.
+pub fn foil_case(dir: &Path, name: &str, power: &str) -> PathBuf {
+    let root = coupled_bare_plate(dir, name);
+    let cfd = root.join("CFD");
     let b = cfd.join("system/blockMeshDict");
     for (k, v) in [("nx", "25"), ("ny", "10"), ("nz", "5"), ("xmax", "0.25"), ("ymax", "0.1"), ("zmin", "-0.03"), ("zmax", "0.02")] {
         set_block_macro(&b, k, v);

@@ -17,15 +17,8 @@ use std::path::{Path, PathBuf};
 const MEMBERS: usize = 4;
 
 fn keyhole_case(dir: &Path, name: &str, physics: &str, power: &str) -> PathBuf {
-    let root = dir.join(name);
+    let root = coupled_bare_plate(dir, name);
     let cfd = root.join("CFD");
-    copy_tree(&repo().join("tutorials/validation/barePlate"), &cfd);
-    std::fs::remove_file(cfd.join("Allpre")).ok();
-    std::fs::write(
-        cfd.join("constant/couplingProperties"),
-        "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\ncouplingInterval 5e-5;\ndem no;\n",
-    )
-    .unwrap();
     let s = cfd.join("constant/slmProperties");
     set_entry(&s, "physics", physics);
     // foamDictionary writes a scalar back at 6 digits, which would undo a 1e-9 change: set a

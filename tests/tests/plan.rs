@@ -114,17 +114,8 @@ fn a_boiling_trigger_out_of_range_is_refused() {
 
 /// A coupled case without particles (dem no) made of the bare-plate scene, `edit` applied.
 fn bare_plate_run_case(dir: &Path, name: &str, edit: impl Fn(&Path)) -> PathBuf {
-    let root = dir.join(name);
-    let cfd = root.join("CFD");
-    copy_tree(&repo().join("tutorials/validation/barePlate"), &cfd);
-    std::fs::remove_file(cfd.join("Allpre")).ok();
-    let cp = cfd.join("constant/couplingProperties");
-    std::fs::write(
-        &cp,
-        "FoamFile { version 2.0; format ascii; class dictionary; object couplingProperties; }\ncouplingInterval 5e-5;\ndem no;\n",
-    )
-    .unwrap();
-    edit(&cfd);
+    let root = coupled_bare_plate(dir, name);
+    edit(&root.join("CFD"));
     root
 }
 

@@ -188,6 +188,22 @@ fn final_positions(case: &Path) -> (std::collections::BTreeMap<i64, ([f64; 3], f
     (rows.into_iter().filter(|r| r.0 == last).map(|r| (r.1, (r.2, r.3))).collect(), steps)
 }
 
+type Positions = std::collections::BTreeMap<i64, ([f64; 3], f64)>;
+
+/// The particle of `p0` (the uninterrupted run's) farthest from its place in `p`, in
+/// diameters, and its id; every particle of p0 must be in p.
+fn worst_displacement(p0: &Positions, p: &Positions) -> (f64, i64) {
+    let mut worst = (0.0f64, 0i64);
+    for (id, (x0, r)) in p0 {
+        let (x, _) = p.get(id).unwrap_or_else(|| panic!("particle {id} missing from the continued run"));
+        let d = ((0..3).map(|i| (x[i] - x0[i]).powi(2)).sum::<f64>()).sqrt() / (2.0 * r);
+        if d > worst.0 {
+            worst = (d, *id);
+        }
+    }
+    worst
+}
+
 fn scene(s: &serde_json::Value, k: &str) -> f64 {
     s["scene"][k].as_f64().unwrap_or_else(|| panic!("summary scene.{k} missing: {}", s["scene"]))
 }
@@ -206,6 +222,16 @@ fn two_copies_of_the_main_job(end: &str) -> ((tempfile::TempDir, PathBuf), (temp
         }
     }
     ((d, whole), (d2, parted))
+}
+
+/// `whole` run straight through, `parted` stopped by SIGTERM at coupling step `step` (exit 5):
+/// the straight run's summary and the steps the stopped one completed.
+fn straight_and_stopped(whole: &Path, parted: &Path, step: u32) -> (serde_json::Value, i64) {
+    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
+    let o = run_stopped_by_sigterm_at_step(parted, step);
+    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
+    (summary(whole), summary(parted)["steps_completed"].as_i64().unwrap())
 }
 
 /// `slm-couple run CASE --restart`, stopped by SIGTERM at coupling step `stop` (None: to
@@ -248,14 +274,8 @@ fn continue_run(case: &Path, stop: Option<u32>, code: i32) -> serde_json::Value 
 #[test]
 fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
     let ((_d, whole), (_d2, parted)) = two_copies_of_the_main_job("1.2e-4");
-    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
-    assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
-    let s0 = summary(&whole);
-
     // part 1: stopped while step 8 runs
-    let o = run_stopped_by_sigterm_at_step(&parted, 8);
-    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
-    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    let (s0, first) = straight_and_stopped(&whole, &parted, 8);
     assert!((9..11).contains(&first), "part 1 completed {first} steps");
     std::fs::create_dir_all(parted.join("checkpoints/99/CFD")).unwrap();
     std::fs::create_dir_all(parted.join("checkpoints/.tmp-100")).unwrap();
@@ -381,14 +401,7 @@ fn the_main_job_on_two_cfd_ranks_stopped_and_continued_ends_as_the_uninterrupted
     let (p0, steps0) = final_positions(&whole);
     let (p, steps1) = final_positions(&parted);
     assert_eq!(steps1, steps0, "particles.csv: the continued run's rows are not one per recorded step");
-    let mut worst = (0.0f64, 0i64);
-    for (id, (x0, r)) in &p0 {
-        let (x, _) = p.get(id).unwrap_or_else(|| panic!("particle {id} missing from the continued run"));
-        let d = ((0..3).map(|i| (x[i] - x0[i]).powi(2)).sum::<f64>()).sqrt() / (2.0 * r);
-        if d > worst.0 {
-            worst = (d, *id);
-        }
-    }
+    let worst = worst_displacement(&p0, &p);
     let figures = format!(
         "2 CFD ranks: stop after step {first}; {compared} / {}; \
          worst unmelted {:.3e} % of a diameter (particle {}); startup of the continued part {} s (wall: parted {} s, whole {} s)",
@@ -446,13 +459,7 @@ fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
         // the data file carries no boundary; the restart did (f f f, in.liggghts_init)
         std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
     }
-    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
-    assert!(o.status.success(), "the uninterrupted run failed:\n{}", text(&o));
-    let s0 = summary(&whole);
-
-    let o = run_stopped_by_sigterm_at_step(&parted, 4);
-    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
-    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    let (s0, first) = straight_and_stopped(&whole, &parted, 4);
     assert!((4..7).contains(&first), "part 1 completed {first} steps");
     let s = continue_run(&parted, None, 0);
     assert_eq!(s["continued"][0]["from_step"].as_i64(), Some(first));
@@ -472,14 +479,7 @@ fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
     assert!((a - a0).abs() <= 0.01 * a0, "absorbed {a} J continued, {a0} J uninterrupted");
     let (p0, _) = final_positions(&whole);
     let (p, _) = final_positions(&parted);
-    let mut worst = (0.0f64, 0i64);
-    for (id, (x0, r)) in &p0 {
-        let (x, _) = p.get(id).unwrap_or_else(|| panic!("particle {id} missing from the continued run"));
-        let d = ((0..3).map(|i| (x[i] - x0[i]).powi(2)).sum::<f64>()).sqrt() / (2.0 * r);
-        if d > worst.0 {
-            worst = (d, *id);
-        }
-    }
+    let worst = worst_displacement(&p0, &p);
     eprintln!("bed read as data: stop after step {first}; melted {m} / {m0}; absorbed {a} / {a0} J; ledger {e}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
     assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
 }
