@@ -13,9 +13,11 @@
 //! measurement resolution: one cell), and the paper's statement. A metric a run did not
 //! produce (no solid track behind the pool) fails and says so.
 //!
-//! Full forms: the tutorials as they are (8 um cells). Quick forms: the same scenes on 16 um
-//! cells (`coarsen`), the power scene on a wider bed with a cooling time after the track so
-//! that metal can solidify behind the pool (docs/paper-studies.md says why these sizes).
+//! Full forms: the tutorials' 8 um cells; the power scene on a bed widened to 0.304 mm with
+//! a cooling time after the track (the tutorial's own 0.2 mm bed and 3.4e-4 s end leave no
+//! solid track, and the 300 W pool reaches its side walls). Quick forms: the same scenes on
+//! 16 um cells (`coarsen`), the power scene likewise widened and cooled (docs/paper-studies.md
+//! says why these sizes).
 
 use crate::error::Failure;
 use crate::verify::harness::{self, foam, Figure, Scratch};
@@ -28,7 +30,7 @@ use std::time::Instant;
 pub const VALIDATIONS: &[Validation] = &[
     Validation {
         name: "paper-power-trend",
-        about: "the paper's single track at 150 and 300 W: track width, remelt depth and height grow with power (quick: 16 um cells, the 0.2 mm track on a 0.4 x 0.32 mm bed)",
+        about: "the paper's single track at 150 and 300 W: track width, remelt depth and height grow with power (8 um cells, the 0.2 mm track on a 0.4 x 0.304 mm bed, to 1 ms; quick: 16 um cells, a 0.4 x 0.32 mm bed, to 0.7 ms)",
         run: power_trend,
     },
     Validation {
@@ -65,10 +67,23 @@ const QUICK_POWER_END: f64 = 7e-4; // s: the track ends at 3.33e-4 s; 35 couplin
 // since 2026-12-17; before, the deepest melt over these writes)
 const QUICK_POWER_WRITE: f64 = 4e-5;
 /// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
-/// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track
+/// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track, as
+/// the full form (the tutorial's 8 um cells)
 /// (the tutorial's 6.2e-4 s leaves it 20 us: molten, as the power scene's 67 us left its
 /// track; 280 us is near the 307 us the power scene first gave 300 W, more than 200 W should need).
-const QUICK_HATCH_END: f64 = 8.8e-4; // s: the third track ends at 6.0e-4 s
+const HATCH_END: f64 = 8.8e-4; // s: the third track ends at 6.0e-4 s
+/// The full power scene: the tutorial's 8 um cells, x 0..0.4 mm, y 0..0.304 mm (38 cells:
+/// an even count, so the (1 2 1) cut is the track's mirror plane), z as the tutorial's; the
+/// track along y = 0.152 mm, then 667 us without the beam. The tutorial's 0.2 mm bed held the
+/// 300 W pool wall to wall (200 um wide at 3.4e-4 s, docs/paper-track.md); 0.304 mm leaves
+/// about 50 um each side. 1e-3 s: the 150 W whole track at 8 um was solid at every station
+/// by then and 15 of its 21 stations still mushy at 5e-4 s (docs/paper-track.md); 300 W took
+/// about twice 150 W's time to solidify at 16 um (above).
+const FULL_POWER_DOMAIN: [[f64; 2]; 3] = [[0.0, 4.0e-4], [0.0, 3.04e-4], [-2.0e-4, 1.2e-4]];
+const FULL_CELL: f64 = 8e-6; // m: the tutorial's
+const FULL_POWER_PATH: &str = "{ type line; start (1e-4 1.52e-4); end (3e-4 1.52e-4); speed 0.6; }";
+const FULL_POWER_END: f64 = 1e-3; // s: 100 coupling steps of 1e-5 s
+const FULL_POWER_WRITE: f64 = 1e-4; // s
 const POWERS: [f64; 2] = [150.0, 300.0];
 const HATCHES: [(f64, &str); 2] = [(1.75e-4, "125 %"), (1.05e-4, "75 %")];
 
@@ -271,14 +286,19 @@ fn power_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
         let s = Scratch::of("paper/singleTrack")?;
         let slm = s.case.join("CFD/constant/slmProperties");
         foam::set_entry(&slm, "laser/power", &format!("{p}"))?;
+        let (cell, domain, path, end, write) = if quick {
+            (QUICK_CELL, QUICK_POWER_DOMAIN, QUICK_POWER_PATH, QUICK_POWER_END, QUICK_POWER_WRITE)
+        } else {
+            (FULL_CELL, FULL_POWER_DOMAIN, FULL_POWER_PATH, FULL_POWER_END, FULL_POWER_WRITE)
+        };
+        coarsen(&s.case, cell, Some(domain))?;
         if quick {
-            coarsen(&s.case, QUICK_CELL, Some(QUICK_POWER_DOMAIN))?;
             serial(&s.case)?;
-            foam::set_entry(&slm, "laser/path", QUICK_POWER_PATH)?;
-            let cd = s.case.join("CFD/system/controlDict");
-            foam::set_entry(&cd, "endTime", &format!("{QUICK_POWER_END:e}"))?;
-            foam::set_entry(&cd, "writeInterval", &format!("{QUICK_POWER_WRITE:e}"))?;
         }
+        foam::set_entry(&slm, "laser/path", path)?;
+        let cd = s.case.join("CFD/system/controlDict");
+        foam::set_entry(&cd, "endTime", &format!("{end:e}"))?;
+        foam::set_entry(&cd, "writeInterval", &format!("{write:e}"))?;
         let r = run(&s, format!("{name} {p:.0} W{}", if quick { " quick" } else { "" }))?;
         print_metrics(&r);
         runs.push(r);
@@ -318,8 +338,9 @@ fn hatch_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
         if quick {
             coarsen(&s.case, QUICK_CELL, None)?;
             serial(&s.case)?;
-            foam::set_entry(&s.case.join("CFD/system/controlDict"), "endTime", &format!("{QUICK_HATCH_END:e}"))?;
         }
+        // both forms: the tutorial's 6.2e-4 s leaves the third track molten
+        foam::set_entry(&s.case.join("CFD/system/controlDict"), "endTime", &format!("{HATCH_END:e}"))?;
         let r = run(&s, format!("{name} hatch {pct} ({:.0} um){}", hatch * 1e6, if quick { " quick" } else { "" }))?;
         print_metrics(&r);
         runs.push(r);
