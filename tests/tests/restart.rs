@@ -483,3 +483,61 @@ fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
     eprintln!("bed read as data: stop after step {first}; melted {m} / {m0}; absorbed {a} / {a0} J; ledger {e}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
     assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
 }
+
+/// Yielding waits for the length of a test (Open MPI reads the variable at spawn): four
+/// ranks and the driver on two cores spin against each other otherwise (docs/scaling.md).
+/// Yielding changes when a waiting rank polls, not what any rank computes.
+struct YieldingMpi;
+impl YieldingMpi {
+    fn on() -> Self {
+        std::env::set_var("OMPI_MCA_mpi_yield_when_idle", "1");
+        YieldingMpi
+    }
+}
+impl Drop for YieldingMpi {
+    fn drop(&mut self) {
+        std::env::remove_var("OMPI_MCA_mpi_yield_when_idle");
+    }
+}
+
+/// The bed read as data (the paper tutorials' form) on 2 CFD ranks and 2 DEM ranks: the main
+/// job's first 7 coupling steps straight through and stopped while step 3 runs, continued
+/// from the decomposed checkpoint and the 2-rank LIGGGHTS restart that slm-dem reads on the
+/// `read_data` line. The bounds of the 2-CFD-rank test above.
+#[test]
+fn a_bed_read_as_data_on_two_cfd_and_two_dem_ranks_is_continued_as_the_uninterrupted_run() {
+    let _yield = YieldingMpi::on();
+    let ((_d, whole), (_d2, parted)) = two_copies_of_the_main_job("7e-5");
+    for case in [&whole, &parted] {
+        let p = case.join("DEM/in.liggghts_run");
+        let t = std::fs::read_to_string(&p).unwrap();
+        let from = "read_restart    bed/restart.bed";
+        assert!(t.contains(from), "{}: no `{from}` line", p.display());
+        std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
+        let cp = case.join("CFD/constant/couplingProperties");
+        set_entry(&cp, "cfdProcs", "2");
+        set_entry(&cp, "demProcs", "2");
+    }
+    let o = run(&["run", whole.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "the uninterrupted 2+2 run failed:\n{}", text(&o));
+    let s0 = summary(&whole);
+    assert_eq!(s0["programs"]["slmFoam"]["ranks"], 2);
+    assert_eq!(s0["programs"]["slm-dem"]["ranks"], 2);
+
+    let o = stopped_at_step(&parted, 3);
+    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{}", text(&o));
+    let first = summary(&parted)["steps_completed"].as_i64().unwrap();
+    assert!((4..6).contains(&first), "part 1 completed {first} steps");
+
+    let s = continue_run(&parted, None, 0);
+    assert_eq!(s["continued"][0]["from_step"].as_i64(), Some(first));
+    assert_eq!(s["programs"]["slm-dem"]["ranks"], 2);
+    assert_eq!(s["steps_completed"], s0["steps_completed"]);
+    assert_eq!(s["t_completed"].as_f64(), s0["t_completed"].as_f64());
+    let compared = assert_continued_as_uninterrupted(&s0, &s, first);
+    let (p0, _) = final_positions(&whole);
+    let (p, _) = final_positions(&parted);
+    let worst = worst_displacement(&p0, &p);
+    eprintln!("bed read as data, 2 CFD + 2 DEM ranks: stop after step {first}; {compared}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
+    assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
+}
