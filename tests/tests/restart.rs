@@ -441,6 +441,16 @@ fn assert_continued_as_uninterrupted(s0: &serde_json::Value, s: &serde_json::Val
     format!("melted {m} / {m0}; pool {pool1:?} / {pool0:?}; absorbed {a} / {a0} J; ledger {e}")
 }
 
+/// The main job's DEM script made to read its bed as data, as the paper tutorials do.
+fn read_bed_as_data(case: &Path) {
+    let p = case.join("DEM/in.liggghts_run");
+    let t = std::fs::read_to_string(&p).unwrap();
+    let from = "read_restart    bed/restart.bed";
+    assert!(t.contains(from), "{}: no `{from}` line", p.display());
+    // the data file carries no boundary; the restart did (f f f, in.liggghts_init)
+    std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
+}
+
 /// A DEM script whose bed comes from `read_data FILE` (as the paper tutorials read theirs,
 /// without the softened bed's contact history) can be continued: slm-dem reads the
 /// checkpoint's restart on that line. The main job's first 8 coupling steps (melt events at
@@ -452,12 +462,7 @@ fn assert_continued_as_uninterrupted(s0: &serde_json::Value, s: &serde_json::Val
 fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
     let ((_d, whole), (_d2, parted)) = two_copies_of_the_main_job("8e-5");
     for case in [&whole, &parted] {
-        let p = case.join("DEM/in.liggghts_run");
-        let t = std::fs::read_to_string(&p).unwrap();
-        let from = "read_restart    bed/restart.bed";
-        assert!(t.contains(from), "{}: no `{from}` line", p.display());
-        // the data file carries no boundary; the restart did (f f f, in.liggghts_init)
-        std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
+        read_bed_as_data(case);
     }
     let (s0, first) = straight_and_stopped(&whole, &parted, 4);
     assert!((4..7).contains(&first), "part 1 completed {first} steps");
@@ -509,11 +514,7 @@ fn a_bed_read_as_data_on_two_cfd_and_two_dem_ranks_is_continued_as_the_uninterru
     let _yield = YieldingMpi::on();
     let ((_d, whole), (_d2, parted)) = two_copies_of_the_main_job("7e-5");
     for case in [&whole, &parted] {
-        let p = case.join("DEM/in.liggghts_run");
-        let t = std::fs::read_to_string(&p).unwrap();
-        let from = "read_restart    bed/restart.bed";
-        assert!(t.contains(from), "{}: no `{from}` line", p.display());
-        std::fs::write(&p, t.replacen(from, "boundary        f f f\nread_data       bed/bed.data", 1)).unwrap();
+        read_bed_as_data(case);
         let cp = case.join("CFD/constant/couplingProperties");
         set_entry(&cp, "cfdProcs", "2");
         set_entry(&cp, "demProcs", "2");
