@@ -277,6 +277,40 @@ fn comparison(name: &str, metric: &str, lo: (&str, Option<f64>), hi: (&str, Opti
     Figure { name: name.into(), metric: format!("{metric}({} {}, {} {}: {diff})", lo.0, text(lo.1), hi.0, text(hi.1)), value, reference: 0.0, tolerance_pct: 0.0, wall }
 }
 
+/// Make a copy of tutorials/paper/singleTrack into the power scene at `power` W: the full
+/// form (8 um, the widened bed, cooled to 1 ms, the tutorial's 2 CFD ranks) or the quick
+/// one (16 um, one slmFoam rank).
+fn power_case(case: &Path, power: f64, quick: bool) -> Result<(), Failure> {
+    let slm = case.join("CFD/constant/slmProperties");
+    foam::set_entry(&slm, "laser/power", &format!("{power}"))?;
+    let (cell, domain, path, end, write) = if quick {
+        (QUICK_CELL, QUICK_POWER_DOMAIN, QUICK_POWER_PATH, QUICK_POWER_END, QUICK_POWER_WRITE)
+    } else {
+        (FULL_CELL, FULL_POWER_DOMAIN, FULL_POWER_PATH, FULL_POWER_END, FULL_POWER_WRITE)
+    };
+    coarsen(case, cell, Some(domain))?;
+    if quick {
+        serial(case)?;
+    }
+    foam::set_entry(&slm, "laser/path", path)?;
+    let cd = case.join("CFD/system/controlDict");
+    foam::set_entry(&cd, "endTime", &format!("{end:e}"))?;
+    foam::set_entry(&cd, "writeInterval", &format!("{write:e}"))
+}
+
+/// Make a copy of tutorials/paper/multiTrack into the hatch scene at `hatch` m: the
+/// tutorial's mesh and ranks (full) or 16 um on one slmFoam rank (quick), both run on to
+/// HATCH_END.
+fn hatch_case(case: &Path, hatch: f64, quick: bool) -> Result<(), Failure> {
+    foam::set_entry(&case.join("CFD/constant/slmProperties"), "laser/path/hatch", &format!("{hatch:e}"))?;
+    if quick {
+        coarsen(case, QUICK_CELL, None)?;
+        serial(case)?;
+    }
+    // both forms: the tutorial's 6.2e-4 s leaves the third track molten
+    foam::set_entry(&case.join("CFD/system/controlDict"), "endTime", &format!("{HATCH_END:e}"))
+}
+
 fn power_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
     let name = "paper-power-trend";
     let mut runs = Vec::new();
@@ -284,21 +318,7 @@ fn power_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
     // may leave no solid track, so a failure shows early)
     for p in POWERS.iter().rev().copied() {
         let s = Scratch::of("paper/singleTrack")?;
-        let slm = s.case.join("CFD/constant/slmProperties");
-        foam::set_entry(&slm, "laser/power", &format!("{p}"))?;
-        let (cell, domain, path, end, write) = if quick {
-            (QUICK_CELL, QUICK_POWER_DOMAIN, QUICK_POWER_PATH, QUICK_POWER_END, QUICK_POWER_WRITE)
-        } else {
-            (FULL_CELL, FULL_POWER_DOMAIN, FULL_POWER_PATH, FULL_POWER_END, FULL_POWER_WRITE)
-        };
-        coarsen(&s.case, cell, Some(domain))?;
-        if quick {
-            serial(&s.case)?;
-        }
-        foam::set_entry(&slm, "laser/path", path)?;
-        let cd = s.case.join("CFD/system/controlDict");
-        foam::set_entry(&cd, "endTime", &format!("{end:e}"))?;
-        foam::set_entry(&cd, "writeInterval", &format!("{write:e}"))?;
+        power_case(&s.case, p, quick)?;
         let r = run(&s, format!("{name} {p:.0} W{}", if quick { " quick" } else { "" }))?;
         print_metrics(&r);
         runs.push(r);
@@ -333,14 +353,7 @@ fn hatch_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
     let mut runs = Vec::new();
     for (hatch, pct) in HATCHES {
         let s = Scratch::of("paper/multiTrack")?;
-        let slm = s.case.join("CFD/constant/slmProperties");
-        foam::set_entry(&slm, "laser/path/hatch", &format!("{hatch:e}"))?;
-        if quick {
-            coarsen(&s.case, QUICK_CELL, None)?;
-            serial(&s.case)?;
-        }
-        // both forms: the tutorial's 6.2e-4 s leaves the third track molten
-        foam::set_entry(&s.case.join("CFD/system/controlDict"), "endTime", &format!("{HATCH_END:e}"))?;
+        hatch_case(&s.case, hatch, quick)?;
         let r = run(&s, format!("{name} hatch {pct} ({:.0} um){}", hatch * 1e6, if quick { " quick" } else { "" }))?;
         print_metrics(&r);
         runs.push(r);
@@ -370,4 +383,132 @@ fn hatch_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
         wall,
     });
     Ok(figs)
+}
+
+#[cfg(test)]
+mod tests {
+    //! The scenes the two validations build, read back from the files (foamDictionary and
+    //! the DEM scripts): the full forms are hour-long runs outside the default suite, so a
+    //! wrong edit (a bed that does not match the mesh, a track off the mirror plane of the
+    //! decomposition) would otherwise show only after that hour.
+    use super::*;
+
+    fn copy(rel: &str) -> (tempfile::TempDir, std::path::PathBuf) {
+        let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tutorials").join(rel);
+        let dir = tempfile::Builder::new().prefix("slm-trend-test-").tempdir().unwrap();
+        let case = dir.path().join("case");
+        crate::preprocess::copy_dir(&src, &case).unwrap();
+        (dir, case)
+    }
+
+    fn num(case: &Path, file: &str, e: &str) -> f64 {
+        foam::entry(&case.join(file), e).unwrap().parse().unwrap()
+    }
+
+    fn numbers(s: &str) -> Vec<f64> {
+        s.split(|c: char| c == '(' || c == ')' || c.is_whitespace()).filter_map(|x| x.parse().ok()).collect()
+    }
+
+    /// (cell counts, [min, max] per axis in m) of the single hex block.
+    fn mesh(case: &Path) -> ([f64; 3], [[f64; 2]; 3]) {
+        let dict = case.join("CFD/system/blockMeshDict");
+        let scale: f64 = foam::entry(&dict, "scale").map(|s| s.parse().unwrap()).unwrap_or(1.0);
+        let v = numbers(&foam::entry(&dict, "vertices").unwrap());
+        let b = numbers(&foam::entry(&dict, "blocks").unwrap());
+        let r = |k: usize| {
+            let c: Vec<f64> = (0..8).map(|i| v[3 * i + k] * scale).collect();
+            [c.iter().copied().fold(f64::MAX, f64::min), c.iter().copied().fold(f64::MIN, f64::max)]
+        };
+        ([b[8], b[9], b[10]], [r(0), r(1), r(2)])
+    }
+
+    /// The DEM scripts' bed extent (`variable lx/ly index V`), both scripts.
+    fn bed(case: &Path) -> Vec<(String, f64)> {
+        let mut out = Vec::new();
+        for s in ["in.liggghts_init", "in.liggghts_run"] {
+            for l in std::fs::read_to_string(case.join("DEM").join(s)).unwrap().lines() {
+                let w: Vec<&str> = l.split_whitespace().collect();
+                if w.len() >= 4 && w[0] == "variable" && w[2] == "index" && (w[1] == "lx" || w[1] == "ly") {
+                    out.push((format!("{s} {}", w[1]), w[3].parse().unwrap()));
+                }
+            }
+        }
+        out
+    }
+
+    /// Equal to foamDictionary's 6 written digits.
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() <= 1e-5 * b.abs().max(1e-12)
+    }
+
+    fn check_power_scene(case: &Path, cell: f64, domain: [[f64; 2]; 3], track_y: f64, end: f64, ranks: f64) {
+        let (n, d) = mesh(case);
+        for k in 0..3 {
+            assert!(close(d[k][0], domain[k][0]) && close(d[k][1], domain[k][1]), "axis {k}: {:?} against {:?}", d[k], domain[k]);
+            assert!(close(n[k], (domain[k][1] - domain[k][0]) / cell), "axis {k}: {} cells of {cell:e} m over {:?}", n[k], d[k]);
+        }
+        // the bed is the CFD domain's x-y extent, in both DEM scripts
+        let b = bed(case);
+        assert_eq!(b.len(), 4, "{b:?}");
+        for (what, v) in &b {
+            let want = if what.ends_with("lx") { d[0][1] - d[0][0] } else { d[1][1] - d[1][0] };
+            assert!(close(*v, want), "{what} = {v:e}, the mesh's extent is {want:e}");
+        }
+        assert!(!case.join("DEM/bed").exists(), "a bed made for the tutorial's extent was left in place");
+        // the track on the y mid-plane: the (1 2 1) cut of the 2-rank forms is its mirror plane
+        let slm = case.join("CFD/constant/slmProperties");
+        let start = numbers(&foam::entry(&slm, "laser/path/start").unwrap());
+        let stop = numbers(&foam::entry(&slm, "laser/path/end").unwrap());
+        assert!(close(start[1], track_y) && close(stop[1], track_y), "track y {start:?} -> {stop:?}, expected {track_y:e}");
+        assert!(close(track_y, 0.5 * (d[1][0] + d[1][1])), "the track y {track_y:e} is not the bed's mid-plane {:?}", d[1]);
+        assert!(n[1] as usize % 2 == 0, "an odd cell count across the track ({}) puts the 2-rank cut off its mirror plane", n[1]);
+        assert!(start[0] > d[0][0] && stop[0] < d[0][1], "the track {start:?} -> {stop:?} leaves the domain {:?}", d[0]);
+        assert!(close(num(case, "CFD/system/controlDict", "endTime"), end));
+        assert_eq!(num(case, "CFD/constant/couplingProperties", "cfdProcs"), ranks);
+        assert_eq!(num(case, "CFD/system/decomposeParDict", "numberOfSubdomains"), ranks);
+    }
+
+    #[test]
+    fn the_full_power_scene_is_the_widened_8um_bed_on_two_ranks_cooled_to_1ms() {
+        let (_d, case) = copy("paper/singleTrack");
+        let (dt, ci) = (num(&case, "CFD/system/controlDict", "deltaT"), num(&case, "CFD/constant/couplingProperties", "couplingInterval"));
+        power_case(&case, 300.0, false).unwrap();
+        check_power_scene(&case, FULL_CELL, FULL_POWER_DOMAIN, 1.52e-4, FULL_POWER_END, 2.0);
+        assert_eq!(mesh(&case).0, [50.0, 38.0, 40.0]);
+        assert_eq!(num(&case, "CFD/constant/slmProperties", "laser/power"), 300.0);
+        assert!(close(num(&case, "CFD/system/controlDict", "writeInterval"), FULL_POWER_WRITE));
+        // the tutorial's own cell size: its time-step limit and coupling interval are kept
+        assert!(close(num(&case, "CFD/system/controlDict", "deltaT"), dt));
+        assert!(close(num(&case, "CFD/constant/couplingProperties", "couplingInterval"), ci));
+    }
+
+    #[test]
+    fn the_quick_power_scene_is_16um_on_one_rank_with_its_limits_scaled() {
+        let (_d, case) = copy("paper/singleTrack");
+        let (dt, ci) = (num(&case, "CFD/system/controlDict", "deltaT"), num(&case, "CFD/constant/couplingProperties", "couplingInterval"));
+        power_case(&case, 150.0, true).unwrap();
+        check_power_scene(&case, QUICK_CELL, QUICK_POWER_DOMAIN, 1.6e-4, QUICK_POWER_END, 1.0);
+        assert_eq!(mesh(&case).0, [25.0, 20.0, 16.0]);
+        // the capillary limit as h^1.5, the exchange as h (a grain crosses the same share of a cell)
+        assert!(close(num(&case, "CFD/system/controlDict", "deltaT"), dt * 2f64.powf(1.5)));
+        assert!(close(num(&case, "CFD/constant/couplingProperties", "couplingInterval"), ci * 2.0));
+    }
+
+    #[test]
+    fn the_hatch_scenes_keep_the_tutorials_bed_and_run_on_until_the_third_track_is_solid() {
+        for quick in [false, true] {
+            let (_d, case) = copy("paper/multiTrack");
+            let (n0, d0) = mesh(&case);
+            let bed0 = bed(&case);
+            hatch_case(&case, 1.05e-4, quick).unwrap();
+            let (n, d) = mesh(&case);
+            assert_eq!(d, d0, "the domain must stay the tutorial's (quick {quick})");
+            let f = if quick { 0.5 } else { 1.0 };
+            assert_eq!(n, [n0[0] * f, n0[1] * f, n0[2] * f], "quick {quick}");
+            assert_eq!(bed(&case), bed0);
+            assert!(close(num(&case, "CFD/constant/slmProperties", "laser/path/hatch"), 1.05e-4));
+            assert!(close(num(&case, "CFD/system/controlDict", "endTime"), HATCH_END));
+            assert_eq!(num(&case, "CFD/constant/couplingProperties", "cfdProcs"), if quick { 1.0 } else { 2.0 });
+        }
+    }
 }
