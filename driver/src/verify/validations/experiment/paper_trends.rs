@@ -461,7 +461,7 @@ mod tests {
         let stop = numbers(&foam::entry(&slm, "laser/path/end").unwrap());
         assert!(close(start[1], track_y) && close(stop[1], track_y), "track y {start:?} -> {stop:?}, expected {track_y:e}");
         assert!(close(track_y, 0.5 * (d[1][0] + d[1][1])), "the track y {track_y:e} is not the bed's mid-plane {:?}", d[1]);
-        assert!(n[1] as usize % 2 == 0, "an odd cell count across the track ({}) puts the 2-rank cut off its mirror plane", n[1]);
+        assert!((n[1] as usize).is_multiple_of(2), "an odd cell count across the track ({}) puts the 2-rank cut off its mirror plane", n[1]);
         assert!(start[0] > d[0][0] && stop[0] < d[0][1], "the track {start:?} -> {stop:?} leaves the domain {:?}", d[0]);
         assert!(close(num(case, "CFD/system/controlDict", "endTime"), end));
         assert_eq!(num(case, "CFD/constant/couplingProperties", "cfdProcs"), ranks);
