@@ -148,6 +148,11 @@ int main(int argc, char *argv[])
                 );
             });
 
+            // The coupled loop does not go through runTime.run(), which is
+            // where OpenFOAM executes the controlDict's functions: start,
+            // execute after each time step and end them here as run() would
+            runTime.functionObjects().start();
+
             // One coupling step: paint the particles (and melt them), run
             // the CFD time steps to its end, send their load back
             while (coupling.receiveStep())
@@ -163,6 +168,11 @@ int main(int argc, char *argv[])
                 while (coupling.stepRunning() && !watch.tripped())
                 {
                     #include "solveStep.H"
+
+                    if (!watch.tripped())
+                    {
+                        runTime.functionObjects().execute();
+                    }
                 }
 
                 {
@@ -171,6 +181,7 @@ int main(int argc, char *argv[])
                 }
             }
 
+            runTime.functionObjects().end();
             stageTimers::write(runTime, mesh);
             runTime.writeNow();
         }

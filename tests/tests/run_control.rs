@@ -154,3 +154,58 @@ fn sigterm_stops_the_run_after_the_step_under_way() {
     assert!(written, "no CFD time directory {t}");
     assert!(case.join("DEM/post/restart.final").is_file(), "no DEM restart");
 }
+
+/// The internal field of a `volScalarField` file written in ascii (nonuniform or uniform).
+fn internal_field(file: &Path) -> Vec<f64> {
+    let text = std::fs::read_to_string(file).unwrap();
+    let rest = &text[text.find("internalField").unwrap_or_else(|| panic!("{}: no internalField", file.display()))..];
+    if let Some(u) = rest.strip_prefix("internalField").map(str::trim_start).and_then(|r| r.strip_prefix("uniform")) {
+        return vec![u.trim_start().split(';').next().unwrap().trim().parse().unwrap()];
+    }
+    let open = rest.find('(').unwrap();
+    let close = rest.find(')').unwrap();
+    rest[open + 1..close].split_whitespace().map(|v| v.parse().unwrap()).collect()
+}
+
+/// The controlDict's `functions` run in a coupled run as they do in any OpenFOAM solver
+/// (the coupled loop does not pass through Time::run(), where OpenFOAM executes them; before
+/// this, a coupled slmFoam wrote the header of fieldMinMax.dat and no row). A fieldMinMax of
+/// T every time step must give one row per CFD step the summary counts, its last row at the
+/// run's end time, and that row's maximum must be the maximum of T as written at that time
+/// (both at 10 digits: bound 1e-9 relative).
+#[test]
+fn the_control_dicts_function_objects_run_every_cfd_step_of_a_coupled_run() {
+    let (_d, case) = ib_melt(3);
+    let control = case.join("CFD/system/controlDict");
+    set_entry(&control, "writePrecision", "10");
+    set_entry(
+        &control,
+        "functions",
+        "{ Tmax { type fieldMinMax; libs (\"libfieldFunctionObjects.so\"); fields (T); writeControl timeStep; writeInterval 1; } }",
+    );
+    let o = run(&["run", case.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = summary(&case);
+    let steps: u64 = s["steps"].as_array().unwrap().iter().map(|st| st["cfd_sub_steps"].as_u64().unwrap()).sum();
+    let end = s["t_completed"].as_f64().unwrap();
+    let dat = case.join("CFD/postProcessing/Tmax/0/fieldMinMax.dat");
+    let rows: Vec<Vec<String>> = std::fs::read_to_string(&dat)
+        .unwrap_or_else(|e| panic!("{}: {e}", dat.display()))
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .map(|l| l.split('\t').map(|w| w.trim().to_string()).collect())
+        .collect();
+    assert_eq!(rows.len() as u64, steps, "fieldMinMax rows against the CFD steps of summary.json");
+    let last = rows.last().unwrap();
+    let t_last: f64 = last[0].parse().unwrap();
+    assert!((t_last - end).abs() <= 1e-9 * end, "last row at t = {t_last:e}, the run ended at {end:e}");
+    // the time directory of the end: the one whose name parses closest to the end time
+    let dir = std::fs::read_dir(case.join("CFD"))
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .find(|p| p.file_name().and_then(|n| n.to_str()).and_then(|n| n.parse::<f64>().ok()).is_some_and(|t| (t - end).abs() <= 1e-9 * end))
+        .unwrap_or_else(|| panic!("no time directory at {end:e} in {}", case.join("CFD").display()));
+    let t_max = internal_field(&dir.join("T")).into_iter().fold(f64::MIN, f64::max);
+    let fo_max: f64 = last[4].parse().unwrap();
+    assert!((fo_max - t_max).abs() <= 1e-9 * t_max, "fieldMinMax max(T) {fo_max} against the written field's {t_max} at {end:e}");
+}
