@@ -406,9 +406,18 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
 /// not refine, which gets Richardson values), each run's difference to the finest run, in %:
 /// an interval study has no extrapolation, but how far a setting is from the finest one run
 /// is what says whether it is fine enough. "id (key=value)" of the finest run, if any.
+/// A `--vary` with one value is a fixed setting of every run (the power, the end time), not
+/// a varied key: only the keys given two or more values count.
 fn against_the_finest(o: &StudyOptions, rows: &mut [Row]) -> Option<String> {
-    let [one] = o.vary.as_slice() else { return None };
-    let key = one.split_once('=')?.0.trim();
+    let varied: Vec<&str> = o
+        .vary
+        .iter()
+        .filter_map(|a| a.split_once('='))
+        .filter(|(_, values)| values.split(',').filter(|v| !v.trim().is_empty()).count() > 1)
+        .map(|(k, _)| k.trim())
+        .collect();
+    let [key] = varied.as_slice() else { return None };
+    let key = *key;
     let smaller = keys::finer_when_smaller(key)?;
     let value = |r: &Row| r.settings.get(key).and_then(|v| v.parse::<f64>().ok());
     let finest = rows.iter().filter(|r| r.ok && value(r).is_some()).min_by(|a, b| {
@@ -481,6 +490,16 @@ mod tests {
         let o2 = StudyOptions { vary: vec!["couplingInterval=2e-5,1e-5".into(), "maxCo=0.5,0.25".into()], ..o };
         let st2 = analyse(Path::new("c"), CaseKind::Coupled, &o2, vec![run("run-01", "2e-5", 1.0, 1.0, 1.0, 1.0)], None);
         assert!(st2.finest.is_none() && st2.rows[0].finest_error_pct.is_empty());
+        // keys given one value are the runs' fixed settings: the interval is still the one
+        // varied key (docs/accuracy-cost.md's paper-track study sets power and end time so)
+        let o3 = StudyOptions {
+            vary: vec!["couplingInterval=2e-5,1e-5,2.5e-6".into(), "constant/slmProperties:laser/power=150".into(), "system/controlDict:endTime=1.2e-4".into()],
+            ..o2
+        };
+        let rows3 = vec![run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362), run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354), run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351)];
+        let st3 = analyse(Path::new("c"), CaseKind::Coupled, &o3, rows3, None);
+        assert_eq!(st3.finest.as_deref(), Some("run-03 (couplingInterval=2.5e-6)"));
+        assert!((st3.rows.iter().find(|r| r.id == "run-01").unwrap().finest_error_pct["melt_pool_width"] - 20.0).abs() < 1e-9);
     }
 
     /// --target when one pool metric has no estimate (its changes grow with refinement):

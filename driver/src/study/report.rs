@@ -166,11 +166,10 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     let root = BitMapBackend::new(out, (900, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     if series.is_empty() {
-        root.draw(&Text::new(
-            "no error to plot: vary refine over 3 or more levels, study a validation scene, or vary one interval or limit alone",
-            (40, 290),
-            ("sans-serif", 20),
-        ))?;
+        // one line each: the whole sentence is wider than the picture
+        for (i, line) in ["no error to plot:", "vary refine over 3 or more levels, study a validation scene,", "or vary one interval or limit alone (keys with one value are fixed settings)"].iter().enumerate() {
+            root.draw(&Text::new(*line, (40, 260 + 30 * i as i32), ("sans-serif", 20)))?;
+        }
         root.present()?;
         return Ok(());
     }
