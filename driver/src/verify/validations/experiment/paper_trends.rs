@@ -468,30 +468,36 @@ mod tests {
         assert_eq!(num(case, "CFD/system/decomposeParDict", "numberOfSubdomains"), ranks);
     }
 
+    /// The power scene at `power` W built from a fresh copy of the tutorial, with its
+    /// time-step limit and coupling interval checked against the tutorial's scaled by
+    /// (cell / 8 um)^1.5 and (cell / 8 um), as `coarsen` scales them.
+    fn power_scene(power: f64, quick: bool, cell: f64) -> (tempfile::TempDir, std::path::PathBuf) {
+        let (d, case) = copy("paper/singleTrack");
+        let limits = |c: &Path| (num(c, "CFD/system/controlDict", "deltaT"), num(c, "CFD/constant/couplingProperties", "couplingInterval"));
+        let (dt, ci) = limits(&case);
+        power_case(&case, power, quick).unwrap();
+        let ratio = cell / FULL_CELL;
+        let (dt1, ci1) = limits(&case);
+        // the capillary limit as h^1.5, the exchange as h (a grain crosses the same share of a cell)
+        assert!(close(dt1, dt * ratio.powf(1.5)), "deltaT {dt1:e} from {dt:e} at {ratio} x the cell");
+        assert!(close(ci1, ci * ratio), "couplingInterval {ci1:e} from {ci:e} at {ratio} x the cell");
+        (d, case)
+    }
+
     #[test]
     fn the_full_power_scene_is_the_widened_8um_bed_on_two_ranks_cooled_to_1ms() {
-        let (_d, case) = copy("paper/singleTrack");
-        let (dt, ci) = (num(&case, "CFD/system/controlDict", "deltaT"), num(&case, "CFD/constant/couplingProperties", "couplingInterval"));
-        power_case(&case, 300.0, false).unwrap();
+        let (_d, case) = power_scene(300.0, false, FULL_CELL);
         check_power_scene(&case, FULL_CELL, FULL_POWER_DOMAIN, 1.52e-4, FULL_POWER_END, 2.0);
         assert_eq!(mesh(&case).0, [50.0, 38.0, 40.0]);
         assert_eq!(num(&case, "CFD/constant/slmProperties", "laser/power"), 300.0);
         assert!(close(num(&case, "CFD/system/controlDict", "writeInterval"), FULL_POWER_WRITE));
-        // the tutorial's own cell size: its time-step limit and coupling interval are kept
-        assert!(close(num(&case, "CFD/system/controlDict", "deltaT"), dt));
-        assert!(close(num(&case, "CFD/constant/couplingProperties", "couplingInterval"), ci));
     }
 
     #[test]
     fn the_quick_power_scene_is_16um_on_one_rank_with_its_limits_scaled() {
-        let (_d, case) = copy("paper/singleTrack");
-        let (dt, ci) = (num(&case, "CFD/system/controlDict", "deltaT"), num(&case, "CFD/constant/couplingProperties", "couplingInterval"));
-        power_case(&case, 150.0, true).unwrap();
+        let (_d, case) = power_scene(150.0, true, QUICK_CELL);
         check_power_scene(&case, QUICK_CELL, QUICK_POWER_DOMAIN, 1.6e-4, QUICK_POWER_END, 1.0);
         assert_eq!(mesh(&case).0, [25.0, 20.0, 16.0]);
-        // the capillary limit as h^1.5, the exchange as h (a grain crosses the same share of a cell)
-        assert!(close(num(&case, "CFD/system/controlDict", "deltaT"), dt * 2f64.powf(1.5)));
-        assert!(close(num(&case, "CFD/constant/couplingProperties", "couplingInterval"), ci * 2.0));
     }
 
     #[test]
