@@ -6,12 +6,15 @@ use slm_tests::*;
 #[test]
 fn particle_resting_half_immersed_on_melt_stays_at_rest() {
     // One particle (R 15 um) with its equator in a flat pool, one temperature, gravity on:
-    // particle speed < 1e-3 m/s and melt speed < 0.05 m/s over the run (--quick: 40 us).
+    // particle speed < 1e-3 m/s and melt speed < 0.05 m/s over the run (--quick: 0.1 ms).
     // With the melt extended into the particle (ghostMetalIndicator) and the reaction load
     // (ibMomentumExchange reaction) measured 3.3e-5 and 1.9e-4 m/s, with the particle
     // closed to the melt (ibSolidFaces rigid) 1.2e-4 and 5.5e-3 m/s, and with its
     // neighbour cells moving with their fluxes (ibClosedFaceCells flux) 1.3e-5 and
     // 1.8e-3 m/s; the union alpha1 + (1 - eps) gave 0.42 and 7.3 m/s (docs/contact.md).
+    // Rigid faces passed the old 40-us quick form but grow unstable from 35 us on (the full
+    // 0.2 ms run: 0.39 and 6.6 m/s), so the case is back on free faces, 3.3e-5 and 1.9e-4
+    // m/s at 0.1 ms, and the quick form runs 0.1 ms, past the growth's onset.
     let lines = validate_quick("particle-on-melt", 3);
     let speed = lines.iter().find(|l| l.contains("particle_speed_max")).map(|l| figure_value(l));
     let melt = lines.iter().find(|l| l.contains("melt_speed_max")).map(|l| figure_value(l));
@@ -20,7 +23,7 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md, \"What pushes the particle\"): --quick (30 us) with particleSurfaceBalance yes and ibClosedFaceCells flux: angle 77.4 deg against 60 +- 10, particle displacement beyond the melt's momentum 0.071 R against 0.01 R (was 0.252 R: the closed melt-ghost surface's discrete net force, now taken off the particle, and melt next to the closed faces moving without momentum, now 5x smaller: the new figure melt_motion_without_momentum_times_m_d_over_m_p_R 0.0127 against 0.01, 0.054 before; left: 3e-12 kg m/s of fluid non-conservation at the density jump), melt in the particle 2.2 % (bound 5 %); the full 0.2 ms run not made"]
+#[ignore = "target missed (docs/contact.md, \"What pushes the particle\"): --quick (30 us) with particleSurfaceBalance yes and ibClosedFaceCells flux: angle 77.4 deg against 60 +- 10, particle displacement beyond the melt's momentum 0.071 R against 0.01 R (was 0.252 R: the closed melt-ghost surface's discrete net force, now taken off the particle, and melt next to the closed faces moving without momentum, now 5x smaller: the new figure melt_motion_without_momentum_times_m_d_over_m_p_R 0.0127 against 0.01, 0.054 before; left: 3e-12 kg m/s of fluid non-conservation at the density jump), melt in the particle 2.2 % (bound 5 %); the full 0.2 ms run (session 12): angle steady at 75.9 deg, displacement 2.53 R from a constant 1.1e-7 N"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a free particle spreads to the contact angle set (time mean
     // within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives

@@ -90,7 +90,7 @@ fn speeds(dir: &Path, n: usize) -> Result<Vec<f64>, Failure> {
 
 /// (a) One Ti-6Al-4V particle (R 15 um) with its centre in the flat surface of a melt pool,
 /// everything at 2000 K (above the liquidus; energy off, so T is held and nothing melts),
-/// gravity on, 0.2 ms (--quick: the first 40 us, 40 exchanges; the old model threw the
+/// gravity on, 0.2 ms (--quick: the first 0.1 ms, 100 exchanges; the old model threw the
 /// particle out at 1.9 m/s within 5 us). The contact angle is 90 deg: a sphere whose equator lies in a flat
 /// surface meeting it at 90 deg is the capillary equilibrium, and gravity moves it by only
 /// (weight - buoyancy) / (2 pi sigma) ~ 3e-11 m. The case takes surfaceForcesOnParticles yes
@@ -102,7 +102,9 @@ fn particle_on_melt(quick: bool) -> Result<Vec<Figure>, Failure> {
     let s = Scratch::of("validation/particleOnMelt")?;
     let cfd = s.case.join("CFD");
     if quick {
-        set_entry(&cfd.join("system/controlDict"), "endTime", "4e-5")?;
+        // 0.1 ms: long enough for a growing mode to show (with ibSolidFaces rigid the melt
+        // passed 1 m/s by 75 us, but was still 2.7e-3 m/s at 40 us, the quick end before)
+        set_entry(&cfd.join("system/controlDict"), "endTime", "1e-4")?;
     }
     harness::run_case(&s.case, &[])?;
     let n = [20usize, 20, 20];
