@@ -12,7 +12,7 @@ if [ $# -gt 0 ]; then
 fi
 # Most tests keep one core busy (a serial slmFoam, or slmFoam and slm-dem taking turns), so
 # they run two at a time. The tests named in tests/run-alone.txt keep both cores busy (two
-# CFD ranks, a study with two jobs) and run one at a time after the others; beside another
+# CFD ranks) and run one at a time after the others; beside another
 # test their ranks would wait for each other's time slices (docs/foundation.md, "The test
 # suite's time").
 mapfile -t alone < <(sed 's/#.*//' tests/run-alone.txt | awk 'NF { print $1 }')

@@ -15,13 +15,13 @@ fn every_test_listed_to_run_alone_is_a_test_of_the_suite() {
     for e in std::fs::read_dir(repo().join("tests/tests")).unwrap() {
         let p = e.unwrap().path();
         if p.extension().is_some_and(|x| x == "rs") {
-            sources.push((p.clone(), std::fs::read_to_string(&p).unwrap()));
+            sources.push(std::fs::read_to_string(&p).unwrap());
         }
     }
     for n in &names {
         let decl = format!("fn {n}()");
         // a #[test] among the lines just before the declaration (doc comments and #[ignore] between)
-        let is_test = sources.iter().any(|(_, s)| {
+        let is_test = sources.iter().any(|s| {
             let lines: Vec<&str> = s.lines().collect();
             lines.iter().enumerate().any(|(i, l)| l.trim_start().starts_with(&decl) && lines[i.saturating_sub(3)..i].iter().any(|a| a.trim() == "#[test]"))
         });
