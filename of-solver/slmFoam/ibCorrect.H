@@ -78,7 +78,7 @@ if (coupling.active())
                 }
                 surfaceBalance.correct
                 (
-                    fluidSurface, tRest(), painter,
+                    alpha1, fluidSurface, tRest(), painter,
                     label(coupling.particles().size()), tfSurface.ref()
                 );
             }

@@ -23,6 +23,17 @@ fn particle_resting_half_immersed_on_melt_stays_at_rest() {
 }
 
 #[test]
+fn the_angle_measure_recovers_openfoams_own_wall_angle() {
+    // melt-wets-particle's angle measure (a sphere fitted to the interface cells' centres
+    // more than 1.5 cells from the solid) on a drop of its volume and cells on a flat wall
+    // whose angle interIsoFoam's constantAlphaContactAngle sets to 60 deg: within 10 deg.
+    // Measured 62.5 deg over 100-200 us (docs/contact.md); the quick form is 30 us.
+    let lines = validate_quick("wall-contact-angle", 1);
+    let theta = lines.iter().find(|l| l.contains("contact_angle_deg")).map(|l| figure_value(l));
+    assert!(theta.is_some_and(|v| (v - 60.0).abs() <= 10.0), "{lines:?}");
+}
+
+#[test]
 #[ignore = "target missed (docs/contact.md, \"What pushes the particle\"): --quick (30 us) with particleSurfaceBalance yes and ibClosedFaceCells flux: angle 77.4 deg against 60 +- 10, particle displacement beyond the melt's momentum 0.071 R against 0.01 R (was 0.252 R: the closed melt-ghost surface's discrete net force, now taken off the particle, and melt next to the closed faces moving without momentum, now 5x smaller: the new figure melt_motion_without_momentum_times_m_d_over_m_p_R 0.0127 against 0.01, 0.054 before; left: 3e-12 kg m/s of fluid non-conservation at the density jump), melt in the particle 2.2 % (bound 5 %); the full 0.2 ms run (session 12): angle steady at 75.9 deg, displacement 2.53 R from a constant 1.1e-7 N"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a free particle spreads to the contact angle set (time mean

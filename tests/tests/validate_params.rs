@@ -156,7 +156,7 @@ fn static_drop_3d_with_another_fluid() {
 
 #[test]
 fn params_lists_keys_defaults_units() {
-    let (o, t) = validate(&["eagar-tsai", "stefan", "settling-sphere", "static-drop", "oscillating-drop", "static-drop-3d", "oscillating-drop-3d", "energy", "--params"]);
+    let (o, t) = validate(&["eagar-tsai", "stefan", "settling-sphere", "static-drop", "oscillating-drop", "static-drop-3d", "oscillating-drop-3d", "melt-wets-particle", "energy", "--params"]);
     assert!(o.status.success(), "{t}");
     for (key, default, unit) in [
         ("power", "200", "W"),
@@ -172,6 +172,8 @@ fn params_lists_keys_defaults_units() {
         ("R/dx", "38.4 (quick 19.2)", "1"),
         ("nu_d", "1e-5", "m^2/s"),
         ("R/dx", "8 (quick 12)", "1"),
+        ("contactAngle", "60", "deg"),
+        ("averageFrom", "1e-4 (quick 1.5e-5)", "s"),
     ] {
         assert!(
             t.lines().any(|l| {
@@ -206,6 +208,8 @@ fn bad_keys_and_values() {
         (vec!["eagar-tsai", "stefan", "--set", "k=1"], vec!["exactly one validation"]),
         (vec!["am-bench-in625", "--quick", "--set", "rays=0"], vec!["'rays'", "whole number"]),
         (vec!["am-bench-in625", "--quick", "--set", "n=3"], vec!["'n'", "rayTracing only, not surface"]),
+        (vec!["melt-wets-particle", "--set", "contactAngle=200"], vec!["'contactAngle'", "(0, 180)"]),
+        (vec!["wall-contact-angle", "--quick", "--set", "averageFrom=1e-3"], vec!["'averageFrom'", "before end"]),
     ] {
         let t0 = std::time::Instant::now();
         let (o, t) = validate(&args);

@@ -35,6 +35,7 @@ pub fn parameterised() -> Vec<Parameterised> {
     v.extend_from_slice(flow::PARAMETERISED);
     v.extend_from_slice(flow::drop3d::PARAMETERISED);
     v.extend_from_slice(coupling::ib::PARAMETERISED);
+    v.extend_from_slice(coupling::contact::PARAMETERISED);
     v.extend_from_slice(experiment::am_bench::PARAMETERISED);
     v.extend_from_slice(experiment::paper_track::PARAMETERISED);
     v

@@ -6,15 +6,28 @@
 Foam::closedSurfaceBalance::closedSurfaceBalance(const dictionary& flowDict)
 :
     active_(flowDict.lookupOrDefault<Switch>("particleSurfaceBalance", true)),
+    wispTol_
+    (
+        flowDict.lookupOrDefault<scalar>("particleSurfaceBalanceWisp", 1e-3)
+    ),
     removed_(Zero),
     nSurfaces_(0)
-{}
+{
+    if (!(wispTol_ >= 0 && wispTol_ < 1))
+    {
+        FatalIOErrorInFunction(flowDict)
+            << "flow/particleSurfaceBalanceWisp " << wispTol_
+            << ": expected a melt fraction in [0, 1) (default 1e-3)"
+            << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::closedSurfaceBalance::correct
 (
+    const volScalarField& alpha1,
     const surfaceScalarField& fluidFaces,
     const surfaceScalarField& restFaces,
     const particlePainter& painter,
@@ -84,7 +97,14 @@ void Foam::closedSurfaceBalance::correct
     // A surface that reaches the domain's boundary is closed there by the
     // walls (their contact and pressure), not by the particles alone: its
     // net force is not zero and is not the particles' (particle-on-melt:
-    // the pool meets the walls)
+    // the pool meets the walls). It reaches a wall where a cell at the wall
+    // holds melt, not a wisp: isoAdvector leaves melt fractions of 1e-6-1e-4
+    // in the gas, and one such wisp at a wall, joined to melt-wets-particle's
+    // drop by its tiny face forces, opened the drop's surface and switched
+    // its balance off for tens of steps (docs/contact.md). A wisp's force
+    // stays in the net of the surface it touches. (A face-force threshold
+    // would not do: a flat pool's surface carries almost none at the walls)
+    const scalarField& melt = alpha1.primitiveField();
     labelHashSet open;
     forAll(mesh.boundary(), patchi)
     {
@@ -92,7 +112,7 @@ void Foam::closedSurfaceBalance::correct
         if (fp.coupled()) continue;
         for (const label c : fp.faceCells())
         {
-            if (band[c]) open.insert(find(c));
+            if (band[c] && melt[c] > wispTol_) open.insert(find(c));
         }
     }
 

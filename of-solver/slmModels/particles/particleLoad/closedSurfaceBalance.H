@@ -28,8 +28,15 @@ Description
     On a decomposed mesh each rank balances the pieces it holds (the
     connection is not carried across processor faces).
 
-    Entry (flow sub-dictionary of constant/slmProperties):
-        particleSurfaceBalance  yes;   // default yes (with complement)
+    A surface reaches a wall where a cell at the wall holds more melt than
+    particleSurfaceBalanceWisp: the wisps of melt (1e-6-1e-4) that
+    isoAdvector leaves in the gas would otherwise open a drop's surface at
+    a wall they drift to (their force stays in the net of the surface they
+    touch).
+
+    Entries (flow sub-dictionary of constant/slmProperties):
+        particleSurfaceBalance     yes;   // default yes (with complement)
+        particleSurfaceBalanceWisp 1e-3;  // default; a melt fraction in [0, 1)
 
 \*---------------------------------------------------------------------------*/
 
@@ -54,6 +61,9 @@ class closedSurfaceBalance
 
         Switch active_;
 
+        //- A cell at a wall opens its surface only with more melt than this
+        scalar wispTol_;
+
         //- The net force removed in the last correct() (all surfaces)
         vector removed_;
 
@@ -71,12 +81,14 @@ public:
     }
 
     //- Remove the closed surfaces' net force from the particles' rest.
+    //  alpha1: the melt fraction (a wall cell with less is a wisp);
     //  fluidFaces: the surface face forces the fluid gets (N/m^3, as
     //  faceForces); restFaces: the rest the particles get (face form);
     //  rest: its cell density in the painted cells (addFullWeight's output,
     //  booked as V x solid fraction x rest), corrected here
     void correct
     (
+        const volScalarField& alpha1,
         const surfaceScalarField& fluidFaces,
         const surfaceScalarField& restFaces,
         const particlePainter& painter,

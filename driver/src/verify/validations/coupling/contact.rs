@@ -10,7 +10,8 @@
 use crate::error::Failure;
 use crate::verify::harness::foam::set_entry;
 use crate::verify::harness::{self, fields, Figure, Scratch};
-use crate::verify::validations::Validation;
+use crate::verify::harness::params::{Kind, Param, Values};
+use crate::verify::validations::{Parameterised, Validation};
 use std::path::Path;
 use std::time::Instant;
 
@@ -25,6 +26,25 @@ pub const VALIDATIONS: &[Validation] = &[
         about: "melt droplet set touching a free particle (R 15 um) spreads to the contact angle set (time mean within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives it, the melt stays outside the particle (< 5 % of the drop)",
         run: melt_wets_particle,
     },
+    Validation {
+        name: "wall-contact-angle",
+        about: "melt-wets-particle's angle measure on a drop of its volume and cells whose angle OpenFOAM's own wall condition sets (interIsoFoam, constantAlphaContactAngle): time mean within 10 deg of the set angle",
+        run: wall_contact_angle,
+    },
+];
+
+/// melt-wets-particle takes parameters (`validate melt-wets-particle --set KEY=VALUE`): the
+/// angle set and the times, so that the angle the spreading reaches can be measured against
+/// more than one set angle (docs/contact.md).
+pub const PARAMETERISED: &[Parameterised] = &[
+    Parameterised { name: "melt-wets-particle", params: MELT_WETS_PARTICLE_PARAMS, run: melt_wets_particle_with },
+    Parameterised { name: "wall-contact-angle", params: MELT_WETS_PARTICLE_PARAMS, run: wall_contact_angle_with },
+];
+
+pub const MELT_WETS_PARTICLE_PARAMS: &[Param] = &[
+    Param::new("contactAngle", "60", "deg", Kind::Positive, "contact angle set (flow.contactAngle; slmFoam refuses one outside 0-180)"),
+    Param::new("end", "2e-4", "s", Kind::Positive, "end time").quick("3e-5"),
+    Param::new("averageFrom", "1e-4", "s", Kind::Positive, "the angle's time mean is over the snapshots from here to the end").quick("1.5e-5"),
 ];
 
 fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f64, wall: f64) -> Figure {
@@ -277,12 +297,22 @@ fn states_at_step_start(track: &[Row]) -> Vec<(f64, [f64; 3], [f64; 3])> {
 ///   measured 2.5 % with ibSolidFaces rigid, 95 % after 72 us without it).
 /// * The melt volume is kept (bound 2 %).
 fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
+    melt_wets_particle_with(quick, &Values::defaults("melt-wets-particle", MELT_WETS_PARTICLE_PARAMS, quick))
+}
+
+fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
+    let theta_set = p.num("contactAngle");
+    let (t_end, t_avg) = (p.num("end"), p.num("averageFrom"));
+    if theta_set >= 180.0 {
+        return Err(p.refuse("contactAngle", format!("expected an angle in (0, 180) deg, got {theta_set}")));
+    }
+    if t_avg >= t_end {
+        return Err(p.refuse("averageFrom", format!("expected a time before end ({t_end:e} s), got {t_avg:e}")));
+    }
     let s = Scratch::of("validation/meltWetsParticle")?;
     let cfd = s.case.join("CFD");
-    let theta_set: f64 = 60.0;
     set_entry(&cfd.join("constant/slmProperties"), "flow.contactAngle", &format!("{theta_set}"))?;
-    let (t_end, t_avg) = if quick { (3e-5, 1.5e-5) } else { (2e-4, 1e-4) };
     set_entry(&cfd.join("system/controlDict"), "endTime", &format!("{t_end:e}"))?;
     set_entry(&cfd.join("system/controlDict"), "writeInterval", "1e-6")?;
     harness::run_case(&s.case, &[])?;
@@ -406,6 +436,98 @@ fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
         fig("melt-wets-particle", "melt_in_the_particle_largest_over_drop_volume(bound 0.05)", inside_max, 0.0, 0.05, wall),
         fig("melt-wets-particle", "melt_volume_change_largest(bound 0.02)", vol_change, 0.0, 0.02, wall),
     ])
+}
+
+fn wall_contact_angle(quick: bool) -> Result<Vec<Figure>, Failure> {
+    wall_contact_angle_with(quick, &Values::defaults("wall-contact-angle", MELT_WETS_PARTICLE_PARAMS, quick))
+}
+
+/// The reference for melt-wets-particle's angle: the same measure (the sphere fitted to the
+/// interface cells' centres more than 1.5 cells from the solid) on a drop on a flat wall
+/// whose angle OpenFOAM's own condition imposes (constantAlphaContactAngle, which
+/// interfaceProperties::correctContactAngle applies on the wall faces), in Debian's
+/// interIsoFoam, with melt-wets-particle's fluids, cells (2.5 um) and drop volume (a 12 um
+/// sphere, set as a hemisphere). A quarter of the drop (symmetry planes at x = 0, y = 0):
+/// the points are mirrored into the four quadrants before the fit. The wall angle from the
+/// fit: cos(theta) = -z_c / R_fit. What it separates: if the measure and the resolution
+/// gave the angle melt-wets-particle measures, this would miss the set angle as well.
+fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let theta_set = p.num("contactAngle");
+    let (t_end, t_avg) = (p.num("end"), p.num("averageFrom"));
+    if theta_set >= 180.0 {
+        return Err(p.refuse("contactAngle", format!("expected an angle in (0, 180) deg, got {theta_set}")));
+    }
+    if t_avg >= t_end {
+        return Err(p.refuse("averageFrom", format!("expected a time before end ({t_end:e} s), got {t_avg:e}")));
+    }
+    // Below 45 deg the cap of this volume is under 4 cells high (30 deg: 2.7 cells, 1.2
+    // above the 1.5 cells the fit leaves out) and the fit is ill-conditioned: 30 deg read
+    // 114 deg (docs/contact.md)
+    if theta_set < 45.0 {
+        return Err(p.refuse("contactAngle", format!("expected an angle in [45, 180) deg for the wall drop (a flatter cap is too few cells high to fit), got {theta_set}")));
+    }
+    let s = Scratch::of("validation/wallDrop")?;
+    set_entry(&s.case.join("0.orig/alpha.metal"), "boundaryField.wall.theta0", &format!("{theta_set}"))?;
+    set_entry(&s.case.join("system/controlDict"), "endTime", &format!("{t_end:e}"))?;
+    let env = crate::env::Environment::discover();
+    let out = env.foam_command(&env.foam_tool("blockMesh"), &s.case).output()?;
+    std::fs::write(s.case.join("log.blockMesh"), &out.stdout)?;
+    if !out.status.success() {
+        return Err(Failure::program("blockMesh", &s.case, out.status, String::from_utf8_lossy(&out.stdout)));
+    }
+    crate::preprocess::copy_dir(&s.case.join("0.orig"), &s.case.join("0"))?;
+    crate::verify::harness::foam::tool(&s.case, "setFields", &[])?;
+    let exe = env.foam_tool("interIsoFoam");
+    let out = env.foam_command(&exe, &s.case).output()?;
+    let log = String::from_utf8_lossy(&out.stdout).to_string();
+    std::fs::write(s.case.join("log.interIsoFoam"), &log)?;
+    if !out.status.success() {
+        let tail: Vec<&str> = log.lines().rev().take(20).collect();
+        return Err(Failure::program("interIsoFoam", &s.case, out.status, tail.into_iter().rev().collect::<Vec<_>>().join("\n")));
+    }
+    let n = [16usize; 3];
+    let l = [40e-6; 3];
+    let dx = l[0] / n[0] as f64;
+    let c = centres(&s.case, l, n)?;
+    let mut angles = Vec::new();
+    for (t, dir) in fields::times(&s.case)? {
+        if t <= 0.0 {
+            continue;
+        }
+        let a = fields::read_scalar_in(&dir, "alpha.metal", c.len())?;
+        let mut pts = Vec::new();
+        for (x, &al) in c.iter().zip(&a) {
+            if al > 0.1 && al < 0.9 && x[2] > 1.5 * dx {
+                for (sx, sy) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+                    pts.push([sx * x[0], sy * x[1], x[2]]);
+                }
+            }
+        }
+        if let Some((cd, rd)) = fit_sphere(&pts) {
+            angles.push((t, (-cd[2] / rd).clamp(-1.0, 1.0).acos().to_degrees()));
+        }
+    }
+    let window: Vec<f64> = angles.iter().filter(|a| a.0 >= t_avg - 1e-12).map(|a| a.1).collect();
+    let theta = if window.is_empty() { f64::NAN } else { window.iter().sum::<f64>() / window.len() as f64 };
+    let spread = window.iter().map(|th| (th - theta).abs()).fold(0.0, f64::max);
+    let step = (angles.len() / 10).max(1);
+    let series: Vec<String> = angles.iter().step_by(step).map(|(t, th)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
+    let wall = t0.elapsed().as_secs_f64();
+    Ok(vec![fig(
+        "wall-contact-angle",
+        format!(
+            "contact_angle_deg(set {theta_set} by constantAlphaContactAngle; mean of {} snapshots {:.0}-{:.0} us, largest deviation {spread:.0}; {})",
+            window.len(),
+            t_avg * 1e6,
+            t_end * 1e6,
+            series.join(" ")
+        ),
+        theta,
+        theta_set,
+        100.0 * 10.0 / theta_set,
+        wall,
+    )])
 }
 
 #[cfg(test)]
