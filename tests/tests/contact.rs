@@ -34,7 +34,7 @@ fn the_angle_measure_recovers_openfoams_own_wall_angle() {
 }
 
 #[test]
-#[ignore = "target missed (docs/contact.md, \"What pushes the particle\"): --quick (30 us) with particleSurfaceBalance yes and ibClosedFaceCells flux: angle 77.4 deg against 60 +- 10, particle displacement beyond the melt's momentum 0.071 R against 0.01 R (was 0.252 R: the closed melt-ghost surface's discrete net force, now taken off the particle, and melt next to the closed faces moving without momentum, now 5x smaller: the new figure melt_motion_without_momentum_times_m_d_over_m_p_R 0.0127 against 0.01, 0.054 before; left: 3e-12 kg m/s of fluid non-conservation at the density jump), melt in the particle 2.2 % (bound 5 %); the full 0.2 ms run (session 12): angle steady at 75.9 deg, displacement 2.53 R from a constant 1.1e-7 N"]
+#[ignore = "target missed (docs/contact.md, \"Session 13\"): the full 0.2 ms run with nCorrectors 5 and the wisp rule: angle 73.1 deg against 60 +- 10 (the measure reads OpenFOAM's own wall angle to 2.5 deg: wall-contact-angle; the closed faces stop the spreading), displacement beyond the melt's momentum 0.119 R against 0.01 R (2.53 R before; fluid + particle momentum now kept to 2e-13 kg m/s), of which the melt moving without momentum 0.094 against 0.01, melt in the particle 6.4 % against 5 %; --quick (30 us): 76.8 deg, 0.024 R, 0.0149, 2.4 %"]
 fn melt_droplet_spreads_on_a_particle_to_the_contact_angle() {
     // A drop set touching a free particle spreads to the contact angle set (time mean
     // within 10 deg), the particle moves < 1 % of R beyond what the melt's momentum gives
