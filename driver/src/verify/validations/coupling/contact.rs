@@ -33,9 +33,9 @@ pub const VALIDATIONS: &[Validation] = &[
     },
 ];
 
-/// melt-wets-particle takes parameters (`validate melt-wets-particle --set KEY=VALUE`): the
-/// angle set and the times, so that the angle the spreading reaches can be measured against
-/// more than one set angle (docs/contact.md).
+/// melt-wets-particle and wall-contact-angle take the same parameters (`validate NAME --set
+/// KEY=VALUE`): the angle set and the times, so that the angle a drop reaches can be measured
+/// against more than one set angle (docs/contact.md).
 pub const PARAMETERISED: &[Parameterised] = &[
     Parameterised { name: "melt-wets-particle", params: MELT_WETS_PARTICLE_PARAMS, run: melt_wets_particle_with },
     Parameterised { name: "wall-contact-angle", params: MELT_WETS_PARTICLE_PARAMS, run: wall_contact_angle_with },
@@ -296,12 +296,8 @@ fn states_at_step_start(track: &[Row]) -> Vec<(f64, [f64; 3], [f64; 3])> {
 ///   a 60 deg cap, ~80 such cells at a mean solid share of ~0.25, ~300 um^3, 4 % of the drop;
 ///   measured 2.5 % with ibSolidFaces rigid, 95 % after 72 us without it).
 /// * The melt volume is kept (bound 2 %).
-fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
-    melt_wets_particle_with(quick, &Values::defaults("melt-wets-particle", MELT_WETS_PARTICLE_PARAMS, quick))
-}
-
-fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
-    let t0 = Instant::now();
+/// The keys both angle validations share, checked: (angle set, end, start of the mean).
+fn angle_run(p: &Values) -> Result<(f64, f64, f64), Failure> {
     let theta_set = p.num("contactAngle");
     let (t_end, t_avg) = (p.num("end"), p.num("averageFrom"));
     if theta_set >= 180.0 {
@@ -310,6 +306,27 @@ fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
     if t_avg >= t_end {
         return Err(p.refuse("averageFrom", format!("expected a time before end ({t_end:e} s), got {t_avg:e}")));
     }
+    Ok((theta_set, t_end, t_avg))
+}
+
+/// An angle's course (time, deg): its time mean from t_avg on, the largest deviation from
+/// it, the number of snapshots in the mean, and about ten of the values for the metric.
+fn angle_course(angles: &[(f64, f64)], t_avg: f64) -> (f64, f64, usize, Vec<String>) {
+    let window: Vec<f64> = angles.iter().filter(|a| a.0 >= t_avg - 1e-12).map(|a| a.1).collect();
+    let theta = if window.is_empty() { f64::NAN } else { window.iter().sum::<f64>() / window.len() as f64 };
+    let spread = window.iter().map(|th| (th - theta).abs()).fold(0.0, f64::max);
+    let step = (angles.len() / 10).max(1);
+    let series = angles.iter().step_by(step).map(|(t, th)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
+    (theta, spread, window.len(), series)
+}
+
+fn melt_wets_particle(quick: bool) -> Result<Vec<Figure>, Failure> {
+    melt_wets_particle_with(quick, &Values::defaults("melt-wets-particle", MELT_WETS_PARTICLE_PARAMS, quick))
+}
+
+fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
+    let t0 = Instant::now();
+    let (theta_set, t_end, t_avg) = angle_run(p)?;
     let s = Scratch::of("validation/meltWetsParticle")?;
     let cfd = s.case.join("CFD");
     set_entry(&cfd.join("constant/slmProperties"), "flow.contactAngle", &format!("{theta_set}"))?;
@@ -371,27 +388,23 @@ fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
             vol_change = dv;
         }
         inside_max = inside_max.max(inside / vol0);
-        if let Some((th, rd)) = drop_angle(dir, &c, xp, r, dx)? {
-            angles.push((*t, th, rd));
+        if let Some((th, _rd)) = drop_angle(dir, &c, xp, r, dx)? {
+            angles.push((*t, th));
         }
     }
     let without = melt_motion_without_momentum(&s.case, m_d)?.ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no IB surface budget lines (ibMomentumLog yes in CFD/constant/couplingProperties)"))?;
-    let window: Vec<f64> = angles.iter().filter(|a| a.0 >= t_avg - 1e-12).map(|a| a.1).collect();
-    let theta = if window.is_empty() { f64::NAN } else { window.iter().sum::<f64>() / window.len() as f64 };
-    let spread = window.iter().map(|th| (th - theta).abs()).fold(0.0, f64::max);
+    let (theta, spread, n_avg, series) = angle_course(&angles, t_avg);
     let first = angles.first().map_or(f64::NAN, |a| a.1);
     // The angle as set up: drop R_d 12 um centred 24.5 um from the particle's centre
     let theta0 = cap_contact_angle_deg(r, 12e-6, 24.5e-6);
     let wall = t0.elapsed().as_secs_f64();
-    let step = (angles.len() / 10).max(1);
-    let series: Vec<String> = angles.iter().step_by(step).map(|(t, th, _)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
     let t_last = states.last().unwrap().0;
     Ok(vec![
         fig(
             "melt-wets-particle",
             format!(
                 "contact_angle_deg(set {theta_set}; mean of {} snapshots {:.0}-{:.0} us, largest deviation {spread:.0}; {})",
-                window.len(),
+                n_avg,
                 t_avg * 1e6,
                 t_last * 1e6,
                 series.join(" ")
@@ -453,14 +466,7 @@ fn wall_contact_angle(quick: bool) -> Result<Vec<Figure>, Failure> {
 /// gave the angle melt-wets-particle measures, this would miss the set angle as well.
 fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let t0 = Instant::now();
-    let theta_set = p.num("contactAngle");
-    let (t_end, t_avg) = (p.num("end"), p.num("averageFrom"));
-    if theta_set >= 180.0 {
-        return Err(p.refuse("contactAngle", format!("expected an angle in (0, 180) deg, got {theta_set}")));
-    }
-    if t_avg >= t_end {
-        return Err(p.refuse("averageFrom", format!("expected a time before end ({t_end:e} s), got {t_avg:e}")));
-    }
+    let (theta_set, t_end, t_avg) = angle_run(p)?;
     // Below 45 deg the cap of this volume is under 4 cells high (30 deg: 2.7 cells, 1.2
     // above the 1.5 cells the fit leaves out) and the fit is ill-conditioned: 30 deg read
     // 114 deg (docs/contact.md)
@@ -508,17 +514,13 @@ fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
             angles.push((t, (-cd[2] / rd).clamp(-1.0, 1.0).acos().to_degrees()));
         }
     }
-    let window: Vec<f64> = angles.iter().filter(|a| a.0 >= t_avg - 1e-12).map(|a| a.1).collect();
-    let theta = if window.is_empty() { f64::NAN } else { window.iter().sum::<f64>() / window.len() as f64 };
-    let spread = window.iter().map(|th| (th - theta).abs()).fold(0.0, f64::max);
-    let step = (angles.len() / 10).max(1);
-    let series: Vec<String> = angles.iter().step_by(step).map(|(t, th)| format!("{:.0}us:{th:.0}", t * 1e6)).collect();
+    let (theta, spread, n_avg, series) = angle_course(&angles, t_avg);
     let wall = t0.elapsed().as_secs_f64();
     Ok(vec![fig(
         "wall-contact-angle",
         format!(
             "contact_angle_deg(set {theta_set} by constantAlphaContactAngle; mean of {} snapshots {:.0}-{:.0} us, largest deviation {spread:.0}; {})",
-            window.len(),
+            n_avg,
             t_avg * 1e6,
             t_end * 1e6,
             series.join(" ")
