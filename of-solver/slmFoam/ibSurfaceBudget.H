@@ -29,6 +29,28 @@
         mMelt += a1c[c]*rho1.value()*Vc[c];
         Mmelt += a1c[c]*rho1.value()*Vc[c]*mesh.C()[c];
     }
+    // The melt's momentum as its volume fluxes carry it: the rate of its
+    // centre, rho1 sum_f alphaPhi_f (C_nei - C_own) (a conservative advection
+    // moves the alpha1-weighted centre exactly so). Against P melt + ghost
+    // (from the cell velocities) it shows how far the melt moves with fluxes
+    // that differ from its cells' velocity (internal faces: the walls carry
+    // no flux; on a decomposed mesh the processor faces are left out, so the
+    // figure is a serial run's)
+    vector PmeltFlux(Zero);
+    {
+        const surfaceScalarField alphaPhiMelt
+        (
+            (rhoPhi - rho2*phi)/(rho1 - rho2)
+        );
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        const vectorField& Cc = mesh.C();
+        forAll(nei, f)
+        {
+            PmeltFlux += rho1.value()*alphaPhiMelt[f]*(Cc[nei[f]] - Cc[own[f]]);
+        }
+        reduce(PmeltFlux, sumOp<vector>());
+    }
     const volVectorField fFluid
     (
         fvc::reconstruct(couplingFaceForces*mesh.magSf())
@@ -69,5 +91,6 @@
         << " | closed faces impulse= " << ib.stepClosedImpulse()
         << " | balance removed= " << surfaceBalance.removed()
         << " on " << surfaceBalance.nSurfaces() << " surfaces"
+        << " | P melt flux= " << PmeltFlux
         << endl;
 }
