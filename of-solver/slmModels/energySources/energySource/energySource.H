@@ -67,8 +67,9 @@ struct energyState
     const volScalarField& alphaMetal;
     //- The momentum equation's viscosity (evaluated only by who needs it)
     std::function<tmp<volScalarField>()> mu;
-    //- Metal-surface density |grad alpha'| 2 rho_T C/(rho1 C1 + rho2 C2)
-    //  (Eq. 4) at T^n; set by energySourceList for the sources that ask
+    //- Metal-surface density (1/m) of Eq. 4 at T^n (lossArea: the paper's
+    //  |grad alpha'| 2 rho_T C/(rho1 C1 + rho2 C2), or that area handed to
+    //  the metal cells); set by energySourceList for the sources that ask
     const volScalarField* surfaceDensity;
 };
 

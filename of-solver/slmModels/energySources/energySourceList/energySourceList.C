@@ -43,7 +43,8 @@ Foam::energySourceList::energySourceList
     PtrList<energySource>(),
     ctx_{mesh, thermo, physics, slmProperties},
     laser_(nullptr),
-    needSurface_(false)
+    needSurface_(false),
+    lossArea_(slmProperties.findDict("surfaceLosses"))
 {
     if (physics.on("flow") && advection)
     {
@@ -85,6 +86,11 @@ Foam::energySourceList::energySourceList
             add(e.dict().get<word>("type"), e.keyword(), e.dict());
         }
     }
+    if (needSurface_)
+    {
+        Info<< "Surface losses take their area from: " << lossArea_.name()
+            << " (surfaceLosses/lossArea)" << endl;
+    }
 }
 
 
@@ -109,11 +115,7 @@ void Foam::energySourceList::correct(const energyState& s)
         slmThermo& thermo = ctx_.thermo;
         surfaceDensity_.reset
         (
-            new volScalarField
-            (
-                "surfaceDensity",
-                mag(fvc::grad(s.alphaMetal))*2*thermo.rhoCp()/thermo.rhoCsum()
-            )
+            new volScalarField(lossArea_.density(s.alphaMetal, thermo))
         );
     }
     const energyState st{s.T, s.alphaMetal, s.mu, surfaceDensity_.get()};

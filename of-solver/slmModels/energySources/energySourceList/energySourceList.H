@@ -38,6 +38,7 @@ SourceFiles
 
 #include "energySource.H"
 #include "PtrList.H"
+#include "lossArea.H"
 
 namespace Foam
 {
@@ -51,6 +52,8 @@ class energySourceList
     energyContext ctx_;
     const energySources::laserSource* laser_;
     bool needSurface_;
+    //- Where the surface losses take their heat from (surfaceLosses/lossArea)
+    lossArea lossArea_;
     autoPtr<volScalarField> surfaceDensity_;
 
     void add(const word& type, const word& name, const dictionary& dict);
