@@ -165,3 +165,60 @@ fn an_unknown_loss_area_is_refused_naming_the_entry() {
         assert!(t.contains(want), "the error does not name {want}:\n{t}");
     }
 }
+
+/// The evaporation flux (W/m^2) of of-solver's `evaporation` at T for the material's
+/// latent heat lv (J/kg), molar mass m (kg/mol), boiling point tlv (K), ambient p0 (Pa).
+fn evaporation_flux(t: f64, lv: f64, m: f64, tlv: f64, p0: f64) -> f64 {
+    const R: f64 = 8.314462618; // J/(mol K)
+    let lm = lv * m;
+    0.82 * lm * p0 / (2.0 * std::f64::consts::PI * m * R * t).sqrt() * (lm * (t - tlv) / (R * t * tlv)).exp()
+}
+
+#[test]
+fn a_drop_of_one_cell_in_the_beam_is_held_by_its_evaporation() {
+    // The paper track's hottest metal was a drop of one to three cells in the beam
+    // (docs/paper-track.md). One cell at the centre of a 150 W beam (140 um), conduction,
+    // radiation and evaporation, 30 us from 2000 K. Reference: a sphere of the same
+    // metal in the same absorbed flux F catches F pi r^2 and loses over 4 pi r^2, so it
+    // settles where evaporation + radiation = F/4. The cell catches F dx^2 and loses over
+    // 3 dx^2 (F/3): about 6 % hotter in T; bound 10 %. With Eq. 4's weighting it loses
+    // nothing and passes 12,000 K.
+    let (_d, c, _) = case(&Drop::Cells(1));
+    let props = c.join("constant/slmProperties");
+    let s = std::fs::read_to_string(&props).unwrap();
+    let s = s
+        .replace("    radiation       on;", "    radiation       on;\n    evaporation     on;\n    laser           on;")
+        .replace("    lossArea                metalCells;", "    lossArea                metalCells;\n    ambientPressure         101325;");
+    let s = s + "laser\n{\n    power 150;\n    radius 70e-6;\n    wavelength 1.07e-6;\n    focus 0;\n    absorption surface;\n\
+                 path { type line; start (64e-6 64e-6); end (64e-6 65e-6); speed 0.01; }\n}\n";
+    std::fs::write(&props, s).unwrap();
+    let cd = c.join("system/controlDict");
+    for (k, v) in [("endTime", "3e-5"), ("deltaT", "2e-8"), ("maxDeltaT", "2e-8"), ("writeInterval", "3e-5")] {
+        set_entry(&cd, k, v);
+    }
+    let o = foam_in(&c, &slm_foam(), &[]);
+    let log = text(&o);
+    assert!(o.status.success(), "slmFoam failed:\n{log}");
+    let last = |prefix: &str| log.lines().filter(|l| l.starts_with(prefix)).last().unwrap_or_else(|| panic!("no '{prefix}' line:\n{log}")).to_string();
+    let t_max: f64 = last("TEqn:").split_whitespace().rev().nth(1).and_then(|v| v.parse().ok()).unwrap();
+    let absorbed: f64 = last("Laser:").split(" absorbed ").nth(1).and_then(|s| s.split_whitespace().next()).and_then(|v| v.parse().ok()).unwrap();
+
+    let mat = c.join("constant/materialProperties");
+    let num = |e: &str| -> f64 { entry(&mat, &format!("Ti6Al4V/{e}")).parse().unwrap() };
+    let (lv, m, tlv) = (num("latentHeatEvaporation"), num("molarMass"), num("boiling"));
+    let flux = absorbed / (DX * DX);
+    let loss = |t: f64| evaporation_flux(t, lv, m, tlv, 101325.0) + EMISSIVITY * STEFAN_BOLTZMANN * (t.powi(4) - T_REF.powi(4));
+    let (mut lo, mut hi) = (T_REF, 2e4);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if loss(mid) < 0.25 * flux {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let t_eq = 0.5 * (lo + hi);
+    let err = t_max / t_eq - 1.0;
+    eprintln!("drop of one cell in the 150 W beam: absorbed {absorbed:e} W ({flux:e} W/m^2), T {t_max:.0} K after 30 us; sphere in that flux {t_eq:.0} K ({:+.1} %)", 100.0 * err);
+    assert!(err.abs() <= 0.10, "the drop is at {t_max:.0} K, the sphere of its metal settles at {t_eq:.0} K: {:+.1} %, bound 10 %", 100.0 * err);
+}
