@@ -112,6 +112,8 @@ pub fn entry(file: &Path, e: &str) -> Result<String, Failure> {
 pub fn tool(case: &Path, name: &str, args: &[&str]) -> Result<(), Failure> {
     let env = Environment::discover();
     let out = env.foam_command(&env.foam_tool(name), case).args(args).output()?;
+    // kept as OpenFOAM's runApplication keeps it (the cell-count checks read log.blockMesh)
+    std::fs::write(case.join(format!("log.{name}")), &out.stdout)?;
     if !out.status.success() {
         return Err(Failure::program(name, case, out.status, String::from_utf8_lossy(&out.stdout)));
     }

@@ -225,9 +225,12 @@ pub fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Res
         set(c, "system/fvSolution", "solvers/T", "{ solver PCG; preconditioner DIC; tolerance 1e-13; relTol 0; }")?;
     }
     if kind == Kind::ConductionOnly {
-        // the bare plate's scene on the metal half-space: its material library, and the
-        // top face at alpha 0.5, the value the plate's metal surface face has, so that the
-        // losses see the same surface density |grad alpha'| = 0.5/dx in the top metal cell
+        // the bare plate's scene on the metal half-space: its material library, and a top
+        // face value of alpha that gives the top metal cell the loss area the plate's has
+        // (1/dx: the plate's surface cell and the gas cell above it hold 0.5/dx each).
+        // lossArea paper: the face at 0.5, |grad alpha'| = 0.5/dx, weight 2. metalCells
+        // (the default): the cell keeps its own area only (no gas cell hands it the other
+        // half), so the face at 0, |grad alpha'| = 1/dx.
         let plate = tutorials()?.join("validation/barePlate/constant");
         std::fs::copy(plate.join("materialProperties"), c.join("constant/materialProperties"))?;
         std::fs::copy(plate.join("slmProperties"), c.join("constant/scene"))?;
@@ -235,7 +238,9 @@ pub fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Res
             let v = entry(&c.join("constant/scene"), e)?;
             set(c, sp, e, &v)?;
         }
-        set(c, "0.orig/alpha.metal", "boundaryField/top", "{ type fixedValue; value uniform 0.5; }")?;
+        let paper = entry(&c.join("constant/scene"), "surfaceLosses/lossArea").map_or(false, |v| v == "paper");
+        let top = if paper { "0.5" } else { "0" };
+        set(c, "0.orig/alpha.metal", "boundaryField/top", &format!("{{ type fixedValue; value uniform {top}; }}"))?;
     }
     for (e, v) in extra {
         set(c, sp, e, v)?;

@@ -208,7 +208,7 @@ pub fn cap_contact_angle_deg(r: f64, rd: f64, d: f64) -> f64 {
 /// The drop's angle on the particle in one time folder: the sphere fitted to the centres of
 /// the interface cells (0.1 < alpha1 < 0.9) away from the particle (more than 1.5 cells
 /// outside its surface, where the painting and the contact cells blur alpha1).
-fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Result<Option<(f64, f64)>, Failure> {
+fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Result<Option<f64>, Failure> {
     let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
     let pts: Vec<[f64; 3]> = c
         .iter()
@@ -218,7 +218,7 @@ fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Resu
         .collect();
     Ok(fit_sphere(&pts).map(|(cd, rd)| {
         let d = norm([cd[0] - xp[0], cd[1] - xp[1], cd[2] - xp[2]]);
-        (cap_contact_angle_deg(r, rd, d), rd)
+        cap_contact_angle_deg(r, rd, d)
     }))
 }
 
@@ -388,7 +388,7 @@ fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
             vol_change = dv;
         }
         inside_max = inside_max.max(inside / vol0);
-        if let Some((th, _rd)) = drop_angle(dir, &c, xp, r, dx)? {
+        if let Some(th) = drop_angle(dir, &c, xp, r, dx)? {
             angles.push((*t, th));
         }
     }
@@ -476,14 +476,8 @@ fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
     let s = Scratch::of("validation/wallDrop")?;
     set_entry(&s.case.join("0.orig/alpha.metal"), "boundaryField.wall.theta0", &format!("{theta_set}"))?;
     set_entry(&s.case.join("system/controlDict"), "endTime", &format!("{t_end:e}"))?;
+    crate::verify::harness::foam::prepare(&s.case, 1)?;
     let env = crate::env::Environment::discover();
-    let out = env.foam_command(&env.foam_tool("blockMesh"), &s.case).output()?;
-    std::fs::write(s.case.join("log.blockMesh"), &out.stdout)?;
-    if !out.status.success() {
-        return Err(Failure::program("blockMesh", &s.case, out.status, String::from_utf8_lossy(&out.stdout)));
-    }
-    crate::preprocess::copy_dir(&s.case.join("0.orig"), &s.case.join("0"))?;
-    crate::verify::harness::foam::tool(&s.case, "setFields", &[])?;
     let exe = env.foam_tool("interIsoFoam");
     let out = env.foam_command(&exe, &s.case).output()?;
     let log = String::from_utf8_lossy(&out.stdout).to_string();

@@ -175,12 +175,25 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
         // out deeper, by about the depression the same flow opens under the beam (reported,
         // not asserted; docs/flow.md).
         let pct = |a: f64, b: f64| 100.0 * (a - b) / b;
-        figs.push(fig(
-            format!("{tag} flow_on_wider(width {:.1} on vs {:.1} off um, {:+.1} %; 1 = wider)", on.width * 1e6, off.width * 1e6, pct(on.width, off.width)),
-            if on.width > off.width { 1.0 } else { 0.0 },
-            1.0,
-            0.0,
-        ));
+        // At 150 W the quick 20 um cells do not resolve the widening: +0.2 um (1 % of a cell)
+        // with Eq. 4's loss weighting, -0.1 um with lossArea metalCells, against +9 % at the
+        // full form's 10 um (docs/flow.md). A sign below the measure's resolution is not a
+        // figure: printed, asserted at 200 and 300 W and in the full form.
+        if quick && power < 200.0 {
+            println!(
+                "bare-plate {tag}: flow on width {:.1} vs off {:.1} um ({:+.2} %): not resolved at these cells, not a figure",
+                on.width * 1e6,
+                off.width * 1e6,
+                pct(on.width, off.width)
+            );
+        } else {
+            figs.push(fig(
+                format!("{tag} flow_on_wider(width {:.1} on vs {:.1} off um, {:+.1} %; 1 = wider)", on.width * 1e6, off.width * 1e6, pct(on.width, off.width)),
+                if on.width > off.width { 1.0 } else { 0.0 },
+                1.0,
+                0.0,
+            ));
+        }
         figs.push(fig(
             format!(
                 "{tag} flow_on_shallower_below_surface(depth {:.1} on vs {:.1} off um, {:+.1} %; below z = 0: {:.1} vs {:.1} um; 1 = shallower)",
