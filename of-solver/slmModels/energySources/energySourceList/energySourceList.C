@@ -6,7 +6,6 @@
 #include "laserSource.H"
 #include "slmThermo.H"
 #include "physicsSwitches.H"
-#include "fvc.H"
 
 
 void Foam::energySourceList::add

@@ -105,14 +105,14 @@ Foam::tmp<Foam::volScalarField> Foam::lossArea::density
     // Metal heat capacity of each cell (J/K)
     const scalarField& rho1 = thermo.rhoMetal().primitiveField();
     const scalarField& C1 = thermo.CMetal().primitiveField();
-    scalarField frac(nCells), w(nCells);
+    scalarField frac(nCells);
     volScalarField wField(cellField("lossAreaWeight"));
+    scalarField& w = wField.primitiveFieldRef();
     forAll(frac, i)
     {
         frac[i] = min(max(alphaMetal[i], scalar(0)), scalar(1));
         w[i] = frac[i]*rho1[i]*C1[i]*V[i];
     }
-    wField.primitiveFieldRef() = w;
 
     // The metal heat capacity beside each cell
     scalarField beside(nCells, 0);
