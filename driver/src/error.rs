@@ -14,7 +14,8 @@ pub mod exit {
     pub const VALIDATION_FAILED: i32 = 3;
     /// A program or library the run needs is missing (see `slm-couple doctor`).
     pub const ENVIRONMENT: i32 = 4;
-    /// SIGTERM or SIGINT: the run stopped cleanly after the coupling step under way.
+    /// SIGTERM or SIGINT: the run stopped cleanly after the coupling step under way (for
+    /// bench, validate and study: the child under way got the SIGTERM and stopped so).
     pub const INTERRUPTED: i32 = 5;
 }
 
@@ -94,6 +95,10 @@ pub enum Failure {
     /// Figures (validation, metric) outside their tolerance.
     #[error("outside tolerance: {}", figures.iter().map(|(n, m)| format!("{n} {m}")).collect::<Vec<_>>().join(", "))]
     OutsideTolerance { figures: Vec<(String, String)> },
+    /// SIGTERM or SIGINT while a command ran its children (bench, validate, study): the
+    /// child under way got the SIGTERM too and ended; nothing after it was started.
+    #[error("stopped by {signal} while {what} ran: the signal was passed on to it; nothing after it was started")]
+    Interrupted { signal: String, what: String },
     #[error("{0}")]
     Io(#[from] std::io::Error),
 }
@@ -104,6 +109,7 @@ impl Failure {
             Failure::Case(_) | Failure::Unknown { .. } => exit::BAD_INPUT,
             Failure::Environment(_) => exit::ENVIRONMENT,
             Failure::Validation { .. } | Failure::OutsideTolerance { .. } => exit::VALIDATION_FAILED,
+            Failure::Interrupted { .. } => exit::INTERRUPTED,
             Failure::Spawn { .. }
             | Failure::Solver { .. }
             | Failure::Protocol { .. }
@@ -149,6 +155,7 @@ mod tests {
         assert_eq!(Failure::field(&p, "short").code(), 1);
         assert_eq!(Failure::OutsideTolerance { figures: vec![("a".into(), "b".into())] }.code(), 3);
         assert_eq!(Failure::Validation { name: "a".into(), metric: "b".into(), message: "c".into() }.code(), 3);
+        assert_eq!(Failure::Interrupted { signal: "SIGTERM".into(), what: "slm-couple".into() }.code(), 5);
     }
 
     #[test]

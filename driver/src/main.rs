@@ -4,6 +4,7 @@
 
 mod case;
 mod checkpoint;
+mod children;
 mod dem_scene;
 mod doctor;
 mod env;
@@ -37,7 +38,8 @@ use std::path::PathBuf;
     about = "Resolved semi-coupled CFD-DEM simulation of selective laser melting (slmFoam + LIGGGHTS)",
     after_help = "Exit codes: 0 success; 1 a solver failed during the run; 2 bad input (case or command line), \
 nothing spawned or changed; 3 a validation figure is outside its tolerance; 4 something the run needs is missing \
-(see `slm-couple doctor`); 5 stopped by SIGTERM or SIGINT after the coupling step under way, its state written and a checkpoint in CASE/checkpoints/."
+(see `slm-couple doctor`); 5 stopped by SIGTERM or SIGINT after the coupling step under way, its state written and a checkpoint in CASE/checkpoints/ \
+(bench, validate and study pass a SIGTERM on to the program they run and start nothing after it)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -113,6 +115,9 @@ enum Cmd {
 
 fn main() {
     let cli = Cli::parse();
+    if matches!(cli.command, Cmd::Validate { .. } | Cmd::Study(_) | Cmd::Bench { .. }) {
+        children::forward_stop_signals();
+    }
     let code = match cli.command {
         Cmd::Run(opts) => match run::run(&opts) {
             Ok(s) if s.interrupted.is_some() => exit::INTERRUPTED,

@@ -209,3 +209,52 @@ fn the_control_dicts_function_objects_run_every_cfd_step_of_a_coupled_run() {
     let fo_max: f64 = last[4].parse().unwrap();
     assert!((fo_max - t_max).abs() <= 1e-9 * t_max, "fieldMinMax max(T) {fo_max} against the written field's {t_max} at {end:e}");
 }
+
+/// The processes whose working directory is inside `dir` (none must outlive a stopped study).
+fn processes_in(dir: &Path) -> Vec<String> {
+    let mut found = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(cwd) = std::fs::read_link(e.path().join("cwd")) else { continue };
+        if cwd.starts_with(dir) {
+            let cmd = std::fs::read(e.path().join("cmdline")).unwrap_or_default();
+            found.push(format!("{} {}", e.file_name().to_string_lossy(), String::from_utf8_lossy(&cmd).replace('\0', " ")));
+        }
+    }
+    found
+}
+
+/// A SIGTERM to `slm-couple study` alone (`kill PID`, not the process group) reaches the
+/// `slm-couple run` it has under way: that run stops after its coupling step as a run
+/// does (summary.json "interrupted": "SIGTERM", fewer steps than the 30 asked), the study
+/// starts no further run, writes what it has and exits 5, and no process is left in its
+/// folder. Before, the study died at once and its run went on to the end alone.
+#[test]
+fn sigterm_to_a_study_is_passed_on_to_its_run() {
+    let (d, case) = ib_melt(30);
+    let out = d.path().join("study");
+    let mut c = std::process::Command::new(slm_couple());
+    foam_env(&mut c).arg("study").arg(&case).args(["--vary", "system/controlDict:writeInterval=3e-4,1.5e-4", "--out"]).arg(&out);
+    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
+    let mut child = c.spawn().unwrap();
+    let log = out.join("runs/run-01/case/CFD/log.slmFoam");
+    let log_root = out.join("runs/run-01/case/log.slmFoam");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
+    let reached = |p: &Path| std::fs::read_to_string(p).unwrap_or_default().contains("Coupling: step 3 ");
+    while !reached(&log) && !reached(&log_root) {
+        assert!(std::time::Instant::now() < deadline, "the study's first run did not reach coupling step 3");
+        assert!(child.try_wait().unwrap().is_none(), "the study ended before the signal");
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
+    let o = child.wait_with_output().unwrap();
+    let t = text(&o);
+    assert_eq!(o.status.code(), Some(5), "expected exit 5 (interrupted):\n{t}");
+    assert!(t.contains("stopped by SIGTERM"), "{t}");
+    let s = summary(&out.join("runs/run-01/case"));
+    assert_eq!(s["interrupted"], "SIGTERM", "the run under way did not get the signal:\n{t}");
+    let done = s["steps_completed"].as_i64().unwrap();
+    assert!((3..30).contains(&done), "steps completed: {done}");
+    assert!(!out.join("runs/run-02").exists(), "a run was started after the signal:\n{t}");
+    let left = processes_in(d.path());
+    assert!(left.is_empty(), "left running: {left:?}");
+}

@@ -183,7 +183,8 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
         for _ in 0..o.jobs.min(n) {
             s.spawn(|| loop {
                 let i = next.fetch_add(1, Ordering::SeqCst);
-                if i >= n {
+                // a SIGTERM or SIGINT: no new run (the one under way got the SIGTERM)
+                if i >= n || crate::children::check_stop("study").is_err() {
                     break;
                 }
                 let c = &combos[i];
@@ -234,6 +235,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
     report::write(&st, &out).map_err(|e| Failure::output(&out, format!("cannot write the study: {e}")))?;
     print!("{}", report::summary_lines(&st));
     println!("study: {} (study.json, study.md, study.png)", out.display());
+    crate::children::check_stop("study's runs")?;
     let failed = st.rows.iter().filter(|r| !r.ok).count();
     if failed > 0 {
         // the study is written; the exit code still tells a script that runs failed
@@ -256,13 +258,14 @@ fn prepare_base(case: &Path, kind: CaseKind, out: &Path) -> Result<(PathBuf, Opt
     let log = std::fs::File::create(&log_path)?;
     println!("study: making the powder bed once in {} (slm-couple powder)", base.display());
     let t0 = std::time::Instant::now();
-    let st = std::process::Command::new(std::env::current_exe()?)
-        .arg("powder")
-        .arg(&base)
-        .stdin(std::process::Stdio::null())
-        .stdout(log.try_clone()?)
-        .stderr(log)
-        .status()?;
+    let st = crate::children::status(
+        std::process::Command::new(std::env::current_exe()?)
+            .arg("powder")
+            .arg(&base)
+            .stdin(std::process::Stdio::null())
+            .stdout(log.try_clone()?)
+            .stderr(log),
+    )?;
     let wall = t0.elapsed().as_secs_f64();
     if !st.success() {
         return Err(Failure::Check { name: "study".into(), message: format!("slm-couple powder {} failed (exit {}); its log: {}", base.display(), st.code().unwrap_or(-1), log_path.display()) });

@@ -152,14 +152,15 @@ fn run_coupled(case: &Path, dir: &Path, o: &mut Outcome) -> Result<(), Failure> 
     let log = std::fs::File::create(&log_path)?;
     let exe = std::env::current_exe()?;
     let t0 = Instant::now();
-    let status = Command::new(exe)
-        .arg("run")
-        .arg(case)
-        .args(["--quiet", "--overwrite"])
-        .stdin(Stdio::null())
-        .stdout(log.try_clone()?)
-        .stderr(log)
-        .status()?;
+    let status = crate::children::status(
+        Command::new(exe)
+            .arg("run")
+            .arg(case)
+            .args(["--quiet", "--overwrite"])
+            .stdin(Stdio::null())
+            .stdout(log.try_clone()?)
+            .stderr(log),
+    )?;
     o.wall = t0.elapsed().as_secs_f64();
     let summary = case.join("summary.json");
     if let Some(v) = std::fs::read_to_string(&summary).ok().and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok()) {

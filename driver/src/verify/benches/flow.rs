@@ -22,7 +22,7 @@ const STEPS: usize = 200;
 /// Run `exe` in the case; (CPU seconds per step from ExecutionTime, steps).
 fn per_step(exe: &Path, case: &Path) -> Result<(f64, usize), Failure> {
     let env = Environment::discover();
-    let out = env.foam_command(exe, case).output()?;
+    let out = crate::children::output(&mut env.foam_command(exe, case))?;
     let log = String::from_utf8_lossy(&out.stdout).to_string();
     std::fs::write(case.join(format!("log.{}", exe.file_name().unwrap().to_string_lossy())), &log)?;
     if !out.status.success() {

@@ -188,7 +188,7 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
     }
 
     let bed = Scratch::of(CASE)?;
-    let out = Command::new(std::env::current_exe()?).arg("powder").arg(&bed.case).arg("-q").output()?;
+    let out = crate::children::output(Command::new(std::env::current_exe()?).arg("powder").arg(&bed.case).arg("-q"))?;
     if !out.status.success() {
         return Err(Failure::program("slm-couple powder", &bed.case, out.status, String::from_utf8_lossy(&out.stderr)));
     }

@@ -111,7 +111,7 @@ pub fn entry(file: &Path, e: &str) -> Result<String, Failure> {
 
 pub fn tool(case: &Path, name: &str, args: &[&str]) -> Result<(), Failure> {
     let env = Environment::discover();
-    let out = env.foam_command(&env.foam_tool(name), case).args(args).output()?;
+    let out = crate::children::output(env.foam_command(&env.foam_tool(name), case).args(args))?;
     // kept as OpenFOAM's runApplication keeps it (the cell-count checks read log.blockMesh)
     std::fs::write(case.join(format!("log.{name}")), &out.stdout)?;
     if !out.status.success() {
@@ -150,9 +150,9 @@ pub fn run_slm_foam(case: &Path, np: usize, extra: &[&str]) -> Result<(String, f
     let out = if np > 1 {
         let mut c = env.foam_command(Path::new("mpirun"), case);
         c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
-        c.args(["-np", &np.to_string(), "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(&exe).arg("-parallel").args(extra).output()?
+        crate::children::output(c.args(["-np", &np.to_string(), "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(&exe).arg("-parallel").args(extra))?
     } else {
-        env.foam_command(&exe, case).args(extra).output()?
+        crate::children::output(env.foam_command(&exe, case).args(extra))?
     };
     let wall = t0.elapsed().as_secs_f64();
     let log = String::from_utf8_lossy(&out.stdout).to_string();

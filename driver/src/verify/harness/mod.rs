@@ -60,7 +60,7 @@ impl Drop for Scratch {
 pub fn run_case(case: &Path, args: &[&str]) -> Result<(Value, f64), Failure> {
     let exe = std::env::current_exe()?;
     let t0 = Instant::now();
-    let out = Command::new(exe).arg("run").arg(case).args(args).arg("--quiet").output()?;
+    let out = crate::children::output(Command::new(exe).arg("run").arg(case).args(args).arg("--quiet"))?;
     let wall = t0.elapsed().as_secs_f64();
     if !out.status.success() {
         return Err(Failure::program("slm-couple run", case, out.status, String::from_utf8_lossy(&out.stderr)));

@@ -22,7 +22,7 @@ pub fn probe_n(kind: &str, case: &Path, np: i32, n: Option<i64>) -> Result<Value
     if unsafe { libc::geteuid() } == 0 {
         c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
     }
-    let out = c.output()?;
+    let out = crate::children::output(&mut c)?;
     let so = String::from_utf8_lossy(&out.stdout);
     let line = so.lines().rev().find_map(|l| l.strip_prefix("PROBE "));
     match (out.status.success(), line) {

@@ -479,7 +479,7 @@ fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
     crate::verify::harness::foam::prepare(&s.case, 1)?;
     let env = crate::env::Environment::discover();
     let exe = env.foam_tool("interIsoFoam");
-    let out = env.foam_command(&exe, &s.case).output()?;
+    let out = crate::children::output(&mut env.foam_command(&exe, &s.case))?;
     let log = String::from_utf8_lossy(&out.stdout).to_string();
     std::fs::write(s.case.join("log.interIsoFoam"), &log)?;
     if !out.status.success() {

@@ -130,7 +130,7 @@ fn run_power(power: f64, end: f64) -> Result<Run, Failure> {
         marangoni: switch(&slm, "marangoni")?,
     };
     let t0 = Instant::now();
-    let out = Command::new(std::env::current_exe()?).arg("powder").arg(&s.case).arg("-q").output()?;
+    let out = crate::children::output(Command::new(std::env::current_exe()?).arg("powder").arg(&s.case).arg("-q"))?;
     if !out.status.success() {
         return Err(Failure::program("slm-couple powder", &s.case, out.status, String::from_utf8_lossy(&out.stderr)));
     }

@@ -192,7 +192,7 @@ fn serial(case: &Path) -> Result<(), Failure> {
 /// Make the bed and run the scratch case; the fields' cell size from blockMeshDict.
 fn run(s: &Scratch, label: String) -> Result<Run, Failure> {
     let t0 = Instant::now();
-    let out = Command::new(std::env::current_exe()?).arg("powder").arg(&s.case).arg("-q").output()?;
+    let out = crate::children::output(Command::new(std::env::current_exe()?).arg("powder").arg(&s.case).arg("-q"))?;
     if !out.status.success() {
         return Err(Failure::program("slm-couple powder", &s.case, out.status, String::from_utf8_lossy(&out.stderr)));
     }
