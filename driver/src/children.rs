@@ -5,7 +5,8 @@
 //!
 //! SIGINT is recorded but not passed on: Ctrl-C in a terminal reaches the whole foreground
 //! process group, children included, and a second SIGINT would end a child `slm-couple run`
-//! at once instead of after its coupling step.
+//! at once instead of after its coupling step. A second signal of either kind ends the
+//! command at once (after passing a SIGTERM on).
 
 use crate::error::Failure;
 use std::process::{Child, Command, ExitStatus, Output};
@@ -18,7 +19,7 @@ static CHILDREN: [AtomicI32; SLOTS] = [const { AtomicI32::new(0) }; SLOTS];
 static STOP: AtomicI32 = AtomicI32::new(0);
 
 extern "C" fn on_signal(sig: libc::c_int) {
-    STOP.store(sig, Ordering::SeqCst);
+    let earlier = STOP.swap(sig, Ordering::SeqCst);
     if sig == libc::SIGTERM {
         // kill(2) is async-signal-safe; the slots are plain atomics
         for slot in CHILDREN.iter() {
@@ -26,6 +27,13 @@ extern "C" fn on_signal(sig: libc::c_int) {
             if pid > 0 {
                 unsafe { libc::kill(pid, libc::SIGTERM) };
             }
+        }
+    }
+    if earlier != 0 {
+        // a second signal ends the command at once, as it ends `slm-couple run`
+        unsafe {
+            libc::signal(sig, libc::SIG_DFL);
+            libc::raise(sig);
         }
     }
 }
