@@ -38,6 +38,13 @@ pub struct RunOptions {
     /// Hostfile for the spawned ranks (MPI_Comm_spawn info hostfile)
     #[arg(long)]
     pub hostfile: Option<PathBuf>,
+    /// Open MPI binding of the spawned ranks (MPI_Comm_spawn info bind_to: none, core,
+    /// socket ...). `auto` (the default): none when the driver is not under mpirun and has
+    /// no hostfile, because each such run places its ranks as if it had the host alone, so
+    /// that runs side by side (`study --jobs N`, two runs) were all bound to core 0; under
+    /// mpirun or with a hostfile, Open MPI's own. `mpi`: Open MPI's own (docs/scaling.md)
+    #[arg(long, default_value = "auto", value_parser = non_empty_word)]
+    pub bind_to: String,
     /// End the run if a solver sends nothing for this many seconds (0: no limit;
     /// processes on this host are watched regardless)
     #[arg(long, default_value = "0", value_parser = seconds)]
@@ -71,6 +78,26 @@ fn mpi_yield_value(mode: &str, hostfile: bool, ranks: i64) -> Option<&'static st
         "auto" if !hostfile && 1 + ranks > cores => Some("1"),
         _ => None,
     }
+}
+
+/// The bind_to info key the spawns get for `--bind-to`, if any. An
+/// OMPI_MCA_hwloc_base_binding_policy in the environment is the user's and is left alone.
+fn bind_to_value(mode: &str, hostfile: bool) -> Option<String> {
+    let user_policy = std::env::var_os("OMPI_MCA_hwloc_base_binding_policy").is_some();
+    let under_mpirun = std::env::var_os("OMPI_COMM_WORLD_SIZE").is_some();
+    match mode {
+        "mpi" => None,
+        "auto" if user_policy || under_mpirun || hostfile => None,
+        "auto" => Some("none".into()),
+        other => Some(other.into()),
+    }
+}
+
+fn non_empty_word(s: &str) -> Result<String, String> {
+    if s.is_empty() || s.contains(char::is_whitespace) {
+        return Err("expected auto, mpi or an Open MPI binding (none, core, socket ...)".into());
+    }
+    Ok(s.to_string())
 }
 
 /// `--map-by ""` means no map_by at all (Open MPI's own placement).
@@ -345,6 +372,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     if let Some(v) = mpi_yield_value(&opts.mpi_yield, opts.hostfile.is_some(), all_ranks) {
         solver_env.push(("OMPI_MCA_mpi_yield_when_idle".into(), v.into()));
     }
+    let bind_to = bind_to_value(&opts.bind_to, opts.hostfile.is_some());
     let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64, cwd: PathBuf| -> Result<Solver, Failure> {
         let spec = SpawnSpec {
             name,
@@ -357,6 +385,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             pid_dir: pid_dir.clone(),
             map_by: opts.map_by.clone(),
             hostfile: opts.hostfile.clone(),
+            bind_to: bind_to.clone(),
             append_log: resume.is_some(),
         };
         let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;

@@ -23,6 +23,8 @@ pub struct SpawnSpec {
     pub pid_dir: PathBuf,
     /// Open MPI's mapping for the spawned ranks (MPI_Info key map_by).
     pub map_by: Option<String>,
+    /// Open MPI's binding for the spawned ranks (MPI_Info key bind_to).
+    pub bind_to: Option<String>,
     pub hostfile: Option<PathBuf>,
     /// Append to the logs (a run continued from a checkpoint keeps the first part's).
     pub append_log: bool,
@@ -84,6 +86,7 @@ impl Solver {
             nprocs: spec.nprocs,
             map_by: spec.map_by.clone(),
             hostfile: spec.hostfile.clone(),
+            bind_to: spec.bind_to.clone(),
             wdir: None, // the script changes directory, so a missing one fails with exit 97
         };
         let inter = slm_ffi::spawn(&req).map_err(|e| match e.bad_text {

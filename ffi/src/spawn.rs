@@ -17,6 +17,8 @@ pub struct SpawnRequest {
     /// Hosts for the new ranks (info key hostfile, or add-hostfile for a singleton: see
     /// `hostfile_key`).
     pub hostfile: Option<PathBuf>,
+    /// Open MPI's binding of the new ranks (info key bind_to), e.g. "none" or "core".
+    pub bind_to: Option<String>,
     /// Working directory of the new ranks (info key wdir).
     pub wdir: Option<PathBuf>,
 }
@@ -71,6 +73,9 @@ pub fn spawn(req: &SpawnRequest) -> Result<ffi::MPI_Comm, SpawnError> {
     let mut keys: Vec<(CString, CString)> = Vec::new();
     if let Some(m) = &req.map_by {
         keys.push((c_text("map_by", n)?, c_text(m, n)?));
+    }
+    if let Some(b) = &req.bind_to {
+        keys.push((c_text("bind_to", n)?, c_text(b, n)?));
     }
     if let Some(h) = &req.hostfile {
         keys.push((c_text(hostfile_key(), n)?, c_text(&h.to_string_lossy(), n)?));

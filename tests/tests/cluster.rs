@@ -85,3 +85,50 @@ fn a_hostfile_naming_another_host_is_honoured() {
     assert_eq!(o.status.code(), Some(1), "expected the spawn to fail (exit 1):\n{t}");
     assert!(t.contains("MPI_Comm_spawn could not start slmFoam"), "{t}");
 }
+
+/// The CPUs a process may run on (`Cpus_allowed_list` of /proc/PID/status).
+fn cpus_allowed(pid: &str) -> Option<String> {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    s.lines().find_map(|l| l.strip_prefix("Cpus_allowed_list:")).map(|v| v.trim().to_string())
+}
+
+/// `slm-couple run` of the ib-melt case with `args`; the CPUs its slmFoam rank may use,
+/// read while it runs (from the pid the rank writes into CASE/.slm-couple/slmFoam.0).
+fn slm_foam_cpus(args: &[&str]) -> String {
+    let (_d, case) = scratch_case("validation/ibMelt");
+    let mut c = Command::new(slm_couple());
+    foam_env(&mut c).arg("run").arg(&case).arg("--quiet").args(args);
+    c.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
+    let mut child = c.spawn().unwrap();
+    let pid_file = case.join(".slm-couple/slmFoam.0");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    let cpus = loop {
+        let pid = std::fs::read_to_string(&pid_file).ok().and_then(|t| t.split_whitespace().nth(1).map(str::to_string));
+        if let Some(c) = pid.as_deref().and_then(cpus_allowed) {
+            break c;
+        }
+        assert!(child.try_wait().unwrap().is_none(), "the run ended before its slmFoam rank was seen");
+        assert!(std::time::Instant::now() < deadline, "no slmFoam rank seen");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    };
+    let st = child.wait().unwrap();
+    assert!(st.success(), "run {args:?} failed: {st}");
+    cpus
+}
+
+/// Runs side by side on one host (`study --jobs N`, the test suite's two threads): a run
+/// that is not under mpirun and has no hostfile places its ranks as if it had the host
+/// alone, and Open MPI's default (bind to core for 2 ranks or fewer) put the slmFoam rank of
+/// every such run on core 0, so that two runs shared one core and the other stayed idle
+/// (seen 2026-12-18: four runs, each slmFoam bound to CPU 0). `--bind-to auto` (the
+/// default) leaves such ranks free to use every CPU this process may use; `--bind-to core`
+/// is passed on to Open MPI and binds the rank to one CPU.
+#[test]
+fn a_singleton_run_leaves_its_ranks_unbound_unless_asked() {
+    let own = cpus_allowed("self").unwrap();
+    assert_eq!(slm_foam_cpus(&[]), own, "by default the slmFoam rank may use every CPU this test may use");
+    if own.contains(['-', ',']) {
+        let bound = slm_foam_cpus(&["--bind-to", "core"]);
+        assert!(!bound.contains(['-', ',']), "--bind-to core: the rank may use CPUs {bound}, expected one");
+    }
+}
