@@ -1,5 +1,5 @@
 //! Child processes of the commands that run other programs to their end (`bench`,
-//! `validate`, `study`): a SIGTERM sent to the parent alone (`kill PID`, a scheduler that
+//! `validate`, `study`, `powder`): a SIGTERM sent to the parent alone (`kill PID`, a scheduler that
 //! signals the job's first process) is passed on to every child under way, so none is left
 //! running; the parent waits for them and ends with exit code 5.
 //!
@@ -67,13 +67,14 @@ pub fn check_stop(what: &str) -> Result<(), Failure> {
     }
 }
 
-/// A child in a slot for as long as it runs.
-struct Registered {
+/// A child in a slot for as long as it runs (for a child read while it runs; `output` and
+/// `status` hold one themselves).
+pub struct Registered {
     slot: usize,
 }
 
 impl Registered {
-    fn new(child: &Child) -> Self {
+    pub fn new(child: &Child) -> Self {
         let pid = child.id() as i32;
         loop {
             for (i, s) in CHILDREN.iter().enumerate() {

@@ -39,7 +39,7 @@ use std::path::PathBuf;
     after_help = "Exit codes: 0 success; 1 a solver failed during the run; 2 bad input (case or command line), \
 nothing spawned or changed; 3 a validation figure is outside its tolerance; 4 something the run needs is missing \
 (see `slm-couple doctor`); 5 stopped by SIGTERM or SIGINT after the coupling step under way, its state written and a checkpoint in CASE/checkpoints/ \
-(bench, validate and study pass a SIGTERM on to the program they run and start nothing after it)."
+(bench, validate, study and powder pass a SIGTERM on to the program they run and start nothing after it)."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -115,7 +115,7 @@ enum Cmd {
 
 fn main() {
     let cli = Cli::parse();
-    if matches!(cli.command, Cmd::Validate { .. } | Cmd::Study(_) | Cmd::Bench { .. }) {
+    if matches!(cli.command, Cmd::Validate { .. } | Cmd::Study(_) | Cmd::Bench { .. } | Cmd::Powder(_)) {
         children::forward_stop_signals();
     }
     let code = match cli.command {

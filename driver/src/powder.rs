@@ -311,6 +311,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
         println!("slm-couple powder: {} (layer {layer:e} m, {} rank(s))", script_path.display(), o.procs);
     }
     let mut child = cmd.spawn().map_err(|e| Failure::Environment(format!("cannot start {}: {e}", slm_dem.display())))?;
+    let registered = crate::children::Registered::new(&child);
     let stderr = child.stderr.take().unwrap();
     let err_thread = std::thread::spawn(move || {
         let mut s = String::new();
@@ -327,7 +328,9 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
         }
     }
     let status = child.wait()?;
+    drop(registered);
     let err = err_thread.join().unwrap_or_default();
+    crate::children::check_stop("slm-dem")?;
     if !status.success() {
         return Err(Failure::program(format!("slm-dem {}", script_path.display()), &o.case, status, err.trim_end()));
     }
