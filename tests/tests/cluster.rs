@@ -101,10 +101,14 @@ fn slm_foam_cpus(args: &[&str]) -> String {
     c.stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null());
     let mut child = c.spawn().unwrap();
     let pid_file = case.join(".slm-couple/slmFoam.0");
+    let log = case.join("log.slmFoam");
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
     let cpus = loop {
+        // read once the rank is past MPI_Init: hwloc's topology discovery there moves the
+        // process from CPU to CPU for a moment (seen: 0-1, then 0, then 0-1 again)
+        let started = std::fs::read_to_string(&log).unwrap_or_default().contains("Coupling: step 1 ");
         let pid = std::fs::read_to_string(&pid_file).ok().and_then(|t| t.split_whitespace().nth(1).map(str::to_string));
-        if let Some(c) = pid.as_deref().and_then(cpus_allowed) {
+        if let (true, Some(c)) = (started, pid.as_deref().and_then(cpus_allowed)) {
             break c;
         }
         assert!(child.try_wait().unwrap().is_none(), "the run ended before its slmFoam rank was seen");
