@@ -15,7 +15,7 @@ pub mod exit {
     /// A program or library the run needs is missing (see `slm-couple doctor`).
     pub const ENVIRONMENT: i32 = 4;
     /// SIGTERM or SIGINT: the run stopped cleanly after the coupling step under way (for
-    /// bench, validate and study: the child under way got the SIGTERM and stopped so).
+    /// bench, validate, study and powder: the child under way got the SIGTERM and stopped so).
     pub const INTERRUPTED: i32 = 5;
 }
 
@@ -95,7 +95,7 @@ pub enum Failure {
     /// Figures (validation, metric) outside their tolerance.
     #[error("outside tolerance: {}", figures.iter().map(|(n, m)| format!("{n} {m}")).collect::<Vec<_>>().join(", "))]
     OutsideTolerance { figures: Vec<(String, String)> },
-    /// SIGTERM or SIGINT while a command ran its children (bench, validate, study): the
+    /// SIGTERM or SIGINT while a command ran its children (bench, validate, study, powder): the
     /// child under way got the SIGTERM too and ended; nothing after it was started.
     #[error("stopped by {signal} while {what} ran: the signal was passed on to it; nothing after it was started")]
     Interrupted { signal: String, what: String },

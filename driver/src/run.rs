@@ -84,10 +84,9 @@ fn mpi_yield_value(mode: &str, hostfile: bool, ranks: i64) -> Option<&'static st
 /// OMPI_MCA_hwloc_base_binding_policy in the environment is the user's and is left alone.
 fn bind_to_value(mode: &str, hostfile: bool) -> Option<String> {
     let user_policy = std::env::var_os("OMPI_MCA_hwloc_base_binding_policy").is_some();
-    let under_mpirun = std::env::var_os("OMPI_COMM_WORLD_SIZE").is_some();
     match mode {
         "mpi" => None,
-        "auto" if user_policy || under_mpirun || hostfile => None,
+        "auto" if user_policy || slm_ffi::spawn::under_mpirun() || hostfile => None,
         "auto" => Some("none".into()),
         other => Some(other.into()),
     }

@@ -48,13 +48,18 @@ impl std::error::Error for SpawnError {}
 /// Open MPI 4.1's spawn keys: `hostfile` picks the new ranks' hosts among those the job
 /// already has (mpirun's, or a resource manager's allocation); a singleton has only its
 /// own host, so there the file's hosts must be added to the job first (`add-hostfile`).
-/// Under mpirun, Open MPI sets OMPI_COMM_WORLD_SIZE; a singleton has none.
 pub fn hostfile_key() -> &'static str {
-    if std::env::var_os("OMPI_COMM_WORLD_SIZE").is_some() {
+    if under_mpirun() {
         "hostfile"
     } else {
         "add-hostfile"
     }
+}
+
+/// Whether this process was started by mpirun (Open MPI sets OMPI_COMM_WORLD_SIZE), not as a
+/// singleton.
+pub fn under_mpirun() -> bool {
+    std::env::var_os("OMPI_COMM_WORLD_SIZE").is_some()
 }
 
 fn c_text(s: &str, nprocs: i32) -> Result<CString, SpawnError> {

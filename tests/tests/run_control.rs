@@ -236,11 +236,9 @@ fn sigterm_to_a_study_is_passed_on_to_its_run() {
     foam_env(&mut c).arg("study").arg(&case).args(["--vary", "system/controlDict:writeInterval=3e-4,1.5e-4", "--out"]).arg(&out);
     c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
     let mut child = c.spawn().unwrap();
-    let log = out.join("runs/run-01/case/CFD/log.slmFoam");
-    let log_root = out.join("runs/run-01/case/log.slmFoam");
+    let log = out.join("runs/run-01/case/log.slmFoam");
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
-    let reached = |p: &Path| std::fs::read_to_string(p).unwrap_or_default().contains("Coupling: step 3 ");
-    while !reached(&log) && !reached(&log_root) {
+    while !std::fs::read_to_string(&log).unwrap_or_default().contains("Coupling: step 3 ") {
         assert!(std::time::Instant::now() < deadline, "the study's first run did not reach coupling step 3");
         assert!(child.try_wait().unwrap().is_none(), "the study ended before the signal");
         std::thread::sleep(std::time::Duration::from_millis(100));
