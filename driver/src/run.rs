@@ -5,7 +5,7 @@ use crate::case::{Case, Overrides};
 use crate::env::Environment;
 use crate::error::Failure;
 use crate::results;
-use crate::solver::{local_host, SpawnSpec, Solver};
+use crate::solver::{local_host, SpawnSpec, Solver, Watched};
 use crate::summary::{Exchange, ProgramCost, RunFigures, SceneSummary, StepRecord, Summary, WatchdogReport};
 use mpi::ffi;
 use slm_ffi::wire::{slm_hello, slm_particle, slm_rank_info, SLM_PROTOCOL_VERSION, SLM_ROLE_CFD, SLM_ROLE_DEM};
@@ -53,7 +53,7 @@ pub struct RunOptions {
     /// else every 1/20 of the run)
     #[arg(long)]
     pub progress_every: Option<i64>,
-    /// Seconds to wait for a solver's first message
+    /// Seconds to wait for a solver to start (MPI_Comm_spawn) and for its first message
     #[arg(long, default_value = "120", value_parser = seconds)]
     pub startup_timeout: Duration,
     /// Open MPI's mpi_yield_when_idle for the spawned solvers: `mpi` leaves it to Open MPI
@@ -120,15 +120,6 @@ enum WaitError {
     Stalled(Duration),
     /// A message from the solver arrived while the driver was sending to it.
     Incoming,
-}
-
-/// The processes of every solver of the run, watched while the driver waits for any one:
-/// the one that dies is often not the one being waited for.
-#[derive(Clone)]
-struct Watched {
-    name: &'static str,
-    procs: Vec<(String, i32)>,
-    log: PathBuf,
 }
 
 struct Link<'a> {
@@ -372,7 +363,8 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         solver_env.push(("OMPI_MCA_mpi_yield_when_idle".into(), v.into()));
     }
     let bind_to = bind_to_value(&opts.bind_to, opts.hostfile.is_some());
-    let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64, cwd: PathBuf| -> Result<Solver, Failure> {
+    // `started`: the solvers already running, watched while this one is spawned
+    let spawn = |name: &'static str, program: PathBuf, args: Vec<String>, n: i64, cwd: PathBuf, started: Vec<Watched>| -> Result<Solver, Failure> {
         let spec = SpawnSpec {
             name,
             program,
@@ -386,6 +378,8 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             hostfile: opts.hostfile.clone(),
             bind_to: bind_to.clone(),
             append_log: resume.is_some(),
+            timeout: opts.startup_timeout,
+            started,
         };
         let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;
         s.read_pids(Duration::from_secs(5));
@@ -400,7 +394,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         cfd_args.extend(["-restartFrom".to_string(), r.state.cfd_time.clone()]);
     }
     let cfd = Link {
-        solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs, case.cfd.clone())?,
+        solver: spawn("slmFoam", slm_foam, cfd_args, case.cfd_procs, case.cfd.clone(), Vec::new())?,
         host: &host,
         stall: opts.startup_timeout,
         watch: Vec::new(),
@@ -429,7 +423,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
                 None => args,
             };
             Some(Link {
-                solver: spawn("slm-dem", p.clone(), args, case.dem_procs, case.root.clone())?,
+                solver: spawn("slm-dem", p.clone(), args, case.dem_procs, case.root.clone(), vec![cfd.watched()])?,
                 host: &host,
                 stall: opts.startup_timeout,
                 watch: Vec::new(),

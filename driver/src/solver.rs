@@ -28,6 +28,19 @@ pub struct SpawnSpec {
     pub hostfile: Option<PathBuf>,
     /// Append to the logs (a run continued from a checkpoint keeps the first part's).
     pub append_log: bool,
+    /// How long MPI_Comm_spawn may take (zero: no limit); see `SpawnWatch`.
+    pub timeout: Duration,
+    /// The solvers already started, watched while this one is spawned.
+    pub started: Vec<Watched>,
+}
+
+/// The processes of a solver of the run, watched while the driver waits for any one: the
+/// one that dies is often not the one being waited for.
+#[derive(Clone)]
+pub struct Watched {
+    pub name: &'static str,
+    pub procs: Vec<(String, i32)>,
+    pub log: PathBuf,
 }
 
 pub struct Solver {
@@ -89,7 +102,10 @@ impl Solver {
             bind_to: spec.bind_to.clone(),
             wdir: None, // the script changes directory, so a missing one fails with exit 97
         };
-        let inter = slm_ffi::spawn(&req).map_err(|e| match e.bad_text {
+        let watch = SpawnWatch::start(spec);
+        let spawned = slm_ffi::spawn(&req);
+        watch.stop();
+        let inter = spawned.map_err(|e| match e.bad_text {
             Some(_) => format!("cannot start {}: {e}", spec.name),
             None => format!(
                 "MPI_Comm_spawn could not start {} ({} of {} ranks failed; see {})",
@@ -112,16 +128,7 @@ impl Solver {
     pub fn read_pids(&mut self, wait: Duration) {
         let t0 = Instant::now();
         loop {
-            let mut procs = Vec::new();
-            for r in 0..self.nprocs {
-                let f = self.pid_dir.join(format!("{}.{r}", self.name));
-                if let Some((h, p)) = std::fs::read_to_string(&f).ok().and_then(|s| {
-                    let mut it = s.split_whitespace();
-                    Some((it.next()?.to_string(), it.next()?.parse::<i32>().ok()?))
-                }) {
-                    procs.push((h, p));
-                }
-            }
+            let procs: Vec<(String, i32)> = (0..self.nprocs).filter_map(|r| pid_file(&self.pid_dir, self.name, r)).collect();
             if procs.len() == self.nprocs as usize || t0.elapsed() > wait {
                 self.procs = procs;
                 return;
@@ -152,6 +159,101 @@ impl Solver {
         if self.connected {
             unsafe { ffi::MPI_Comm_disconnect(&mut self.comm) };
             self.connected = false;
+        }
+    }
+}
+
+/// The "host pid" a spawned rank wrote before it exec'd its program.
+fn pid_file(dir: &Path, name: &str, rank: i32) -> Option<(String, i32)> {
+    let s = std::fs::read_to_string(dir.join(format!("{name}.{rank}"))).ok()?;
+    let mut it = s.split_whitespace();
+    Some((it.next()?.to_string(), it.next()?.parse::<i32>().ok()?))
+}
+
+/// A thread that watches an MPI_Comm_spawn under way. Open MPI does not return from the
+/// spawn when a spawned rank exits before its MPI_Init completes (a missing library, a
+/// failed orte_init): it aborts the child job and the driver would wait for ever. So every
+/// 50 ms the thread checks the ranks that wrote their pid files, the solvers started before
+/// and the time. On a failure it prints the error, kills the run's ranks on this host and
+/// ends the driver with exit code 1; the singleton's orted goes with it (its pipe closes).
+struct SpawnWatch {
+    done: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    thread: std::thread::JoinHandle<()>,
+}
+
+impl SpawnWatch {
+    fn start(spec: &SpawnSpec) -> SpawnWatch {
+        use std::sync::atomic::Ordering;
+        let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let flag = done.clone();
+        let (name, nprocs, log, dir, timeout) = (spec.name, spec.nprocs, spec.log.clone(), spec.pid_dir.clone(), spec.timeout);
+        let started = spec.started.clone();
+        let thread = std::thread::spawn(move || {
+            let host = local_host();
+            let t0 = Instant::now();
+            while !flag.load(Ordering::SeqCst) {
+                let own: Vec<Option<(String, i32)>> = (0..nprocs).map(|r| pid_file(&dir, name, r)).collect();
+                let failure = own
+                    .iter()
+                    .enumerate()
+                    .find_map(|(r, p)| {
+                        let (h, pid) = p.as_ref()?;
+                        let gone = dead_rank(&[(h.clone(), *pid)], &host).is_some();
+                        gone.then(|| (format!("rank {r} (pid {pid}) exited before its MPI_Init completed, so MPI_Comm_spawn cannot return"), log.clone()))
+                    })
+                    .or_else(|| {
+                        started.iter().find_map(|w| {
+                            let r = dead_rank(&w.procs, &host)?;
+                            Some((format!("{} rank {r} (pid {}) died while {name} was being started", w.name, w.procs[r].1), w.log.clone()))
+                        })
+                    })
+                    .or_else(|| {
+                        (!timeout.is_zero() && t0.elapsed() > timeout).then(|| {
+                            (
+                                format!(
+                                    "MPI_Comm_spawn has not returned after {:.0} s (--startup-timeout); {} of {nprocs} ranks wrote their pid",
+                                    timeout.as_secs_f64(),
+                                    own.iter().flatten().count()
+                                ),
+                                log.clone(),
+                            )
+                        })
+                    });
+                if let Some((why, log)) = failure {
+                    if flag.load(Ordering::SeqCst) {
+                        return; // the spawn returned meanwhile: the run loop's watch takes over
+                    }
+                    eprintln!(
+                        "slm-couple: error: cannot start {name}: {why}.\n  log: {}\n  last lines of the log:\n{}\nslm-couple: last completed coupling step: none; ending the run",
+                        log.display(),
+                        tail(&log, 15).lines().map(|l| format!("    {l}")).collect::<Vec<_>>().join("\n")
+                    );
+                    // this spawn's ranks and the solvers started before; only pids of this run
+                    // (a pid file of an earlier run may name someone else's process by now)
+                    kill_local(&own.iter().flatten().cloned().collect::<Vec<_>>(), &host);
+                    for w in &started {
+                        kill_local(&w.procs, &host);
+                    }
+                    // the main thread is inside MPI_Comm_spawn: no unwinding, no MPI_Finalize
+                    unsafe { libc::_exit(crate::error::exit::RUN_FAILED) };
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+        });
+        SpawnWatch { done, thread }
+    }
+
+    fn stop(self) {
+        self.done.store(true, std::sync::atomic::Ordering::SeqCst);
+        self.thread.join().ok();
+    }
+}
+
+/// SIGKILL the given ranks that run on this host.
+fn kill_local(procs: &[(String, i32)], host: &str) {
+    for (h, pid) in procs {
+        if h == host && *pid > 0 {
+            unsafe { libc::kill(*pid, libc::SIGKILL) };
         }
     }
 }
