@@ -114,7 +114,11 @@ fn messages(rows: &[Row]) -> String {
     }
     s += "        }\n    }\n\n    /// How many records the kind carries.\n    pub fn arity(self) -> Arity {\n        match self {\n";
     for r in rows {
-        let a = match r.arity.as_str() { "NONE" => "None", "ONE" => "One", _ => "Many" };
+        let a = match r.arity.as_str() {
+            "NONE" => "None",
+            "ONE" => "One",
+            _ => "Many",
+        };
         writeln!(s, "            Kind::{} => Arity::{a},", camel(&r.name)).unwrap();
     }
     s += "        }\n    }\n\n    /// Bytes of one payload record (0 without payload).\n    pub fn record_size(self) -> usize {\n        match self {\n";
@@ -184,7 +188,12 @@ fn messages(rows: &[Row]) -> String {
     let mut seen = Vec::new();
     for r in rows {
         if r.arity != "NONE" && r.record != "char" && !seen.contains(&r.record) {
-            writeln!(s, "\n// SAFETY: a bindgen struct of slm_couple.h: plain data, no pointers.\nunsafe impl crate::transport::Record for wire::{} {{}}", r.record).unwrap();
+            writeln!(
+                s,
+                "\n// SAFETY: a bindgen struct of slm_couple.h: plain data, no pointers.\nunsafe impl crate::transport::Record for wire::{} {{}}",
+                r.record
+            )
+            .unwrap();
             seen.push(r.record.clone());
         }
     }

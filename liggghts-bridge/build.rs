@@ -4,22 +4,15 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn showme(what: &str) -> Vec<String> {
-    let out = Command::new("mpicxx")
-        .arg(format!("--showme:{what}"))
-        .output()
-        .expect("mpicxx not found: install libopenmpi-dev");
+    let out = Command::new("mpicxx").arg(format!("--showme:{what}")).output().expect("mpicxx not found: install libopenmpi-dev");
     assert!(out.status.success(), "mpicxx --showme:{what} failed");
-    String::from_utf8_lossy(&out.stdout)
-        .split_whitespace()
-        .map(str::to_string)
-        .collect()
+    String::from_utf8_lossy(&out.stdout).split_whitespace().map(str::to_string).collect()
 }
 
 fn main() {
     let manifest = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let shim = manifest.join("shim");
-    let liggghts_inc =
-        std::env::var("LIGGGHTS_INCLUDE_DIR").unwrap_or_else(|_| "/usr/include/liggghts".into());
+    let liggghts_inc = std::env::var("LIGGGHTS_INCLUDE_DIR").unwrap_or_else(|_| "/usr/include/liggghts".into());
     let ffi_inc = slm_ffi_include();
     println!("cargo:rerun-if-changed={}", shim.join("liggghts_shim.cpp").display());
     println!("cargo:rerun-if-changed={}", shim.join("liggghts_shim.h").display());

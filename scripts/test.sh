@@ -19,6 +19,12 @@ mapfile -t alone < <(sed 's/#.*//' tests/run-alone.txt | awk 'NF { print $1 }')
 skip=()
 for t in "${alone[@]}"; do skip+=(--skip "$t"); done
 rc=0
+# the layout of rustfmt.toml; a toolchain without rustfmt skips the check and says so
+if cargo fmt --version >/dev/null 2>&1; then
+    cargo fmt --check >/dev/null || { echo "test.sh: cargo fmt --check: files differ from rustfmt.toml's layout (run cargo fmt)"; rc=1; }
+else
+    echo "test.sh: rustfmt is not installed; the layout check is skipped"
+fi
 echo "test.sh: the tests that keep one core busy, two at a time"
 cargo test --release --workspace --no-fail-fast -- --test-threads=2 --exact "${skip[@]}" || rc=$?
 if [ ${#alone[@]} -gt 0 ]; then

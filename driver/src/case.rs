@@ -101,17 +101,11 @@ impl Case {
         let root = path.canonicalize().map_err(|_| CaseError::NoCase(path.to_path_buf()))?;
         let cfd = root.join("CFD");
         if !cfd.is_dir() {
-            return Err(CaseError::Missing {
-                path: root.clone(),
-                what: "CFD/ (the OpenFOAM case for slmFoam)".into(),
-            });
+            return Err(CaseError::Missing { path: root.clone(), what: "CFD/ (the OpenFOAM case for slmFoam)".into() });
         }
         for sub in ["system", "constant"] {
             if !cfd.join(sub).is_dir() {
-                return Err(CaseError::Missing {
-                    path: cfd.clone(),
-                    what: format!("{sub}/"),
-                });
+                return Err(CaseError::Missing { path: cfd.clone(), what: format!("{sub}/") });
             }
         }
         let control = FoamDict::open(env, &cfd.join("system/controlDict"))?;
@@ -132,9 +126,7 @@ impl Case {
         let expect = |k: &str| COUPLING_ENTRIES.iter().find(|(n, _)| *n == k).unwrap().1;
         let coupling_interval = coupling
             .scalar("couplingInterval", expect("couplingInterval"))?
-            .ok_or_else(|| {
-                CaseError::entry(&coupling.path, "couplingInterval", format!("missing; expected {}", expect("couplingInterval")))
-            })?;
+            .ok_or_else(|| CaseError::entry(&coupling.path, "couplingInterval", format!("missing; expected {}", expect("couplingInterval"))))?;
         if !(coupling_interval > 0.0) || !coupling_interval.is_finite() {
             return Err(CaseError::entry(&coupling.path, "couplingInterval", format!("{coupling_interval} is not positive")));
         }
@@ -229,7 +221,10 @@ impl Case {
                 return Err(CaseError::entry(
                     &coupling.path,
                     "cfdProcs",
-                    format!("{cfd_procs} slmFoam ranks (cfdProcs or --cfd-procs) for a mesh of {cells} cells ({}): expected at most one rank per cell", from.display()),
+                    format!(
+                        "{cfd_procs} slmFoam ranks (cfdProcs or --cfd-procs) for a mesh of {cells} cells ({}): expected at most one rank per cell",
+                        from.display()
+                    ),
                 ));
             }
         }
@@ -244,11 +239,7 @@ impl Case {
         }
         let checkpoint_interval = coupling.integer("checkpointInterval", expect("checkpointInterval"))?.unwrap_or(0);
         if checkpoint_interval < 0 {
-            return Err(CaseError::entry(
-                &coupling.path,
-                "checkpointInterval",
-                format!("{checkpoint_interval}: expected {}", expect("checkpointInterval")),
-            ));
+            return Err(CaseError::entry(&coupling.path, "checkpointInterval", format!("{checkpoint_interval}: expected {}", expect("checkpointInterval"))));
         }
         let adaptive_coupling = coupling.switch("adaptiveCoupling")?.unwrap_or(true);
         let max_displacement_cells = coupling.scalar("maxDisplacementCells", expect("maxDisplacementCells"))?.unwrap_or(0.5);
@@ -270,9 +261,8 @@ impl Case {
         let dem_script = dem_dir.join(&script_name);
 
         let start_time = control.scalar("startTime", "the start time in s")?.unwrap_or(0.0);
-        let end_time = control
-            .scalar("endTime", "the end time in s")?
-            .ok_or_else(|| CaseError::entry(&control.path, "endTime", "missing; expected the end time in s"))?;
+        let end_time =
+            control.scalar("endTime", "the end time in s")?.ok_or_else(|| CaseError::entry(&control.path, "endTime", "missing; expected the end time in s"))?;
         if !(end_time > start_time) {
             return Err(CaseError::entry(&control.path, "endTime", format!("{end_time} is not after startTime {start_time}")));
         }
@@ -296,11 +286,7 @@ impl Case {
                 });
             }
             if !dem_script.is_file() {
-                return Err(CaseError::entry(
-                    &coupling.path,
-                    "demScript",
-                    format!("the LIGGGHTS script {} does not exist", dem_script.display()),
-                ));
+                return Err(CaseError::entry(&coupling.path, "demScript", format!("the LIGGGHTS script {} does not exist", dem_script.display())));
             }
             let dt = liggghts_script::timestep(&dem_script)?;
             check_restart_files(&root, &dem_dir, &dem_script)?;
@@ -386,11 +372,7 @@ fn check_restart_files(root: &Path, dem_dir: &Path, script: &Path) -> Result<(),
         } else {
             "write it first (LIGGGHTS write_restart) or change the script".to_string()
         };
-        return Err(CaseError::entry(
-            script,
-            &format!("read_restart (line {line})"),
-            format!("the restart file {} does not exist; {make}", path.display()),
-        ));
+        return Err(CaseError::entry(script, &format!("read_restart (line {line})"), format!("the restart file {} does not exist; {make}", path.display())));
     }
     Ok(())
 }
@@ -404,11 +386,7 @@ pub fn mesh_cells(env: &Environment, cfd: &Path) -> Result<Option<(i64, PathBuf)
     if owner.is_file() {
         let head = std::fs::read(&owner).map_err(|e| CaseError::File { file: owner.clone(), message: format!("cannot read: {e}") })?;
         let head = String::from_utf8_lossy(&head[..head.len().min(4096)]).to_string();
-        let n = head
-            .split("nCells:")
-            .nth(1)
-            .and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next())
-            .and_then(|d| d.parse::<i64>().ok());
+        let n = head.split("nCells:").nth(1).and_then(|r| r.split(|c: char| !c.is_ascii_digit()).next()).and_then(|d| d.parse::<i64>().ok());
         return Ok(n.map(|n| (n, owner)));
     }
     let dict = cfd.join("system/blockMeshDict");

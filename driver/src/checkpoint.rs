@@ -122,11 +122,14 @@ pub struct SavedState {
 impl SavedState {
     pub fn read(dir: &Path) -> Result<SavedState, Failure> {
         let file = dir.join("state.json");
-        let text = fs::read_to_string(&file).map_err(|e| Failure::from(crate::error::CaseError::File { file: file.clone(), message: format!("cannot read: {e}") }))?;
+        let text =
+            fs::read_to_string(&file).map_err(|e| Failure::from(crate::error::CaseError::File { file: file.clone(), message: format!("cannot read: {e}") }))?;
         serde_json::from_str(&text).map_err(|e| {
             crate::error::CaseError::File {
                 file,
-                message: format!("not the driver state of a checkpoint: {e} (expected steps_completed, t_completed, cfd_time, particle_ids, loads, melt_events, summary)"),
+                message: format!(
+                    "not the driver state of a checkpoint: {e} (expected steps_completed, t_completed, cfd_time, particle_ids, loads, melt_events, summary)"
+                ),
             }
             .into()
         })
@@ -186,9 +189,8 @@ impl Pending {
         }
         let mut name = None;
         for (from, to) in &bases {
-            let n = time_dir_at(from, t, case.coupling_interval).ok_or_else(|| {
-                Failure::output(from, format!("slmFoam answered CHECKPOINT but there is no time directory for t = {t:e} s"))
-            })?;
+            let n = time_dir_at(from, t, case.coupling_interval)
+                .ok_or_else(|| Failure::output(from, format!("slmFoam answered CHECKPOINT but there is no time directory for t = {t:e} s")))?;
             copy_tree(&from.join(&n), &to.join(&n)).map_err(|e| Failure::output(&to.join(&n), format!("cannot copy the time directory: {e}")))?;
             name = Some(n);
         }

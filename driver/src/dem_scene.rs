@@ -138,10 +138,7 @@ impl Script {
     }
 
     fn boundary(&self) -> Option<(usize, [String; 3])> {
-        self.lines
-            .iter()
-            .find(|(_, w)| w.len() >= 4 && w[0] == "boundary")
-            .map(|(n, w)| (*n, [w[1].clone(), w[2].clone(), w[3].clone()]))
+        self.lines.iter().find(|(_, w)| w.len() >= 4 && w[0] == "boundary").map(|(n, w)| (*n, [w[1].clone(), w[2].clone(), w[3].clone()]))
     }
 
     fn reads_restart(&self) -> bool {
@@ -182,12 +179,8 @@ fn expand(w: &str, vars: &HashMap<String, String>) -> String {
 fn cfd_bounds(env: &Environment, cfd: &Path) -> Result<Option<(PathBuf, [f64; 3], [f64; 3], f64, bool)>, CaseError> {
     let Some(crate::plan::scene::BlockMeshDict { path: dict, dict: d, scale, text }) = crate::plan::scene::block_mesh_dict(env, cfd)? else { return Ok(None) };
     let Some((_, dx)) = crate::plan::scene::geometry_of(&text, scale) else { return Ok(None) };
-    let verts: Vec<f64> = d
-        .value("vertices")?
-        .unwrap_or_default()
-        .split(|c: char| c == '(' || c == ')' || c.is_whitespace())
-        .filter_map(|x| x.parse().ok())
-        .collect();
+    let verts: Vec<f64> =
+        d.value("vertices")?.unwrap_or_default().split(|c: char| c == '(' || c == ')' || c.is_whitespace()).filter_map(|x| x.parse().ok()).collect();
     let mut lo = [f64::MAX; 3];
     let mut hi = [f64::MIN; 3];
     for v in verts.chunks(3).filter(|c| c.len() == 3) {
@@ -233,7 +226,11 @@ pub fn check_boundaries(env: &Environment, cfd: &Path, dem_dir: &Path, script: &
                         "the DEM is periodic in {name} ('boundary {}'{}), but the CFD mesh ({}) has walls at {name} = {:e} and {:e} m: \
                          use 'boundary f f f' with fix wall/gran ... primitive type 1 {name}plane at both (docs/dem.md \"Boundaries\")",
                         b.join(" "),
-                        if s.path != run.path { format!(", the bed {} reads", run.path.file_name().unwrap_or_default().to_string_lossy()) } else { String::new() },
+                        if s.path != run.path {
+                            format!(", the bed {} reads", run.path.file_name().unwrap_or_default().to_string_lossy())
+                        } else {
+                            String::new()
+                        },
                         dict.display(),
                         lo[axis],
                         hi[axis]
@@ -268,10 +265,7 @@ pub fn check_boundaries(env: &Environment, cfd: &Path, dem_dir: &Path, script: &
             return Err(CaseError::Entry {
                 file: run.path.clone(),
                 entry: format!("{name}plane (line {n})"),
-                problem: format!(
-                    "a DEM wall on one side only: none at {name} = {missing:e} m, where the CFD mesh ({}) has its other wall",
-                    dict.display()
-                ),
+                problem: format!("a DEM wall on one side only: none at {name} = {missing:e} m, where the CFD mesh ({}) has its other wall", dict.display()),
             });
         }
     }
@@ -342,7 +336,8 @@ mod tests {
     fn boundaries_of_a_script_are_read_with_its_variables() {
         let d = tempfile::tempdir().unwrap();
         let p = d.path().join("in");
-        std::fs::write(&p, "variable lx index 5e-4\nvariable lx index 1\nfix w all wall/gran model hertz primitive type 1 xplane ${lx}\nboundary f p f\n").unwrap();
+        std::fs::write(&p, "variable lx index 5e-4\nvariable lx index 1\nfix w all wall/gran model hertz primitive type 1 xplane ${lx}\nboundary f p f\n")
+            .unwrap();
         let s = Script::read(&p).unwrap().unwrap();
         assert_eq!(s.planes().unwrap(), vec![(3, 0, 5e-4)]);
         assert_eq!(s.boundary().unwrap().1[1], "p");

@@ -40,11 +40,7 @@ pub fn doctor(env: &Environment) -> bool {
             found: dpkg_version("openfoam").map(|v| format!("v{v}, WM_PROJECT_DIR {}", env.wm_project_dir.display())),
             fix: apt("openfoam libopenfoam"),
         },
-        Check {
-            what: "OpenFOAM libraries",
-            found: file(Path::new("/usr/lib/libfiniteVolume.so")),
-            fix: apt("libopenfoam"),
-        },
+        Check { what: "OpenFOAM libraries", found: file(Path::new("/usr/lib/libfiniteVolume.so")), fix: apt("libopenfoam") },
         Check {
             what: "OpenFOAM etc/controlDict",
             found: file(&env.wm_project_dir.join("etc/controlDict")),
@@ -52,26 +48,12 @@ pub fn doctor(env: &Environment) -> bool {
         },
         Check {
             what: "LIGGGHTS library (libliggghts-dev)",
-            found: dpkg_version("libliggghts-dev").and_then(|v| {
-                file(Path::new("/usr/lib/x86_64-linux-gnu/libliggghts.so")).map(|f| format!("{v}, {f}"))
-            }),
+            found: dpkg_version("libliggghts-dev").and_then(|v| file(Path::new("/usr/lib/x86_64-linux-gnu/libliggghts.so")).map(|f| format!("{v}, {f}"))),
             fix: apt("liggghts libliggghts-dev"),
         },
-        Check {
-            what: "MPI",
-            found: first_line("mpirun", &["--version"]),
-            fix: apt("openmpi-bin libopenmpi-dev"),
-        },
-        Check {
-            what: "slmFoam (built)",
-            found: env.slm_foam.as_ref().map(|p| p.display().to_string()),
-            fix: setup.clone(),
-        },
-        Check {
-            what: "slm-dem (built)",
-            found: env.slm_dem.as_ref().map(|p| p.display().to_string()),
-            fix: setup.clone(),
-        },
+        Check { what: "MPI", found: first_line("mpirun", &["--version"]), fix: apt("openmpi-bin libopenmpi-dev") },
+        Check { what: "slmFoam (built)", found: env.slm_foam.as_ref().map(|p| p.display().to_string()), fix: setup.clone() },
+        Check { what: "slm-dem (built)", found: env.slm_dem.as_ref().map(|p| p.display().to_string()), fix: setup.clone() },
     ];
     let mut ok = true;
     for c in &checks {

@@ -18,9 +18,7 @@ pub struct Environment {
 
 fn which(name: &str) -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(name))
-        .find(|p| p.is_file())
+    std::env::split_paths(&path).map(|d| d.join(name)).find(|p| p.is_file())
 }
 
 fn first_file(cands: impl IntoIterator<Item = PathBuf>) -> Option<PathBuf> {
@@ -34,43 +32,28 @@ impl Environment {
         // target/<profile>/slm-couple -> the repository is two levels up.
         let repo = std::env::var_os("SLM_COUPLE_HOME")
             .map(PathBuf::from)
-            .or_else(|| {
-                exe_dir
-                    .as_ref()
-                    .and_then(|d| d.parent()?.parent().map(Path::to_path_buf))
-                    .filter(|r| r.join("of-solver").is_dir())
-            });
+            .or_else(|| exe_dir.as_ref().and_then(|d| d.parent()?.parent().map(Path::to_path_buf)).filter(|r| r.join("of-solver").is_dir()));
         let wm_project_dir = std::env::var_os("WM_PROJECT_DIR")
             .map(PathBuf::from)
             .filter(|p| p.join("etc/controlDict").is_file())
             .unwrap_or_else(|| PathBuf::from("/usr/share/openfoam"));
         let foam_dictionary = which("foamDictionary").unwrap_or_else(|| "/usr/bin/foamDictionary".into());
         let slm_foam = first_file(
-            std::env::var_os("SLM_FOAM").map(PathBuf::from).into_iter()
+            std::env::var_os("SLM_FOAM")
+                .map(PathBuf::from)
+                .into_iter()
                 .chain(repo.iter().map(|r| r.join("build/bin/slmFoam")))
                 .chain(exe_dir.iter().map(|d| d.join("slmFoam")))
                 .chain(which("slmFoam")),
         );
-        let slm_dem = first_file(
-            std::env::var_os("SLM_DEM").map(PathBuf::from).into_iter()
-                .chain(exe_dir.iter().map(|d| d.join("slm-dem")))
-                .chain(which("slm-dem")),
-        );
-        Environment {
-            wm_project_dir,
-            foam_dictionary,
-            slm_foam,
-            slm_dem,
-            repo,
-        }
+        let slm_dem =
+            first_file(std::env::var_os("SLM_DEM").map(PathBuf::from).into_iter().chain(exe_dir.iter().map(|d| d.join("slm-dem"))).chain(which("slm-dem")));
+        Environment { wm_project_dir, foam_dictionary, slm_foam, slm_dem, repo }
     }
 
     /// Variables every OpenFOAM program started by the driver gets.
     pub fn foam_vars(&self) -> Vec<(String, String)> {
-        vec![(
-            "WM_PROJECT_DIR".to_string(),
-            self.wm_project_dir.to_string_lossy().to_string(),
-        )]
+        vec![("WM_PROJECT_DIR".to_string(), self.wm_project_dir.to_string_lossy().to_string())]
     }
 
     /// A command for an OpenFOAM program, run in `dir`. OpenFOAM warns on stdout when PWD

@@ -27,11 +27,7 @@ pub enum CaseError {
     #[error("{path}: missing {what}")]
     Missing { path: PathBuf, what: String },
     #[error("{file}: entry '{entry}': {problem}")]
-    Entry {
-        file: PathBuf,
-        entry: String,
-        problem: String,
-    },
+    Entry { file: PathBuf, entry: String, problem: String },
     #[error("{file}: {message}")]
     File { file: PathBuf, message: String },
     #[error("{0}")]
@@ -40,11 +36,7 @@ pub enum CaseError {
 
 impl CaseError {
     pub fn entry(file: &std::path::Path, entry: &str, problem: impl Into<String>) -> Self {
-        CaseError::Entry {
-            file: file.to_path_buf(),
-            entry: entry.to_string(),
-            problem: problem.into(),
-        }
+        CaseError::Entry { file: file.to_path_buf(), entry: entry.to_string(), problem: problem.into() }
     }
 }
 

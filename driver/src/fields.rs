@@ -131,7 +131,8 @@ impl PoolSpan {
 pub fn pool_extent(centres: &[[f64; 3]], t: &[f64], metal: &[f64], liquidus: f64) -> Option<PoolSpan> {
     let is_metal = |i: usize| metal[i] >= 0.5;
     // the first of equally hot cells, so that the seed does not depend on a tie's order
-    let hottest = (0..centres.len()).filter(|&i| is_metal(i)).fold(None, |best: Option<usize>, i| if best.map_or(true, |b| t[i] > t[b]) { Some(i) } else { best })?;
+    let hottest =
+        (0..centres.len()).filter(|&i| is_metal(i)).fold(None, |best: Option<usize>, i| if best.map_or(true, |b| t[i] > t[b]) { Some(i) } else { best })?;
     if !(t[hottest] >= liquidus) {
         return None;
     }
@@ -178,11 +179,7 @@ pub fn pool_extent(centres: &[[f64; 3]], t: &[f64], metal: &[f64], liquidus: f64
 /// writeCellCentres` (an independent code path from slmFoam's painting).
 pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, crate::error::Failure> {
     let env = crate::env::Environment::discover();
-    let out = env
-        .foam_command(&env.foam_tool("postProcess"), cfd)
-        .args(["-func", "writeCellCentres", "-latestTime", "-case"])
-        .arg(cfd)
-        .output()?;
+    let out = env.foam_command(&env.foam_tool("postProcess"), cfd).args(["-func", "writeCellCentres", "-latestTime", "-case"]).arg(cfd).output()?;
     if !out.status.success() {
         return Err(crate::error::Failure::program("postProcess -func writeCellCentres", cfd, out.status, String::from_utf8_lossy(&out.stdout)));
     }
@@ -196,8 +193,7 @@ pub fn cell_centres(cfd: &Path) -> Result<Vec<[f64; 3]>, crate::error::Failure> 
         }
     }
     let file = best.ok_or_else(|| crate::error::Failure::field(cfd, "writeCellCentres wrote no C field"))?.1;
-    parse_vector_internal_field(&std::fs::read_to_string(&file)?)
-        .ok_or_else(|| crate::error::Failure::field(&file, "cannot read internalField"))
+    parse_vector_internal_field(&std::fs::read_to_string(&file)?).ok_or_else(|| crate::error::Failure::field(&file, "cannot read internalField"))
 }
 
 fn parse_vector_internal_field(s: &str) -> Option<Vec<[f64; 3]>> {
@@ -279,7 +275,20 @@ mod tests {
         // 1.5 and 2.5 um where 2000 -> 1000 K crosses 1923 K (x = 1.5 + 77/1000), the other
         // end at the boundary face x = 0. Along z: 1000 K at z = 0.5, 2000 K at 1.5 um: the
         // bottom at 1.5 - 77/1000 um, 0.577 um below the surface.
-        let (c, t, m) = block([4, 1, 3], 1.0, |x| if x[2] > 2.0 || (x[2] > 1.0 && x[0] > 2.0) { 2500.0 } else if x[2] > 1.0 { 2000.0 } else { 1000.0 }, |x| if x[2] > 2.0 || (x[2] > 1.0 && x[0] > 2.0) { 0.2 } else { 1.0 });
+        let (c, t, m) = block(
+            [4, 1, 3],
+            1.0,
+            |x| {
+                if x[2] > 2.0 || (x[2] > 1.0 && x[0] > 2.0) {
+                    2500.0
+                } else if x[2] > 1.0 {
+                    2000.0
+                } else {
+                    1000.0
+                }
+            },
+            |x| if x[2] > 2.0 || (x[2] > 1.0 && x[0] > 2.0) { 0.2 } else { 1.0 },
+        );
         let p = pool_extent(&c, &t, &m, 1923.0).unwrap();
         assert!((p.lo[0] - 0.0).abs() < 1e-12 && (p.hi[0] - 1.577).abs() < 1e-12, "{p:?}");
         assert!(p.width().abs() < 1e-12, "one station in y: no width, {p:?}");
@@ -303,7 +312,10 @@ mod tests {
         let x_end = (2400.0 - 1923.0 - 30.0 * 1.25) / 10.0;
         let y_end = 1.25 + (2400.0 - 10.0 * 1.25 - 30.0 * 1.25 - 1923.0) / 30.0;
         let z_end = (2400.0 - 10.0 * 1.25 - 1923.0) / 30.0;
-        assert!((p.hi[0] - x_end).abs() < 1e-9 && (p.hi[1] - y_end).abs() < 1e-9 && (p.hi[2] - z_end).abs() < 1e-9, "{p:?}: expected ends {x_end}, {y_end}, {z_end} um");
+        assert!(
+            (p.hi[0] - x_end).abs() < 1e-9 && (p.hi[1] - y_end).abs() < 1e-9 && (p.hi[2] - z_end).abs() < 1e-9,
+            "{p:?}: expected ends {x_end}, {y_end}, {z_end} um"
+        );
         // the hot side is the mesh's edge: its boundary face
         assert!(p.lo.iter().all(|v| v.abs() < 1e-12), "{p:?}");
     }
@@ -351,7 +363,12 @@ mod tests {
             // the station's projection is max(that cell, the next hottest at x = 8.5: 2099 - 170 - 1 = 1928 K)
             let p85 = (1929.0 - dt).max(1928.0);
             let want = 8.5 + (p85 - 1923.0) / (p85 - 1909.0);
-            assert!((q.hi[0] - want).abs() < 1e-9 && (q.hi[0] - p.hi[0]).abs() <= dt / 19.0 + 1e-9, "-{dt} K: end {} um, expected {want} um (before {} um)", q.hi[0], p.hi[0]);
+            assert!(
+                (q.hi[0] - want).abs() < 1e-9 && (q.hi[0] - p.hi[0]).abs() <= dt / 19.0 + 1e-9,
+                "-{dt} K: end {} um, expected {want} um (before {} um)",
+                q.hi[0],
+                p.hi[0]
+            );
         }
         // The end station dropping through the liquidus: the end moves continuously to it.
         let mut t3 = t.clone();

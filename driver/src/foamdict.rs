@@ -14,15 +14,9 @@ pub struct FoamDict<'e> {
 impl<'e> FoamDict<'e> {
     pub fn open(env: &'e Environment, path: &Path) -> Result<Self, CaseError> {
         if !path.is_file() {
-            return Err(CaseError::Missing {
-                path: path.to_path_buf(),
-                what: "dictionary file".into(),
-            });
+            return Err(CaseError::Missing { path: path.to_path_buf(), what: "dictionary file".into() });
         }
-        Ok(FoamDict {
-            path: path.to_path_buf(),
-            env,
-        })
+        Ok(FoamDict { path: path.to_path_buf(), env })
     }
 
     fn run(&self, args: &[&str]) -> Result<Result<String, String>, CaseError> {
@@ -33,10 +27,7 @@ impl<'e> FoamDict<'e> {
             .args(args)
             .arg(&self.path)
             .output()
-            .map_err(|e| CaseError::File {
-                file: self.path.clone(),
-                message: format!("cannot run foamDictionary: {e}"),
-            })?;
+            .map_err(|e| CaseError::File { file: self.path.clone(), message: format!("cannot run foamDictionary: {e}") })?;
         let stdout = String::from_utf8_lossy(&out.stdout).to_string();
         if out.status.success() {
             Ok(Ok(stdout))
@@ -57,10 +48,7 @@ impl<'e> FoamDict<'e> {
                 .filter(|l| !l.is_empty() && *l != "FoamFile" && !l.contains(char::is_whitespace) && !l.starts_with("-->"))
                 .map(String::from)
                 .collect()),
-            Err(msg) => Err(CaseError::File {
-                file: self.path.clone(),
-                message: format!("OpenFOAM cannot read it: {msg}"),
-            }),
+            Err(msg) => Err(CaseError::File { file: self.path.clone(), message: format!("OpenFOAM cannot read it: {msg}") }),
         }
     }
 
@@ -68,11 +56,7 @@ impl<'e> FoamDict<'e> {
     pub fn sub_keywords(&self, entry: &str) -> Result<Option<Vec<String>>, CaseError> {
         match self.run(&["-entry", entry, "-keywords"])? {
             Ok(s) => Ok(Some(
-                s.lines()
-                    .map(str::trim)
-                    .filter(|l| !l.is_empty() && !l.contains(char::is_whitespace) && !l.starts_with("-->"))
-                    .map(String::from)
-                    .collect(),
+                s.lines().map(str::trim).filter(|l| !l.is_empty() && !l.contains(char::is_whitespace) && !l.starts_with("-->")).map(String::from).collect(),
             )),
             Err(msg) if msg.contains("Cannot find entry") => Ok(None),
             Err(msg) => Err(CaseError::entry(&self.path, entry, msg)),
@@ -96,18 +80,14 @@ impl<'e> FoamDict<'e> {
     pub fn scalar(&self, entry: &str, expected: &str) -> Result<Option<f64>, CaseError> {
         match self.value(entry)? {
             None => Ok(None),
-            Some(v) => v.parse::<f64>().map(Some).map_err(|_| {
-                CaseError::entry(&self.path, entry, format!("'{v}' is not a number; expected {expected}"))
-            }),
+            Some(v) => v.parse::<f64>().map(Some).map_err(|_| CaseError::entry(&self.path, entry, format!("'{v}' is not a number; expected {expected}"))),
         }
     }
 
     pub fn integer(&self, entry: &str, expected: &str) -> Result<Option<i64>, CaseError> {
         match self.value(entry)? {
             None => Ok(None),
-            Some(v) => v.parse::<i64>().map(Some).map_err(|_| {
-                CaseError::entry(&self.path, entry, format!("'{v}' is not a whole number; expected {expected}"))
-            }),
+            Some(v) => v.parse::<i64>().map(Some).map_err(|_| CaseError::entry(&self.path, entry, format!("'{v}' is not a whole number; expected {expected}"))),
         }
     }
 
@@ -118,11 +98,7 @@ impl<'e> FoamDict<'e> {
             Some(v) => match v.as_str() {
                 "yes" | "on" | "true" | "y" | "t" => Ok(Some(true)),
                 "no" | "off" | "false" | "n" | "f" | "none" => Ok(Some(false)),
-                _ => Err(CaseError::entry(
-                    &self.path,
-                    entry,
-                    format!("'{v}' is not a switch; expected yes/no, on/off or true/false"),
-                )),
+                _ => Err(CaseError::entry(&self.path, entry, format!("'{v}' is not a switch; expected yes/no, on/off or true/false"))),
             },
         }
     }
@@ -157,12 +133,7 @@ fn fatal_text(stdout: &str, stderr: &str) -> String {
 
 /// The closest of `known` to `word`, for "did you mean" hints.
 pub fn closest<'a>(word: &str, known: &[&'a str]) -> Option<&'a str> {
-    known
-        .iter()
-        .map(|k| (edit_distance(word, k), *k))
-        .filter(|(d, k)| *d <= 2.max(k.len() / 3))
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, k)| k)
+    known.iter().map(|k| (edit_distance(word, k), *k)).filter(|(d, k)| *d <= 2.max(k.len() / 3)).min_by_key(|(d, _)| *d).map(|(_, k)| k)
 }
 
 fn edit_distance(a: &str, b: &str) -> usize {

@@ -37,10 +37,7 @@ fn logical_lines(text: &str) -> Vec<(usize, String)> {
 
 /// The DEM time step of a script, in s.
 pub fn timestep(script: &Path) -> Result<f64, CaseError> {
-    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
-        file: script.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
+    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File { file: script.to_path_buf(), message: format!("cannot read: {e}") })?;
     let mut vars: HashMap<String, String> = HashMap::new();
     let mut found = None;
     for (lineno, line) in logical_lines(&text) {
@@ -77,10 +74,7 @@ pub fn timestep(script: &Path) -> Result<f64, CaseError> {
 
 /// The files the script's `read_restart` commands read, with their line numbers.
 pub fn restart_files(script: &Path) -> Result<Vec<(usize, String)>, CaseError> {
-    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
-        file: script.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
+    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File { file: script.to_path_buf(), message: format!("cannot read: {e}") })?;
     Ok(logical_lines(&text)
         .into_iter()
         .filter_map(|(n, l)| {
@@ -95,10 +89,7 @@ pub fn restart_files(script: &Path) -> Result<Vec<(usize, String)>, CaseError> {
 /// restart on that line instead); a script that creates particles otherwise would create
 /// them again.
 pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
-    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File {
-        file: script.to_path_buf(),
-        message: format!("cannot read: {e}"),
-    })?;
+    let text = std::fs::read_to_string(script).map_err(|e| CaseError::File { file: script.to_path_buf(), message: format!("cannot read: {e}") })?;
     let lines = logical_lines(&text);
     let creates: Vec<String> = lines
         .iter()
@@ -128,7 +119,11 @@ pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
                 "this DEM script cannot be continued from a checkpoint: {}; a continued run reads the \
                  checkpoint's LIGGGHTS restart where the script says read_restart or read_data FILE, so its particles \
                  must come from one of those alone (docs/run-control.md)",
-                if creates.is_empty() { "it has neither read_restart nor read_data".to_string() } else { format!("it creates particles ({})", creates.join(", ")) }
+                if creates.is_empty() {
+                    "it has neither read_restart nor read_data".to_string()
+                } else {
+                    format!("it creates particles ({})", creates.join(", "))
+                }
             ),
         });
     }
@@ -136,10 +131,7 @@ pub fn check_continuable(script: &Path) -> Result<(), CaseError> {
 }
 
 fn expand(value: &str, vars: &HashMap<String, String>) -> String {
-    let name = value
-        .strip_prefix("${")
-        .and_then(|s| s.strip_suffix('}'))
-        .or_else(|| value.strip_prefix('$').filter(|s| s.len() == 1));
+    let name = value.strip_prefix("${").and_then(|s| s.strip_suffix('}')).or_else(|| value.strip_prefix('$').filter(|s| s.len() == 1));
     match name {
         Some(n) => vars.get(n).cloned().unwrap_or_else(|| value.to_string()),
         None => value.to_string(),

@@ -56,13 +56,7 @@ pub fn particle_paths(rows: &[Row], out: &Path) -> DrawResult {
         .x_label_area_size(40)
         .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, z0..z1)?;
-    chart
-        .configure_mesh()
-        .x_desc("x (um)")
-        .y_desc("z (um)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 14))
-        .draw()?;
+    chart.configure_mesh().x_desc("x (um)").y_desc("z (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
     let n = by_id.len().max(1);
     for (i, (_, path)) in by_id.iter().enumerate() {
         let c = ViridisRGB::get_color(i as f64 / n as f64);
@@ -106,20 +100,9 @@ pub fn height_map(xs: &[f64], ys: &[f64], h: &[f64], title: &str, out: &Path) ->
     let root = BitMapBackend::new(out, (w, plot_h + 110)).into_drawing_area();
     root.fill(&WHITE)?;
     let (main, legend) = root.split_horizontally(w - 130);
-    let mut chart = ChartBuilder::on(&main)
-        .caption(title, ("sans-serif", 20))
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("x (um)")
-        .y_desc("y (um)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 14))
-        .draw()?;
+    let mut chart =
+        ChartBuilder::on(&main).caption(title, ("sans-serif", 20)).margin(10).x_label_area_size(40).y_label_area_size(60).build_cartesian_2d(x0..x1, y0..y1)?;
+    chart.configure_mesh().disable_mesh().x_desc("x (um)").y_desc("y (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
     chart.draw_series(xs.iter().enumerate().flat_map(|(ix, x)| {
         ys.iter().enumerate().filter_map(move |(iy, y)| {
             let v = h[iy * xs.len() + ix];
@@ -130,18 +113,8 @@ pub fn height_map(xs: &[f64], ys: &[f64], h: &[f64], title: &str, out: &Path) ->
         })
     }))?;
     // Colour scale.
-    let mut bar = ChartBuilder::on(&legend)
-        .margin_top(40)
-        .margin_bottom(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..1.0, lo..(lo + span))?;
-    bar.configure_mesh()
-        .disable_x_axis()
-        .disable_mesh()
-        .y_desc("height (um)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 14))
-        .draw()?;
+    let mut bar = ChartBuilder::on(&legend).margin_top(40).margin_bottom(50).y_label_area_size(70).build_cartesian_2d(0.0..1.0, lo..(lo + span))?;
+    bar.configure_mesh().disable_x_axis().disable_mesh().y_desc("height (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
     let n = 100;
     bar.draw_series((0..n).map(|k| {
         let a = lo + span * k as f64 / n as f64;

@@ -88,11 +88,7 @@ pub fn surface(env: &Environment, case: &Case, scene: &mut Scene, pictures: &Pat
         return Ok(None);
     }
     let mean = finite.iter().sum::<f64>() / finite.len() as f64;
-    scene.surface_height = Some([
-        finite.iter().copied().fold(f64::MAX, f64::min),
-        mean,
-        finite.iter().copied().fold(f64::MIN, f64::max),
-    ]);
+    scene.surface_height = Some([finite.iter().copied().fold(f64::MAX, f64::min), mean, finite.iter().copied().fold(f64::MIN, f64::max)]);
     scene.melt_pool = melt_pool(env, case, &dir, &centres, &metal, mean);
     let out = pictures.join("surface_height.png");
     let title = format!("metal height per column (melt + particles), t = {} s", dir.file_name().unwrap().to_string_lossy());

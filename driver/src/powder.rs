@@ -86,10 +86,7 @@ fn manifest_file(root: &Path) -> PathBuf {
 }
 
 fn load_manifest(root: &Path) -> PowderManifest {
-    std::fs::read_to_string(manifest_file(root))
-        .ok()
-        .and_then(|s| serde_json::from_str(&s).ok())
-        .unwrap_or_default()
+    std::fs::read_to_string(manifest_file(root)).ok().and_then(|s| serde_json::from_str(&s).ok()).unwrap_or_default()
 }
 
 fn save_manifest(root: &Path, m: &PowderManifest) -> std::io::Result<()> {
@@ -211,9 +208,8 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     }
     let dem = root.join("DEM");
     let script_path = dem.join(&o.script);
-    let script = std::fs::read_to_string(&script_path).map_err(|_| {
-        Failure::Case(CaseError::Missing { path: root.clone(), what: format!("DEM/{} (the powder-bed script)", o.script) })
-    })?;
+    let script = std::fs::read_to_string(&script_path)
+        .map_err(|_| Failure::Case(CaseError::Missing { path: root.clone(), what: format!("DEM/{} (the powder-bed script)", o.script) }))?;
     let table = psd_table(&script);
     if table.is_empty() || table.iter().any(|(r, f)| !(*r > 0.0) || !(*f >= 0.0)) {
         return Err(Failure::Case(CaseError::File {
@@ -223,9 +219,9 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     }
     let layer = match o.layer {
         Some(l) => l,
-        None => script_default(&script, "layer").and_then(|v| v.parse().ok()).ok_or_else(|| {
-            Failure::Case(CaseError::File { file: script_path.clone(), message: "no `variable layer index <m>`; pass --layer".into() })
-        })?,
+        None => script_default(&script, "layer")
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| Failure::Case(CaseError::File { file: script_path.clone(), message: "no `variable layer index <m>`; pass --layer".into() }))?,
     };
     if !(layer > 0.0 && layer < 1.0) {
         return Err(bad(format!("--layer {layer}: a layer thickness in metres (e.g. 5.5e-5)")));
@@ -249,11 +245,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     let rel = |p: &Path| p.strip_prefix(root).unwrap().to_string_lossy().to_string();
     let foreign: Vec<String> = existing.iter().map(|p| rel(p)).filter(|r| !m.written.contains(r)).collect();
     if !foreign.is_empty() {
-        return Err(bad(format!(
-            "{}: {} not written by slm-couple powder and would be overwritten; move them away",
-            root.display(),
-            foreign.join(", ")
-        )));
+        return Err(bad(format!("{}: {} not written by slm-couple powder and would be overwritten; move them away", root.display(), foreign.join(", "))));
     }
     if !existing.is_empty() {
         if !o.overwrite {
@@ -352,8 +344,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
             ));
         }
     }
-    let (lo, hi, grains) = read_data(&std::fs::read_to_string(&data_file)?)
-        .ok_or_else(|| Failure::output(&data_file, "cannot read its Atoms section"))?;
+    let (lo, hi, grains) = read_data(&std::fs::read_to_string(&data_file)?).ok_or_else(|| Failure::output(&data_file, "cannot read its Atoms section"))?;
     if grains.is_empty() {
         return Err(Failure::output(&data_file, "the bed has no particles"));
     }
@@ -401,10 +392,7 @@ pub fn powder(o: &PowderOptions) -> Result<PowderReport, Failure> {
     };
     std::fs::write(bed_dir.join("powder.json"), serde_json::to_string_pretty(&report).unwrap())?;
     if !o.quiet {
-        println!(
-            "slm-couple powder: {n} particles on {:.3e} m x {:.3e} m, bed top {:.3e} m",
-            area[0], area[1], top
-        );
+        println!("slm-couple powder: {n} particles on {:.3e} m x {:.3e} m, bed top {:.3e} m", area[0], area[1], top);
         println!("  packing fraction (0 < z < layer {layer:.3e} m): {packing:.4}");
         if let Some(p) = interior {
             println!("  packing fraction (interior {:.3e} < z < {:.3e} m): {p:.4}", dmax, layer - dmax);

@@ -50,11 +50,9 @@ pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut d
     let cfd = &case.cfd;
     if !cfd.join("constant/polyMesh/points").exists() && !cfd.join("constant/polyMesh/points.gz").exists() {
         if !cfd.join("system/blockMeshDict").is_file() {
-            return Err(crate::error::CaseError::Missing {
-                path: cfd.clone(),
-                what: "a mesh (constant/polyMesh) or system/blockMeshDict to make one".into(),
-            }
-            .into());
+            return Err(
+                crate::error::CaseError::Missing { path: cfd.clone(), what: "a mesh (constant/polyMesh) or system/blockMeshDict to make one".into() }.into()
+            );
         }
         log("blockMesh");
         m.record("CFD/constant/polyMesh")?;
@@ -66,11 +64,7 @@ pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut d
     if !cfd.join("0").is_dir() {
         let orig = cfd.join("0.orig");
         if !orig.is_dir() {
-            return Err(crate::error::CaseError::Missing {
-                path: cfd.clone(),
-                what: "initial fields: 0/ or 0.orig/".into(),
-            }
-            .into());
+            return Err(crate::error::CaseError::Missing { path: cfd.clone(), what: "initial fields: 0/ or 0.orig/".into() }.into());
         }
         log("0.orig -> 0");
         m.record("CFD/0")?;
@@ -103,11 +97,7 @@ pub fn prepare_cfd(env: &Environment, case: &Case, m: &mut Manifest, log: &mut d
         // -force: processor dirs the manifest lists are ours to replace.
         let dict = cfd.join("system/decomposeParDict");
         if !dict.is_file() {
-            return Err(crate::error::CaseError::Missing {
-                path: cfd.join("system"),
-                what: format!("decomposeParDict (needed for cfdProcs {n})"),
-            }
-            .into());
+            return Err(crate::error::CaseError::Missing { path: cfd.join("system"), what: format!("decomposeParDict (needed for cfdProcs {n})") }.into());
         }
         run_tool(env, case, m, "decomposePar", &["-force", "-decomposeParDict", &dict.to_string_lossy()])?;
         // decomposePar takes numberOfSubdomains from the dictionary; it must agree.
@@ -140,11 +130,8 @@ pub fn check_case(env: &Environment, case: &Case, slm_foam: &Path) -> Result<(),
     }
     // Time folders: each file linked, and <field>.orig as <field> where that is missing
     // (what prepare_cfd copies); 0.orig as 0 when there is no time folder.
-    let mut times: Vec<std::path::PathBuf> = std::fs::read_dir(cfd)?
-        .flatten()
-        .filter(|e| e.path().is_dir() && e.file_name().to_string_lossy().parse::<f64>().is_ok())
-        .map(|e| e.path())
-        .collect();
+    let mut times: Vec<std::path::PathBuf> =
+        std::fs::read_dir(cfd)?.flatten().filter(|e| e.path().is_dir() && e.file_name().to_string_lossy().parse::<f64>().is_ok()).map(|e| e.path()).collect();
     if times.is_empty() && cfd.join("0.orig").is_dir() {
         times.push(cfd.join("0.orig"));
     }

@@ -153,13 +153,21 @@ fn rewrite_vertices(text: &str, scale: f64, lo: [f64; 3], f: [f64; 2]) -> Option
 fn fmt(v: f64) -> String {
     let s = format!("{:.9}", v);
     let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    if s == "-0" { "0".into() } else { s }
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
 }
 
 fn set(env: &Environment, file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
     let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
     if !out.status.success() {
-        return Err(Failure::Entry { file: file.to_path_buf(), entry: entry.into(), message: format!("foamDictionary -set {value} failed: {}", String::from_utf8_lossy(&out.stderr)) });
+        return Err(Failure::Entry {
+            file: file.to_path_buf(),
+            entry: entry.into(),
+            message: format!("foamDictionary -set {value} failed: {}", String::from_utf8_lossy(&out.stderr)),
+        });
     }
     Ok(())
 }
@@ -232,7 +240,11 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     let mut counts = [0i64; 3];
     for k in 0..3 {
         counts[k] = whole_ratio(ext[k], h).ok_or_else(|| {
-            Failure::Case(CaseError::entry(Path::new("--cell-size"), "cell size", format!("{h:e} m does not divide the domain's {} extent {:e} m into whole cells", ["x", "y", "z"][k], ext[k])))
+            Failure::Case(CaseError::entry(
+                Path::new("--cell-size"),
+                "cell size",
+                format!("{h:e} m does not divide the domain's {} extent {:e} m into whole cells", ["x", "y", "z"][k], ext[k]),
+            ))
         })?;
     }
     if let Some((r, script)) = smallest_radius(&case) {
@@ -260,7 +272,8 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     let out_cfd = o.out.join("CFD");
     for e in std::fs::read_dir(&out_cfd)?.flatten() {
         let n = e.file_name().to_string_lossy().to_string();
-        let result = n.parse::<f64>().map_or(n.starts_with("processor") || n == "postProcessing" || n == "VTK", |t| t != 0.0 || out_cfd.join("0.orig").is_dir());
+        let result =
+            n.parse::<f64>().map_or(n.starts_with("processor") || n == "postProcessing" || n == "VTK", |t| t != 0.0 || out_cfd.join("0.orig").is_dir());
         if result && e.path().is_dir() {
             std::fs::remove_dir_all(e.path())?;
         }
@@ -279,7 +292,8 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     // Mesh.
     let out_dict = out_cfd.join("system/blockMeshDict");
     let text = std::fs::read_to_string(&out_dict)?;
-    let mut text = rewrite_block(&text, b.counts, counts).ok_or_else(|| bad(&dict, "blocks", "the cell counts are not plain numbers after 'hex (...)' (macros?): set them by hand"))?;
+    let mut text = rewrite_block(&text, b.counts, counts)
+        .ok_or_else(|| bad(&dict, "blocks", "the cell counts are not plain numbers after 'hex (...)' (macros?): set them by hand"))?;
     let domain_changed = (ext[0] - (b.hi[0] - b.lo[0])).abs() > 1e-12 || (ext[1] - (b.hi[1] - b.lo[1])).abs() > 1e-12;
     if domain_changed {
         let d = FoamDict::open(&env, &dict)?;
@@ -345,8 +359,17 @@ pub fn resize(o: &ResizeOptions) -> Result<(), Failure> {
     let dt = if dt_limit.is_finite() { dt_limit.min(4.3e-7 * (h / 8e-6).powf(1.5)) } else { 4.3e-7 * (h / 8e-6).powf(1.5) };
     let est = estimate(cells, ranks, end, dt);
     println!("resize: {} -> {}", case.root.display(), o.out.display());
-    println!("cell size {:.4e} m -> {:.4e} m ({:.3}x); cells {} x {} x {} = {} (was {})", old_h[0], h, ratio, counts[0], counts[1], counts[2], est.cells, old_cells);
-    println!("domain {:e} x {:e} x {:e} m{}", ext[0], ext[1], ext[2], if domain_changed { " (bed extent lx, ly changed: run `slm-couple powder` on the copy)" } else { "" });
+    println!(
+        "cell size {:.4e} m -> {:.4e} m ({:.3}x); cells {} x {} x {} = {} (was {})",
+        old_h[0], h, ratio, counts[0], counts[1], counts[2], est.cells, old_cells
+    );
+    println!(
+        "domain {:e} x {:e} x {:e} m{}",
+        ext[0],
+        ext[1],
+        ext[2],
+        if domain_changed { " (bed extent lx, ly changed: run `slm-couple powder` on the copy)" } else { "" }
+    );
     if let Some(r) = smallest_radius(&case) {
         println!("cells per smallest particle diameter: {:.2}", 2.0 * r.0 / h);
     }

@@ -21,10 +21,7 @@ pub struct Manifest {
 impl Manifest {
     pub fn load(root: &Path) -> Manifest {
         let file = root.join(".slm-couple/manifest.json");
-        let mut m: Manifest = std::fs::read_to_string(&file)
-            .ok()
-            .and_then(|s| serde_json::from_str(&s).ok())
-            .unwrap_or_default();
+        let mut m: Manifest = std::fs::read_to_string(&file).ok().and_then(|s| serde_json::from_str(&s).ok()).unwrap_or_default();
         m.file = file;
         m
     }

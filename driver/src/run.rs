@@ -5,7 +5,7 @@ use crate::case::{Case, Overrides};
 use crate::env::Environment;
 use crate::error::Failure;
 use crate::results;
-use crate::solver::{local_host, SpawnSpec, Solver, Watched};
+use crate::solver::{local_host, Solver, SpawnSpec, Watched};
 use crate::summary::{Exchange, ProgramCost, RunFigures, SceneSummary, StepRecord, Summary, WatchdogReport};
 use mpi::ffi;
 use slm_ffi::wire::{slm_hello, slm_particle, slm_rank_info, SLM_PROTOCOL_VERSION, SLM_ROLE_CFD, SLM_ROLE_DEM};
@@ -116,7 +116,12 @@ fn seconds(s: &str) -> Result<Duration, String> {
 /// Why waiting for a solver ended.
 #[derive(Debug)]
 enum WaitError {
-    Died { program: &'static str, rank: usize, pid: i32, log: PathBuf },
+    Died {
+        program: &'static str,
+        rank: usize,
+        pid: i32,
+        log: PathBuf,
+    },
     Stalled(Duration),
     /// A message from the solver arrived while the driver was sending to it.
     Incoming,
@@ -197,26 +202,14 @@ impl<'a> Link<'a> {
             return Err(Failure::Solver {
                 program: self.solver.name.into(),
                 rank: Some(r.from as usize),
-                message: format!(
-                    "{} (rank {}) reported an error: {}\n  log: {}",
-                    self.solver.name,
-                    r.from,
-                    text.trim(),
-                    self.solver.log.display()
-                ),
+                message: format!("{} (rank {}) reported an error: {}\n  log: {}", self.solver.name, r.from, text.trim(), self.solver.log.display()),
             });
         }
         if r.from != 0 {
-            return Err(self.protocol(format!(
-                "{} from rank {}; only rank 0 talks to the driver",
-                r.message.name(),
-                r.from
-            )));
+            return Err(self.protocol(format!("{} from rank {}; only rank 0 talks to the driver", r.message.name(), r.from)));
         }
         let name = r.message.name();
-        take(r.message)
-            .map(|t| (r.stamp, t))
-            .map_err(|_| self.protocol(format!("expected {what}, got {name}")))
+        take(r.message).map(|t| (r.stamp, t)).map_err(|_| self.protocol(format!("expected {what}, got {name}")))
     }
 
     /// Send to rank 0 without blocking for good: while the send waits for the solver to
@@ -257,13 +250,9 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
         .into());
     }
     let resume = if opts.restart { Some(restart_checkpoint(&case)?) } else { None };
-    let slm_foam = env.slm_foam.clone().ok_or_else(|| {
-        Failure::Environment("slmFoam is not built; run scripts/setup.sh (see slm-couple doctor)".into())
-    })?;
+    let slm_foam = env.slm_foam.clone().ok_or_else(|| Failure::Environment("slmFoam is not built; run scripts/setup.sh (see slm-couple doctor)".into()))?;
     let slm_dem = if case.dem {
-        Some(env.slm_dem.clone().ok_or_else(|| {
-            Failure::Environment("slm-dem is not built; run scripts/setup.sh (see slm-couple doctor)".into())
-        })?)
+        Some(env.slm_dem.clone().ok_or_else(|| Failure::Environment("slm-dem is not built; run scripts/setup.sh (see slm-couple doctor)".into()))?)
     } else {
         None
     };
@@ -462,10 +451,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
     match outcome {
         Ok((mut cfd, dem)) => {
             summary.wall_seconds = wall_before + t_start.elapsed().as_secs_f64();
-            summary.programs.insert(
-                "driver".into(),
-                ProgramCost { ranks: 1, user_cpu_seconds: vec![Some(own_user_cpu() - cpu_start)], ..Default::default() },
-            );
+            summary.programs.insert("driver".into(), ProgramCost { ranks: 1, user_cpu_seconds: vec![Some(own_user_cpu() - cpu_start)], ..Default::default() });
             cfd.solver.disconnect();
             if let Some(mut d) = dem {
                 d.solver.disconnect();
@@ -641,10 +627,7 @@ pub fn own_user_cpu() -> f64 {
 fn hello(link: &Link, role: u32) -> Result<(slm_hello, Vec<slm_rank_info>), Failure> {
     let (_, h) = link.expect("its HELLO", Message::into_hello)?;
     if h.version != SLM_PROTOCOL_VERSION as i32 {
-        return Err(link.protocol(format!(
-            "it speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)",
-            h.version, SLM_PROTOCOL_VERSION
-        )));
+        return Err(link.protocol(format!("it speaks protocol version {}, the driver {}: rebuild both (scripts/setup.sh)", h.version, SLM_PROTOCOL_VERSION)));
     }
     if h.role != role as i32 {
         return Err(link.protocol(format!("it introduced itself with role {}, expected {role}", h.role)));
@@ -732,11 +715,7 @@ fn couple<'a>(
         // The last step's loads are not in the LIGGGHTS restart: the DEM applies them
         // from its first step on, as it would have without the stop
         if let Some(d) = &dem {
-            let loads: Vec<slm_ffi::wire::slm_particle_force> = st
-                .loads
-                .iter()
-                .map(|l| l.to_wire())
-                .collect();
+            let loads: Vec<slm_ffi::wire::slm_particle_force> = st.loads.iter().map(|l| l.to_wire()).collect();
             d.send(Stamp::step(first_step - 1), &Message::Forces(loads), "the particle forces of the checkpoint")?;
         }
     }
@@ -929,7 +908,10 @@ fn couple<'a>(
         let signal = stop_signal();
         if signal != 0 && k + 1 < case.n_coupling_steps {
             let name = if signal == libc::SIGINT { "SIGINT" } else { "SIGTERM" };
-            eprintln!("slm-couple: {}", format_args!("{name}: stopping after coupling step {} of {} (t = {t1:.6e} s); the solvers write their state", k + 1, case.n_coupling_steps));
+            eprintln!(
+                "slm-couple: {}",
+                format_args!("{name}: stopping after coupling step {} of {} (t = {t1:.6e} s); the solvers write their state", k + 1, case.n_coupling_steps)
+            );
             summary.interrupted = Some(name.into());
             // A checkpoint that cannot be written (a full disk) must not cost the clean stop:
             // the solvers still write their state on STOP. A solver that failed fails the run.
@@ -998,7 +980,11 @@ fn restart_checkpoint(case: &Case) -> Result<Resume, Failure> {
             return Err(Failure::Entry {
                 file: props,
                 entry: "couplingInterval".into(),
-                message: format!("{} s, but the checkpoint {} was written with {ci} s; a run is continued with its own coupling interval", case.coupling_interval, path.display()),
+                message: format!(
+                    "{} s, but the checkpoint {} was written with {ci} s; a run is continued with its own coupling interval",
+                    case.coupling_interval,
+                    path.display()
+                ),
             });
         }
     }
@@ -1046,7 +1032,8 @@ fn restore_cfd_time(case: &Case, r: &Resume) -> Result<(), Failure> {
         for e in std::fs::read_dir(&to).map_err(|e| Failure::output(&to, format!("cannot read it: {e}")))?.flatten() {
             let later = e.file_name().to_str().and_then(|n| n.parse::<f64>().ok()).is_some_and(|v| v > t + 0.5 * case.coupling_interval);
             if later && e.path().is_dir() {
-                std::fs::remove_dir_all(e.path()).map_err(|err| Failure::output(&e.path(), format!("cannot remove this time directory after the checkpoint: {err}")))?;
+                std::fs::remove_dir_all(e.path())
+                    .map_err(|err| Failure::output(&e.path(), format!("cannot remove this time directory after the checkpoint: {err}")))?;
             }
         }
         let target = to.join(&r.state.cfd_time);
@@ -1123,20 +1110,12 @@ fn write_checkpoint(
         coupling_interval: case.coupling_interval,
         cfd_time: &time_name,
         particle_ids: particles.iter().map(|p| p.id).filter(|id| !gone.contains(id)).collect(),
-        loads: forces
-            .iter()
-            .filter(|f| !gone.contains(&f.id))
-            .map(crate::checkpoint::LoadRecord::of)
-            .collect(),
+        loads: forces.iter().filter(|f| !gone.contains(&f.id)).map(crate::checkpoint::LoadRecord::of).collect(),
         melt_events,
         summary,
     };
     let done = pending.finish(&state)?;
-    say(&format!(
-        "checkpoint after step {steps} (t = {t:.6e} s, CFD time {time_name}) in {} ({:.2} s)",
-        done.display(),
-        wall.elapsed().as_secs_f64()
-    ));
+    say(&format!("checkpoint after step {steps} (t = {t:.6e} s, CFD time {time_name}) in {} ({:.2} s)", done.display(), wall.elapsed().as_secs_f64()));
     Ok(())
 }
 
@@ -1266,13 +1245,7 @@ fn cost_of(link: &Link, summary: &Summary, is_cfd: bool) -> ProgramCost {
 fn book_melts(k: i64, melts: &[slm_ffi::wire::slm_melt_event], n_melted: &mut i64, ids: &mut Vec<i64>, records: &mut Vec<crate::checkpoint::MeltRecord>) {
     *n_melted += melts.len() as i64;
     ids.extend(melts.iter().map(|m| m.id));
-    records.extend(melts.iter().map(|m| crate::checkpoint::MeltRecord {
-        step: k,
-        id: m.id,
-        volume: m.volume,
-        temperature: m.temperature,
-        x: m.x,
-    }));
+    records.extend(melts.iter().map(|m| crate::checkpoint::MeltRecord { step: k, id: m.id, volume: m.volume, temperature: m.temperature, x: m.x }));
 }
 
 #[cfg(test)]
@@ -1322,4 +1295,3 @@ mod tests {
         assert!(watchdog_report(4, 1e-4, &r).is_none());
     }
 }
-

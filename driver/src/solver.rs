@@ -107,10 +107,7 @@ impl Solver {
         watch.stop();
         let inter = spawned.map_err(|e| match e.bad_text {
             Some(_) => format!("cannot start {}: {e}", spec.name),
-            None => format!(
-                "MPI_Comm_spawn could not start {} ({} of {} ranks failed; see {})",
-                spec.name, e.failed, spec.nprocs, spec.log.display()
-            ),
+            None => format!("MPI_Comm_spawn could not start {} ({} of {} ranks failed; see {})", spec.name, e.failed, spec.nprocs, spec.log.display()),
         })?;
         Ok(Solver {
             name: spec.name,
@@ -272,9 +269,7 @@ pub fn tail_text(s: &str, n: usize) -> String {
 /// The first rank on this host whose process is gone, if any. Ranks on other hosts cannot
 /// be watched this way (see README, "Faults"); --stall-timeout covers them.
 pub fn dead_rank(procs: &[(String, i32)], host: &str) -> Option<usize> {
-    procs.iter().position(|(h, pid)| {
-        h == host && unsafe { libc::kill(*pid, 0) } != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH)
-    })
+    procs.iter().position(|(h, pid)| h == host && unsafe { libc::kill(*pid, 0) } != 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::ESRCH))
 }
 
 /// The hosts of a hostfile (Open MPI's format: `host [slots=N] ...`, `#` comments), checked

@@ -45,15 +45,7 @@ struct Frame {
 impl Frame {
     fn of(stamp: &Stamp, m: &Message) -> Frame {
         let (count, payload) = m.encode();
-        let header = slm_msg_header {
-            kind: m.kind() as i32,
-            flags: stamp.flags,
-            step: stamp.step,
-            count,
-            nsteps: stamp.nsteps,
-            t0: stamp.t0,
-            t1: stamp.t1,
-        };
+        let header = slm_msg_header { kind: m.kind() as i32, flags: stamp.flags, step: stamp.step, count, nsteps: stamp.nsteps, t0: stamp.t0, t1: stamp.t1 };
         Frame { header, payload }
     }
 
@@ -61,8 +53,7 @@ impl Frame {
     fn decode<E>(&self) -> Result<(Stamp, Message), TransportError<E>> {
         let h = &self.header;
         let stamp = Stamp { step: h.step, nsteps: h.nsteps, t0: h.t0, t1: h.t1, flags: h.flags };
-        let kind = Kind::from_wire(h.kind)
-            .ok_or_else(|| TransportError::Protocol(format!("unknown message kind {}{}", h.kind, BUILT_FROM)))?;
+        let kind = Kind::from_wire(h.kind).ok_or_else(|| TransportError::Protocol(format!("unknown message kind {}{}", h.kind, BUILT_FROM)))?;
         let count_ok = match kind.arity() {
             Arity::None => h.count == 0,
             Arity::One => h.count == 1,
@@ -112,12 +103,7 @@ impl Channel {
 
     /// Send with non-blocking sends, waited on without spinning and calling `check` between
     /// polls, so a peer that died or stopped to report an error cannot hang the sender.
-    pub fn send_checked<E>(
-        &self,
-        stamp: &Stamp,
-        m: &Message,
-        check: &mut dyn FnMut() -> Result<(), E>,
-    ) -> Result<(), TransportError<E>> {
+    pub fn send_checked<E>(&self, stamp: &Stamp, m: &Message, check: &mut dyn FnMut() -> Result<(), E>) -> Result<(), TransportError<E>> {
         let f = Frame::of(stamp, m);
         transport::send_frame_checked(self.comm, self.peer, &f.header, &f.payload, check)
     }

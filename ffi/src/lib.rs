@@ -58,8 +58,7 @@ mod tests {
 
     #[test]
     fn the_table_as_rust_sees_it() {
-        let rows: Vec<(i32, &str, usize, Arity)> =
-            Kind::ALL.iter().map(|&k| (k as i32, k.name(), k.record_size(), k.arity())).collect();
+        let rows: Vec<(i32, &str, usize, Arity)> = Kind::ALL.iter().map(|&k| (k as i32, k.name(), k.record_size(), k.arity())).collect();
         assert_eq!(
             rows,
             vec![

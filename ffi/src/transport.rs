@@ -72,12 +72,7 @@ const TAG_HEADER: c_int = crate::wire::SLM_TAG_HEADER as c_int;
 const TAG_PAYLOAD: c_int = crate::wire::SLM_TAG_PAYLOAD as c_int;
 
 /// Send a header and, when `payload` is not empty, its payload (blocking MPI_Send).
-pub(crate) fn send_frame<E>(
-    comm: ffi::MPI_Comm,
-    dest: i32,
-    hdr: &crate::wire::slm_msg_header,
-    payload: &[u8],
-) -> Result<(), TransportError<E>> {
+pub(crate) fn send_frame<E>(comm: ffi::MPI_Comm, dest: i32, hdr: &crate::wire::slm_msg_header, payload: &[u8]) -> Result<(), TransportError<E>> {
     for (bytes, tag) in [(bytes_of(std::slice::from_ref(hdr)), TAG_HEADER), (payload, TAG_PAYLOAD)] {
         if bytes.is_empty() {
             continue;
@@ -148,12 +143,7 @@ pub(crate) fn header_waiting(comm: ffi::MPI_Comm) -> bool {
 
 /// Wait (sleeping, not spinning) until a message with the header tag (`payload` false) or
 /// the payload tag from `src` (may be any source) is there: its source rank and its bytes.
-pub(crate) fn probe<E>(
-    comm: ffi::MPI_Comm,
-    src: i32,
-    payload: bool,
-    check: &mut dyn FnMut() -> Result<(), E>,
-) -> Result<(i32, usize), TransportError<E>> {
+pub(crate) fn probe<E>(comm: ffi::MPI_Comm, src: i32, payload: bool, check: &mut dyn FnMut() -> Result<(), E>) -> Result<(i32, usize), TransportError<E>> {
     let tag = if payload { TAG_PAYLOAD } else { TAG_HEADER };
     let mut found = (0, 0);
     let mut there = || {

@@ -56,13 +56,7 @@ fn host(name: &str) -> [std::os::raw::c_char; 56] {
 /// table: a kind added to SLM_MESSAGES does not compile here until it has samples.
 fn samples(kind: Kind, v: &mut Values) -> Vec<Message> {
     match kind {
-        Kind::Hello => vec![Message::Hello(slm_hello {
-            version: v.i32(),
-            role: v.i32(),
-            nranks: v.i(),
-            time_step: v.f(),
-            start_time: v.f(),
-        })],
+        Kind::Hello => vec![Message::Hello(slm_hello { version: v.i32(), role: v.i32(), nranks: v.i(), time_step: v.f(), start_time: v.f() })],
         Kind::Ranks => vec![
             Message::Ranks(vec![
                 slm_rank_info { rank: v.i32(), pid: v.i32(), host: host("node-a.example") },
@@ -74,16 +68,7 @@ fn samples(kind: Kind, v: &mut Values) -> Vec<Message> {
         Kind::Particles => vec![
             Message::Particles(
                 (0..3)
-                    .map(|_| slm_particle {
-                        id: v.i(),
-                        type_: v.i32(),
-                        flags: v.i32(),
-                        x: v.v3(),
-                        v: v.v3(),
-                        omega: v.v3(),
-                        radius: v.f(),
-                        density: v.f(),
-                    })
+                    .map(|_| slm_particle { id: v.i(), type_: v.i32(), flags: v.i32(), x: v.v3(), v: v.v3(), omega: v.v3(), radius: v.f(), density: v.f() })
                     .collect(),
             ),
             Message::Particles(vec![]),
@@ -107,10 +92,9 @@ fn samples(kind: Kind, v: &mut Values) -> Vec<Message> {
             ),
             Message::Forces(vec![]),
         ],
-        Kind::Melt => vec![
-            Message::Melt((0..2).map(|_| slm_melt_event { id: v.i(), volume: v.f(), temperature: v.f(), x: v.v3() }).collect()),
-            Message::Melt(vec![]),
-        ],
+        Kind::Melt => {
+            vec![Message::Melt((0..2).map(|_| slm_melt_event { id: v.i(), volume: v.f(), temperature: v.f(), x: v.v3() }).collect()), Message::Melt(vec![])]
+        }
         Kind::Done => vec![Message::Done(slm_step_report {
             wall_seconds: v.f(),
             cpu_seconds: v.f(),

@@ -69,13 +69,7 @@ fn parse_args() -> Result<Args, String> {
             other => return Err(format!("unknown argument '{other}'")),
         }
     }
-    Ok(Args {
-        case: case.ok_or("--case is required")?,
-        script: script.ok_or("--script is required")?,
-        log,
-        vars,
-        restart,
-    })
+    Ok(Args { case: case.ok_or("--case is required")?, script: script.ok_or("--script is required")?, log, vars, restart })
 }
 
 /// A failure: the text for the driver, and whether LIGGGHTS died on one rank only
@@ -206,16 +200,7 @@ fn gather_rank_info(world: ffi::MPI_Comm, me: i32, n: i32) -> Vec<slm_rank_info>
     let mut all = vec![slm_rank_info::default(); if me == 0 { n as usize } else { 0 }];
     let sz = std::mem::size_of::<slm_rank_info>() as c_int;
     unsafe {
-        ffi::MPI_Gather(
-            &mine as *const _ as *const _,
-            sz,
-            ffi::RSMPI_UINT8_T,
-            all.as_mut_ptr() as *mut _,
-            sz,
-            ffi::RSMPI_UINT8_T,
-            0,
-            world,
-        );
+        ffi::MPI_Gather(&mine as *const _ as *const _, sz, ffi::RSMPI_UINT8_T, all.as_mut_ptr() as *mut _, sz, ffi::RSMPI_UINT8_T, 0, world);
     }
     all
 }
@@ -231,9 +216,7 @@ fn no_check() -> Result<(), NoErr> {
 /// fails alike (the driver itself sends no ERROR).
 fn next_request(world: ffi::MPI_Comm, driver: &Channel, me: i32) -> (Stamp, Message) {
     let held = (me == 0).then(|| {
-        driver.recv::<NoErr>(&mut no_check).unwrap_or_else(|e| {
-            (Stamp::step(-1), Message::Error(format!("a message from the driver could not be read: {e}")))
-        })
+        driver.recv::<NoErr>(&mut no_check).unwrap_or_else(|e| (Stamp::step(-1), Message::Error(format!("a message from the driver could not be read: {e}"))))
     });
     slm_ffi::bcast::<NoErr>(world, 0, held).unwrap_or_else(|e| (Stamp::step(-1), Message::Error(e.to_string())))
 }
@@ -262,20 +245,14 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, driver: &Channel, me: i32, nranks: i32
         match request {
             Message::Advance => {
                 if hdr.nsteps < 0 {
-                    return Err(Failure::bridge(format!(
-                        "ADVANCE of step {} asks for {} DEM steps",
-                        hdr.step, hdr.nsteps
-                    )));
+                    return Err(Failure::bridge(format!("ADVANCE of step {} asks for {} DEM steps", hdr.step, hdr.nsteps)));
                 }
                 let wall = Instant::now();
                 let cpu = user_cpu_seconds();
                 let t0 = dem.time() + idle_time;
                 if dem.natoms() == 0 {
                     if !idle_noted && me == 0 {
-                        eprintln!(
-                            "slm-dem: no particle left at coupling step {}: LIGGGHTS is no longer run, the DEM clock goes on",
-                            hdr.step
-                        );
+                        eprintln!("slm-dem: no particle left at coupling step {}: LIGGGHTS is no longer run, the DEM clock goes on", hdr.step);
                     }
                     idle_noted = true;
                     idle_time += hdr.nsteps as f64 * dem.timestep();
@@ -287,8 +264,7 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, driver: &Channel, me: i32, nranks: i32
                 let max_contact_overlap = dem.max_overlap()?;
                 if me == 0 {
                     let n_particles = parts.len() as i64;
-                    let max_particle_speed =
-                        parts.iter().map(|p| (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]).sqrt()).fold(0.0, f64::max);
+                    let max_particle_speed = parts.iter().map(|p| (p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]).sqrt()).fold(0.0, f64::max);
                     let t1 = dem.time() + idle_time;
                     let st = Stamp { step: hdr.step, nsteps: hdr.nsteps, t0, t1, flags: 0 };
                     let _ = driver.send::<NoErr>(&st, &Message::Particles(parts));
@@ -324,11 +300,7 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, driver: &Channel, me: i32, nranks: i32
                     r => r?,
                 }
                 if me == 0 {
-                    let report = slm_ffi::wire::slm_step_report {
-                        wall_seconds: wall.elapsed().as_secs_f64(),
-                        n_particles: dem.natoms(),
-                        ..Default::default()
-                    };
+                    let report = slm_ffi::wire::slm_step_report { wall_seconds: wall.elapsed().as_secs_f64(), n_particles: dem.natoms(), ..Default::default() };
                     let t = dem.time() + idle_time;
                     let _ = driver.send::<NoErr>(&Stamp { step: hdr.step, nsteps: 0, t0: t, t1: t, flags: 0 }, &Message::Done(report));
                 }
@@ -336,9 +308,7 @@ fn serve(dem: &Dem, world: ffi::MPI_Comm, driver: &Channel, me: i32, nranks: i32
             Message::Stop => {
                 if !dem.has_restart_output() {
                     if me == 0 {
-                        std::fs::create_dir_all("post").map_err(|e| {
-                            Failure::bridge(format!("cannot create DEM/post for the final restart: {e}"))
-                        })?;
+                        std::fs::create_dir_all("post").map_err(|e| Failure::bridge(format!("cannot create DEM/post for the final restart: {e}")))?;
                     }
                     match dem.write_restart("post/restart.final") {
                         // With no particle left some scripts' LIGGGHTS set-up cannot write
@@ -381,17 +351,21 @@ fn check_particles(dem: &Dem, me: i32, script: &str) -> Result<(), Failure> {
             let more = if ids.len() > 20 { format!(" (and {} more)", ids.len() - 20) } else { String::new() };
             format!("{}{more}", shown.join(", "))
         };
-        let outside: Vec<i64> = parts
-            .iter()
-            .filter(|p| (0..3).any(|k| !per[k] && (p.x[k] < lo[k] || p.x[k] > hi[k]) || !p.x[k].is_finite()))
-            .map(|p| p.id)
-            .collect();
+        let outside: Vec<i64> =
+            parts.iter().filter(|p| (0..3).any(|k| !per[k] && (p.x[k] < lo[k] || p.x[k] > hi[k]) || !p.x[k].is_finite())).map(|p| p.id).collect();
         let bad_r: Vec<i64> = parts.iter().filter(|p| !(p.radius > 0.0)).map(|p| p.id).collect();
         let mut msgs = Vec::new();
         if !outside.is_empty() {
             msgs.push(format!(
                 "{} particle(s) outside the domain [{:e}, {:e}] x [{:e}, {:e}] x [{:e}, {:e}] m: ids {}",
-                outside.len(), lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], list(&outside)
+                outside.len(),
+                lo[0],
+                hi[0],
+                lo[1],
+                hi[1],
+                lo[2],
+                hi[2],
+                list(&outside)
             ));
         }
         if !bad_r.is_empty() {
@@ -469,10 +443,7 @@ fn main() -> ExitCode {
         return fail_early(format!("no DEM script {}/{}", dem_dir.display(), args.script));
     }
     let log = args.log.clone().unwrap_or_else(|| {
-        let base = std::path::Path::new(&args.script)
-            .file_name()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "liggghts".into());
+        let base = std::path::Path::new(&args.script).file_name().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "liggghts".into());
         format!("log.{base}")
     });
 

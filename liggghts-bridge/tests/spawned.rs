@@ -14,10 +14,7 @@ use std::time::{Duration, Instant};
 
 const G: f64 = 9.81;
 const DT: f64 = 1e-7;
-const SCRIPT: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../tutorials/fallingParticles/DEM/in.liggghts_run"
-);
+const SCRIPT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../tutorials/fallingParticles/DEM/in.liggghts_run");
 
 /// Initial positions and radii of ids 1..8 in the script.
 fn initial(id: i64) -> ([f64; 3], f64) {
@@ -184,12 +181,12 @@ fn coupled_run(tmp: &Path, np: i32) {
     let m5 = mass(&p5);
     let i6 = 0.4 * mass(&p6) * p6.radius * p6.radius;
     let alpha = 1000.0; // rad/s^2
-    // ... and implicit drags (slm_couple.h, slm_particle_force): the load at the particle's
-    // velocity v_p is c (u_f - v_p); the DEM relaxes v to u_f as exp(-c t/m) (the drag's
-    // exact solution per DEM step, so in x, where nothing else acts, exactly). Particle 7:
-    // c t/m = 20 over the advance (an explicit exchange would overshoot u_f 19 times
-    // over), in z it settles at u_f - m g/c; particle 4: c t/m = 2.5; particle 2: spin
-    // drag c_w t/I = 5 toward w_f.
+                        // ... and implicit drags (slm_couple.h, slm_particle_force): the load at the particle's
+                        // velocity v_p is c (u_f - v_p); the DEM relaxes v to u_f as exp(-c t/m) (the drag's
+                        // exact solution per DEM step, so in x, where nothing else acts, exactly). Particle 7:
+                        // c t/m = 20 over the advance (an explicit exchange would overshoot u_f 19 times
+                        // over), in z it settles at u_f - m g/c; particle 4: c t/m = 2.5; particle 2: spin
+                        // drag c_w t/I = 5 toward w_f.
     let drag = |q: &slm_particle, ct_m: f64, uf: [f64; 3]| {
         let c = ct_m * mass(q) / t;
         let force = [0, 1, 2].map(|k| c * (uf[k] - q.v[k]));
@@ -199,13 +196,8 @@ fn coupled_run(tmp: &Path, np: i32) {
     let uf = [0.01, 0.0, 0.0];
     let i2 = 0.4 * mass(&p2) * p2.radius * p2.radius;
     let (cw2, wf2) = (5.0 * i2 / t, [0.0, 0.0, 100.0]);
-    let spin2 = slm_particle_force {
-        id: 2,
-        torque: [0, 1, 2].map(|k| cw2 * (wf2[k] - p2.omega[k])),
-        spin_drag_coefficient: cw2,
-        drag_spin: wf2,
-        ..Default::default()
-    };
+    let spin2 =
+        slm_particle_force { id: 2, torque: [0, 1, 2].map(|k| cw2 * (wf2[k] - p2.omega[k])), spin_drag_coefficient: cw2, drag_spin: wf2, ..Default::default() };
     let forces = [
         slm_particle_force { id: 5, force: [m5 * 1.0, 0.0, 2.0 * m5 * G], ..Default::default() },
         slm_particle_force { id: 6, torque: [0.0, 0.0, i6 * alpha], ..Default::default() },
@@ -295,8 +287,11 @@ fn coupled_run(tmp: &Path, np: i32) {
 /// nothing, so the figures are the geometry's: 0.5 (the wall), then, with 1 deleted, 0.3.
 fn contact_overlap(tmp: &Path, np: i32) {
     let case = case_dir(tmp, &format!("overlap{np}"), |s| {
-        s.replacen("create_atoms    1 single 2.5e-4   2.5e-4   2.5e-4", "create_atoms    1 single 2.5e-4   2.5e-4   1.5e-5", 1)
-            .replacen("create_atoms    1 single 7.5e-4   7.5e-4   2.5e-4", "create_atoms    1 single 3.23e-4  7.5e-4   2.5e-4", 1)
+        s.replacen("create_atoms    1 single 2.5e-4   2.5e-4   2.5e-4", "create_atoms    1 single 2.5e-4   2.5e-4   1.5e-5", 1).replacen(
+            "create_atoms    1 single 7.5e-4   7.5e-4   2.5e-4",
+            "create_atoms    1 single 3.23e-4  7.5e-4   2.5e-4",
+            1,
+        )
     });
     let mut child = spawn(&case, "in.liggghts_run", np);
     child.hello();
@@ -392,9 +387,7 @@ fn bad_force_id(tmp: &Path, np: i32) {
 }
 
 fn missing_fix(tmp: &Path, np: i32) {
-    let case = case_dir(tmp, &format!("nofix{np}"), |s| {
-        s.lines().filter(|l| !l.contains("couple/cfd")).collect::<Vec<_>>().join("\n")
-    });
+    let case = case_dir(tmp, &format!("nofix{np}"), |s| s.lines().filter(|l| !l.contains("couple/cfd")).collect::<Vec<_>>().join("\n"));
     let mut child = spawn(&case, "in.liggghts_run", np);
     child.hello();
     let f = vec![slm_particle_force { id: 1, force: [1e-9, 0.0, 0.0], ..Default::default() }];
@@ -407,12 +400,7 @@ fn missing_fix(tmp: &Path, np: i32) {
 
 fn script_error(tmp: &Path, np: i32) {
     let case = case_dir(tmp, &format!("typo{np}"), |s| s.replace("fix             integr all nve/sphere", "fix             integr all nve/spheer"));
-    let line = std::fs::read_to_string(case.join("DEM/in.liggghts_run"))
-        .unwrap()
-        .lines()
-        .position(|l| l.contains("nve/spheer"))
-        .unwrap()
-        + 1;
+    let line = std::fs::read_to_string(case.join("DEM/in.liggghts_run")).unwrap().lines().position(|l| l.contains("nve/spheer")).unwrap() + 1;
     let child = spawn(&case, "in.liggghts_run", np);
     let e = child.expect_error();
     assert!(e.contains("ERROR"), "error text: {e}");
@@ -424,9 +412,7 @@ fn script_error(tmp: &Path, np: i32) {
 /// Error::one (one rank stops, e.g. an `include` of a missing file): the ERROR comes from
 /// that rank, then the DEM world is aborted; this stand-in driver must survive it.
 fn one_rank_error(tmp: &Path, np: i32) {
-    let case = case_dir(tmp, &format!("one{np}"), |s| {
-        s.replace("fix             integr all nve/sphere", "include         no_such_file.txt")
-    });
+    let case = case_dir(tmp, &format!("one{np}"), |s| s.replace("fix             integr all nve/sphere", "include         no_such_file.txt"));
     let child = spawn(&case, "in.liggghts_run", np);
     let e = child.expect_error();
     assert!(e.contains("no_such_file.txt"), "error text: {e}");
@@ -445,9 +431,7 @@ fn main() {
     }
     let universe = mpi::initialize().expect("MPI init");
     let tmp = tempfile::tempdir().unwrap();
-    let nps: Vec<i32> = std::env::var("SLM_DEM_TEST_NP")
-        .map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect())
-        .unwrap_or_else(|_| vec![1, 2]);
+    let nps: Vec<i32> = std::env::var("SLM_DEM_TEST_NP").map(|s| s.split(',').map(|x| x.trim().parse().unwrap()).collect()).unwrap_or_else(|_| vec![1, 2]);
     for &np in &nps {
         coupled_run(tmp.path(), np);
         contact_overlap(tmp.path(), np);

@@ -37,9 +37,7 @@ pub fn scratch_case(name: &str) -> (tempfile::TempDir, PathBuf) {
 }
 
 pub fn foam_env(cmd: &mut Command) -> &mut Command {
-    cmd.env("WM_PROJECT_DIR", "/usr/share/openfoam")
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    cmd.env("WM_PROJECT_DIR", "/usr/share/openfoam").env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
 }
 
 pub fn run(args: &[&str]) -> Output {
@@ -51,11 +49,7 @@ pub fn run(args: &[&str]) -> Output {
 /// Set a dictionary entry with OpenFOAM's own foamDictionary.
 pub fn set_entry(file: &Path, entry: &str, value: &str) {
     let mut c = Command::new("foamDictionary");
-    let st = foam_env(&mut c)
-        .args(["-entry", entry, "-set", value])
-        .arg(file)
-        .output()
-        .unwrap();
+    let st = foam_env(&mut c).args(["-entry", entry, "-set", value]).arg(file).output().unwrap();
     assert!(st.status.success(), "foamDictionary -set {entry} {value} {}: {}", file.display(), String::from_utf8_lossy(&st.stderr));
 }
 
@@ -149,13 +143,8 @@ pub fn text(o: &Output) -> String {
 /// The value of a dictionary entry, read with OpenFOAM's own foamDictionary.
 pub fn entry(file: &Path, entry: &str) -> String {
     let mut c = Command::new("foamDictionary");
-    let o = foam_env(&mut c)
-        .current_dir(file.parent().unwrap())
-        .env("PWD", file.parent().unwrap())
-        .args(["-entry", entry, "-value"])
-        .arg(file)
-        .output()
-        .unwrap();
+    let o =
+        foam_env(&mut c).current_dir(file.parent().unwrap()).env("PWD", file.parent().unwrap()).args(["-entry", entry, "-value"]).arg(file).output().unwrap();
     assert!(o.status.success(), "foamDictionary -entry {entry} {}", file.display());
     String::from_utf8_lossy(&o.stdout).trim().to_string()
 }
@@ -184,11 +173,7 @@ pub fn foam_in(case: &Path, program: &Path, args: &[&str]) -> Output {
 pub fn validate_quick(name: &str, min_lines: usize) -> Vec<String> {
     let o = run(&["validate", name, "--quick"]);
     let t = text(&o);
-    let lines: Vec<String> = String::from_utf8_lossy(&o.stdout)
-        .lines()
-        .filter(|l| l.starts_with(&format!("{name} ")))
-        .map(String::from)
-        .collect();
+    let lines: Vec<String> = String::from_utf8_lossy(&o.stdout).lines().filter(|l| l.starts_with(&format!("{name} "))).map(String::from).collect();
     assert!(o.status.success(), "slm-couple validate {name} --quick failed:\n{t}");
     assert!(lines.len() >= min_lines, "expected {min_lines} figure lines from {name}, got:\n{t}");
     for l in &lines {

@@ -185,7 +185,9 @@ fn a_decomposition_method_whose_library_is_a_stub() {
     // Debian's OpenFOAM v1912 links decomposePar to stub scotch/metis/kahip libraries;
     // scripts/setup-scotch.sh replaces scotch's (build/lib), metis stays the stub.
     let lib = std::process::Command::new("ldd").arg("/usr/bin/decomposePar").output().unwrap();
-    let lib = String::from_utf8_lossy(&lib.stdout).lines().find_map(|l| l.trim().strip_prefix("libmetisDecomp.so => ").map(|r| r.split_whitespace().next().unwrap().to_string()));
+    let lib = String::from_utf8_lossy(&lib.stdout)
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("libmetisDecomp.so => ").map(|r| r.split_whitespace().next().unwrap().to_string()));
     let stub = lib.as_ref().map_or(false, |p| String::from_utf8_lossy(&std::fs::read(p).unwrap()).contains("This message is from the dummy"));
     if !stub {
         eprintln!("this OpenFOAM has a real metis ({lib:?}): nothing to refuse");

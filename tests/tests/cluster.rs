@@ -75,11 +75,7 @@ fn a_hostfile_naming_another_host_is_honoured() {
     let mut c = Command::new("mpirun");
     let good = d.path().join("mpirun-hosts");
     std::fs::write(&good, "localhost slots=1\n").unwrap();
-    foam_env(&mut c)
-        .args(["-np", "1", "--hostfile"])
-        .arg(&good)
-        .arg(slm_couple())
-        .args(["run", case.to_str().unwrap(), "--quiet", "--hostfile", &bad]);
+    foam_env(&mut c).args(["-np", "1", "--hostfile"]).arg(&good).arg(slm_couple()).args(["run", case.to_str().unwrap(), "--quiet", "--hostfile", &bad]);
     let o = c.output().unwrap();
     let t = text(&o);
     assert_eq!(o.status.code(), Some(1), "expected the spawn to fail (exit 1):\n{t}");

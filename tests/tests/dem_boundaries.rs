@@ -84,7 +84,9 @@ fn the_contact_stiffness_is_checked_at_the_scene_speed() {
     let v = 2.0f64;
     let impact = (5.0 * std::f64::consts::PI * (1.0 - 0.34f64 * 0.34) * 4420.0 * v * v / (2.0 * 1e9)).powf(0.4);
     assert!(
-        t.contains("youngsModulus 1e9 Pa gives an estimated contact overlap of") && t.contains("at 2 m/s (couplingProperties contactSpeed)") && t.contains("use E >= 1.22"),
+        t.contains("youngsModulus 1e9 Pa gives an estimated contact overlap of")
+            && t.contains("at 2 m/s (couplingProperties contactSpeed)")
+            && t.contains("use E >= 1.22"),
         "no stiffness warning:\n{t}"
     );
     let pct: f64 = t.split("contact overlap of ").nth(1).unwrap().split(' ').next().unwrap().parse().unwrap();

@@ -45,10 +45,7 @@ fn kill_one_rank_of(victim: &str, cfd_procs: &str) {
     set_entry(&case.join("CFD/system/controlDict"), "endTime", &format!("{:e}", 2000.0 * ci));
     set_entry(&case.join("CFD/system/controlDict"), "writeInterval", &format!("{:e}", 2000.0 * ci));
     let mut c = Command::new(slm_couple());
-    foam_env(&mut c)
-        .args(["run", case.to_str().unwrap(), "--cfd-procs", cfd_procs])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
+    foam_env(&mut c).args(["run", case.to_str().unwrap(), "--cfd-procs", cfd_procs]).stdout(Stdio::piped()).stderr(Stdio::piped());
     let child = c.spawn().unwrap();
     // Wait until both solvers run and a few coupling steps went by.
     let t0 = Instant::now();
@@ -63,10 +60,7 @@ fn kill_one_rank_of(victim: &str, cfd_procs: &str) {
     let t2 = Instant::now();
     loop {
         let s = std::fs::read_to_string(&log).unwrap_or_default();
-        let t_cfd = s
-            .lines()
-            .filter_map(|l| l.strip_prefix("Time = ")?.trim().parse::<f64>().ok())
-            .fold(0.0, f64::max);
+        let t_cfd = s.lines().filter_map(|l| l.strip_prefix("Time = ")?.trim().parse::<f64>().ok()).fold(0.0, f64::max);
         if t_cfd > 1.2 * ci {
             break;
         }
@@ -126,11 +120,7 @@ fn a_solver_that_exits_before_mpi_init_ends_the_run() {
     .unwrap();
     std::fs::set_permissions(&broken, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
     let mut c = Command::new(slm_couple());
-    foam_env(&mut c)
-        .env("SLM_DEM", &broken)
-        .args(["run", case.to_str().unwrap()])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
+    foam_env(&mut c).env("SLM_DEM", &broken).args(["run", case.to_str().unwrap()]).stdout(Stdio::piped()).stderr(Stdio::piped());
     let mut child = c.spawn().unwrap();
     let t0 = Instant::now();
     // preprocessing (blockMesh, setFields, slmFoam -checkCase) comes first: 120 s is ample

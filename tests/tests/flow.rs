@@ -68,10 +68,7 @@ fn validate_bare_plate() {
         assert!(l.ends_with(" PASS"), "{l}\n(all output:\n{t})");
     }
     assert!(o.status.success(), "slm-couple validate bare-plate --quick failed:\n{t}");
-    let dir = t
-        .lines()
-        .find_map(|l| l.strip_prefix("bare-plate pictures: "))
-        .unwrap_or_else(|| panic!("no picture folder printed:\n{t}"));
+    let dir = t.lines().find_map(|l| l.strip_prefix("bare-plate pictures: ")).unwrap_or_else(|| panic!("no picture folder printed:\n{t}"));
     for p in ["150", "200", "300"] {
         assert!(t.contains(&format!("bare-plate {p}W dx=20um: um width/depth")), "{p} W not reported:\n{t}");
         let png = std::path::Path::new(dir.trim()).join(format!("cross_section_{p}W_quick.png"));
@@ -97,12 +94,7 @@ fn height_function_curvature_in_parallel_is_refused() {
     let o = foam_in(&c, std::path::Path::new("decomposePar"), &[]);
     assert!(o.status.success(), "{}", text(&o));
     let mut cmd = std::process::Command::new("mpirun");
-    foam_env(&mut cmd)
-        .current_dir(&c)
-        .env("PWD", &c)
-        .args(["-np", "2", "--oversubscribe", "-x", "WM_PROJECT_DIR"])
-        .arg(slm_foam())
-        .arg("-parallel");
+    foam_env(&mut cmd).current_dir(&c).env("PWD", &c).args(["-np", "2", "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(slm_foam()).arg("-parallel");
     let o = cmd.output().unwrap();
     let t = text(&o);
     assert!(!o.status.success(), "slmFoam ran in parallel with curvature heightFunction:\n{t}");
@@ -118,11 +110,7 @@ fn slm_foam_refuses(entry: &str, value: &str, needles: &[&str]) {
     let o = foam_in(&c, std::path::Path::new("blockMesh"), &[]);
     assert!(o.status.success(), "{}", text(&o));
     copy_tree(&c.join("0.orig"), &c.join("0"));
-    let o = foam_in(
-        &c,
-        std::path::Path::new("foamDictionary"),
-        &["constant/slmProperties", "-entry", entry, "-set", value],
-    );
+    let o = foam_in(&c, std::path::Path::new("foamDictionary"), &["constant/slmProperties", "-entry", entry, "-set", value]);
     assert!(o.status.success(), "{}", text(&o));
     let o = foam_in(&c, &slm_foam(), &[]);
     let t = text(&o);
@@ -143,9 +131,5 @@ fn unknown_curvature_model_is_refused_with_the_choices() {
 /// and built by run-time selection: an unknown name stops slmFoam with the registered ones.
 #[test]
 fn unknown_momentum_source_is_refused_with_the_registered_ones() {
-    slm_foam_refuses(
-        "flow.momentumSources",
-        "(bogus)",
-        &["Unknown momentum source bogus", "marangoni", "recoil", "darcy", "buoyancy", "surfaceTension"],
-    );
+    slm_foam_refuses("flow.momentumSources", "(bogus)", &["Unknown momentum source bogus", "marangoni", "recoil", "darcy", "buoyancy", "surfaceTension"]);
 }

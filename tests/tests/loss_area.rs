@@ -219,6 +219,9 @@ fn a_drop_of_one_cell_in_the_beam_is_held_by_its_evaporation() {
     }
     let t_eq = 0.5 * (lo + hi);
     let err = t_max / t_eq - 1.0;
-    eprintln!("drop of one cell in the 150 W beam: absorbed {absorbed:e} W ({flux:e} W/m^2), T {t_max:.0} K after 30 us; sphere in that flux {t_eq:.0} K ({:+.1} %)", 100.0 * err);
+    eprintln!(
+        "drop of one cell in the 150 W beam: absorbed {absorbed:e} W ({flux:e} W/m^2), T {t_max:.0} K after 30 us; sphere in that flux {t_eq:.0} K ({:+.1} %)",
+        100.0 * err
+    );
     assert!(err.abs() <= 0.10, "the drop is at {t_max:.0} K, the sphere of its metal settles at {t_eq:.0} K: {:+.1} %, bound 10 %", 100.0 * err);
 }

@@ -83,7 +83,8 @@ fn parallel_equals_serial(end_time: &str, decompositions: &[(&str, Option<&str>)
         assert_eq!(s["programs"]["slmFoam"]["ranks"], 2);
         assert_eq!(s["programs"]["slm-dem"]["ranks"], 2);
         let m = scene(&s, "particles_melted");
-        let pool: Vec<f64> = s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{name}: no melt pool in the summary")).iter().map(|v| v.as_f64().unwrap()).collect();
+        let pool: Vec<f64> =
+            s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{name}: no melt pool in the summary")).iter().map(|v| v.as_f64().unwrap()).collect();
         let (a, l, t) = (scene(&s, "laser_energy_absorbed_j"), losses(&s, dt), transmitted(&s, dt));
         // The ledger closes on both: its error is a fraction of the energy absorbed.
         let e = scene(&s, "energy_ledger_error");
@@ -184,7 +185,12 @@ fn triggered(root: &Path, term: &str) -> (f64, f64, f64) {
 
 fn melt_pool(root: &Path) -> Vec<f64> {
     let s = summary(root);
-    s["scene"]["melt_pool"].as_array().unwrap_or_else(|| panic!("{}: no melt pool in the summary: {}", root.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
+    s["scene"]["melt_pool"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{}: no melt pool in the summary: {}", root.display(), s["scene"]))
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect()
 }
 
 /// summary.json's plan.triggered as (term, time, value), in its order.
@@ -281,7 +287,11 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     assert_eq!(o.status.code(), Some(5), "part 1: expected exit 5 (interrupted):\n{}", text(&o));
     let first = summary(&parted)["steps_completed"].as_i64().unwrap();
     let log1 = log_of(&parted);
-    assert!((5..7).contains(&first) && !log1.contains("Physics trigger: "), "part 1 completed {first} steps; its triggers: {:?}", log1.lines().filter(|l| l.starts_with("Physics trigger: ")).collect::<Vec<_>>());
+    assert!(
+        (5..7).contains(&first) && !log1.contains("Physics trigger: "),
+        "part 1 completed {first} steps; its triggers: {:?}",
+        log1.lines().filter(|l| l.starts_with("Physics trigger: ")).collect::<Vec<_>>()
+    );
     // part 2: continued, stopped while step 10 runs (the trigger's step: the checkpoint is
     // after it)
     let o = run_with_sigterm_at_step(&parted, &["--restart", "--mpi-yield", "on"], 10);
@@ -318,7 +328,12 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     let mut per_rank = Vec::new();
     for r in 0..2 {
         let proc = ck.join(format!("processor{r}"));
-        let name = std::fs::read_dir(&proc).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).find(|n| n.parse::<f64>().is_ok_and(|v| v > 0.0)).unwrap_or_else(|| panic!("{}: no time directory", proc.display()));
+        let name = std::fs::read_dir(&proc)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().to_string())
+            .find(|n| n.parse::<f64>().is_ok_and(|v| v > 0.0))
+            .unwrap_or_else(|| panic!("{}: no time directory", proc.display()));
         let f = proc.join(&name).join("uniform/physicsTriggers");
         let text = std::fs::read_to_string(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
         for (term, _, _) in &before_stop {
@@ -341,7 +356,10 @@ fn the_solidus_trigger_fires_at_the_serial_step_on_two_cfd_ranks_and_across_a_re
     for (term, time, _) in &whole {
         let own = lines_of(&part3, term);
         let carried = *time <= t2 * (1.0 + 1e-9);
-        assert!(own.len() == 1 && own[0].ends_with("(carried over from the checkpoint)") == carried, "{term} (at {time} s; part 2 to {t2} s): part 3's lines {own:?}");
+        assert!(
+            own.len() == 1 && own[0].ends_with("(carried over from the checkpoint)") == carried,
+            "{term} (at {time} s; part 2 to {t2} s): part 3's lines {own:?}"
+        );
     }
     let continued = trigger_list(&parted);
     let sc = |s: &serde_json::Value, k: &str| s["scene"][k].as_f64().unwrap_or_else(|| panic!("scene.{k}: {}", s["scene"]));
@@ -399,7 +417,12 @@ fn the_paper_track_on_two_cfd_ranks_has_the_serial_melt_pool() {
     let cell = 8e-6;
     let vec_of = |case: &Path, k: &str| -> Vec<f64> {
         let s = summary(case);
-        s["scene"][k].as_array().unwrap_or_else(|| panic!("{}: no {k} in the summary: {}", case.display(), s["scene"])).iter().map(|v| v.as_f64().unwrap()).collect()
+        s["scene"][k]
+            .as_array()
+            .unwrap_or_else(|| panic!("{}: no {k} in the summary: {}", case.display(), s["scene"]))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
     };
     let (p1, p2) = (vec_of(&serial, "melt_pool"), vec_of(&par, "melt_pool"));
     let (h1, h2) = (vec_of(&serial, "surface_height"), vec_of(&par, "surface_height"));

@@ -390,8 +390,14 @@ fn a_cold_plate_under_auto_gives_the_peak_of_every_term_on() {
         cpu.push(c);
     }
     let ratio = cpu[1] / cpu[0];
-    println!("cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}", peak[0], peak[1], cpu[0], cpu[1]);
-    eprintln!("cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}", peak[0], peak[1], cpu[0], cpu[1]);
+    println!(
+        "cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}",
+        peak[0], peak[1], cpu[0], cpu[1]
+    );
+    eprintln!(
+        "cold plate 12 W: peak auto {:.1} K, all on {:.1} K; slmFoam CPU auto {:.2} s, all on {:.2} s, ratio {ratio:.2}",
+        peak[0], peak[1], cpu[0], cpu[1]
+    );
     assert!(peak[1] < 1878.0, "the all-on run melts ({} K): not a conduction scene", peak[1]);
     assert!(summary(&auto)["plan"]["triggered"].as_array().unwrap().is_empty(), "a trigger fired below the solidus");
     assert!((peak[0] - peak[1]).abs() <= 0.01 * peak[1], "peak {} K under auto against {} K all on", peak[0], peak[1]);
@@ -514,7 +520,12 @@ fn a_particle_falling_into_a_foil_switches_the_coupling_on_and_the_flow_waits_fo
     assert!(ft > time, "the flow fired at {ft} s, before the particle entered ({time} s)");
     let before = &log[..log.find(&line).unwrap()];
     assert!(!before.contains("slmFlow: time=") && !before.contains("IB correction"), "the flow (or the IB) was solved while it waited");
-    let painted_waiting = steps.iter().filter(|r| r["t1"].as_f64().unwrap() <= ft && r["t1"].as_f64().unwrap() > time).map(|r| r["cells_painted"].as_i64().unwrap()).max().unwrap_or(0);
+    let painted_waiting = steps
+        .iter()
+        .filter(|r| r["t1"].as_f64().unwrap() <= ft && r["t1"].as_f64().unwrap() > time)
+        .map(|r| r["cells_painted"].as_i64().unwrap())
+        .max()
+        .unwrap_or(0);
     assert!(painted_waiting > 0, "the particle was not painted while the flow waited");
     // the IB starts with the flow (while the particle is solid)
     let melted: Vec<(f64, i64)> = steps.iter().map(|r| (r["t1"].as_f64().unwrap(), r["n_melted"].as_i64().unwrap())).filter(|m| m.1 > 0).collect();
@@ -524,7 +535,9 @@ fn a_particle_falling_into_a_foil_switches_the_coupling_on_and_the_flow_waits_fo
     }
     eprintln!("melt events (t1 of the coupling step, count): {melted:?}; IB steps after the trigger: {}", after.matches("IB correction").count());
     let ledger = last_ledger_error(&root);
-    eprintln!("falling particle: coupling on at t = {time} s ({depth:e} m deep); {line}; {painted_waiting} cells painted while the flow waited; ledger {ledger:e}");
+    eprintln!(
+        "falling particle: coupling on at t = {time} s ({depth:e} m deep); {line}; {painted_waiting} cells painted while the flow waited; ledger {ledger:e}"
+    );
     assert!(ledger.abs() < 0.01, "ledger error {ledger}");
 }
 
@@ -633,7 +646,13 @@ fn the_coupling_trigger_fires_at_the_serial_time_on_two_cfd_ranks() {
     assert_eq!(summary(&par)["programs"]["slmFoam"]["ranks"], 2);
     let coupling = |r: &Path| -> (f64, f64) {
         let s = summary(r);
-        let c = s["plan"]["triggered"].as_array().unwrap().iter().find(|x| x["term"] == "coupling").cloned().unwrap_or_else(|| panic!("{}: no coupling trigger", r.display()));
+        let c = s["plan"]["triggered"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|x| x["term"] == "coupling")
+            .cloned()
+            .unwrap_or_else(|| panic!("{}: no coupling trigger", r.display()));
         (c["time"].as_f64().unwrap(), c["value"].as_f64().unwrap())
     };
     let per_step = |r: &Path, k: &str| -> Vec<i64> { summary(r)["steps"].as_array().unwrap().iter().map(|x| x[k].as_i64().unwrap()).collect() };
@@ -670,7 +689,9 @@ fn foil_with_a_falling_particle_from_a_bed(dir: &Path) -> PathBuf {
     .unwrap();
     std::fs::write(
         dem.join("in.liggghts_run"),
-        format!("variable slm_coupled index 0\nvariable slm_continued index 0\n{head}read_restart bed/restart.bed\n{settings}fix integr all nve/sphere\n{coupled}"),
+        format!(
+            "variable slm_coupled index 0\nvariable slm_continued index 0\n{head}read_restart bed/restart.bed\n{settings}fix integr all nve/sphere\n{coupled}"
+        ),
     )
     .unwrap();
     std::fs::create_dir_all(dem.join("bed")).unwrap();
@@ -732,7 +753,12 @@ fn a_falling_particle_on_two_cfd_ranks_stopped_and_continued_keeps_its_triggers_
     let (wall_whole, wall_parted) = ((t1 - t0).as_secs_f64(), t1.elapsed().as_secs_f64());
 
     let triggers = |r: &Path| -> Vec<(String, f64, f64)> {
-        summary(r)["plan"]["triggered"].as_array().unwrap().iter().map(|x| (x["term"].as_str().unwrap().to_string(), x["time"].as_f64().unwrap(), x["value"].as_f64().unwrap())).collect()
+        summary(r)["plan"]["triggered"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| (x["term"].as_str().unwrap().to_string(), x["time"].as_f64().unwrap(), x["value"].as_f64().unwrap()))
+            .collect()
     };
     let melts = |r: &Path| -> Vec<i64> { summary(r)["steps"].as_array().unwrap().iter().map(|x| x["n_melted"].as_i64().unwrap()).collect() };
     let sc = |r: &Path, k: &str| summary(r)["scene"][k].as_f64().unwrap_or_else(|| panic!("{}: scene.{k}", r.display()));
@@ -751,7 +777,10 @@ fn a_falling_particle_on_two_cfd_ranks_stopped_and_continued_keeps_its_triggers_
     let t_second = 5e-5 * second as f64;
     let flow = tw.iter().find(|t| t.0 == "flow").expect("the flow never fired on 2 ranks");
     let coupling = tw.iter().find(|t| t.0 == "coupling").expect("the coupling never fired on 2 ranks");
-    assert!(coupling.1 < t_first && flow.1 > t_first && flow.1 <= t_second, "the stops ({t_first} s, {t_second} s) are not around the flow's trigger {flow:?} and after the coupling's {coupling:?}");
+    assert!(
+        coupling.1 < t_first && flow.1 > t_first && flow.1 <= t_second,
+        "the stops ({t_first} s, {t_second} s) are not around the flow's trigger {flow:?} and after the coupling's {coupling:?}"
+    );
     assert!(ms.iter().sum::<i64>() == 1 && mw == ms && mp == mw, "melt events per step: serial {ms:?}, 2 ranks {mw:?}, parted {mp:?}");
     // the parted run against the uninterrupted one. The triggers: their times equal and
     // their values to 1e-9 (each fires from the fields of its step, and every step up to
@@ -778,7 +807,12 @@ fn a_falling_particle_on_two_cfd_ranks_stopped_and_continued_keeps_its_triggers_
     let last = |s: &[serde_json::Value]| s.last().unwrap()["peak_metal_temperature"].as_f64().unwrap();
     eprintln!(
         "after the second stop, continued / uninterrupted: first step max metal speed {} / {} m/s, absorbed {} / {} W; last step peak {} / {} K",
-        sp[second as usize]["max_metal_speed"], sw[second as usize]["max_metal_speed"], sp[second as usize]["laser_absorbed_w"], sw[second as usize]["laser_absorbed_w"], last(&sp), last(&sw)
+        sp[second as usize]["max_metal_speed"],
+        sw[second as usize]["max_metal_speed"],
+        sp[second as usize]["laser_absorbed_w"],
+        sw[second as usize]["laser_absorbed_w"],
+        last(&sp),
+        last(&sw)
     );
     assert!((last(&sp) - last(&sw)).abs() <= 0.005 * last(&sw), "last step's peak {} K continued, {} K uninterrupted", last(&sp), last(&sw));
     assert!((absorbed(&parted) - absorbed(&whole)).abs() <= 0.01 * absorbed(&whole));

@@ -45,10 +45,8 @@ fn number_after(line: &str, key: &str) -> f64 {
 }
 
 fn rays_of(log: &str) -> Rays {
-    let l = log.lines().filter(|l| l.starts_with("Ray tracing: emitted")).last()
-        .unwrap_or_else(|| panic!("no ray-tracing line:\n{log}"));
-    let e = log.lines().filter(|l| l.starts_with("Energy ledger: step power absorbed")).last()
-        .unwrap_or_else(|| panic!("no ledger line:\n{log}"));
+    let l = log.lines().filter(|l| l.starts_with("Ray tracing: emitted")).last().unwrap_or_else(|| panic!("no ray-tracing line:\n{log}"));
+    let e = log.lines().filter(|l| l.starts_with("Energy ledger: step power absorbed")).last().unwrap_or_else(|| panic!("no ledger line:\n{log}"));
     Rays {
         emitted: number_after(l, "emitted "),
         absorbed: number_after(l, " absorbed "),
@@ -76,8 +74,7 @@ fn scene(shape: &str, np: u32, edit: impl Fn(&Path)) -> (tempfile::TempDir, Path
     edit(&case);
     let o = if np > 1 {
         let mut c = Command::new("mpirun");
-        foam_env(&mut c).current_dir(&case).env("PWD", &case)
-            .args(["-np", &np_s, "--oversubscribe"]).arg(slm_foam()).arg("-parallel");
+        foam_env(&mut c).current_dir(&case).env("PWD", &case).args(["-np", &np_s, "--oversubscribe"]).arg(slm_foam()).arg("-parallel");
         c.output().unwrap()
     } else {
         foam_in(&case, &slm_foam(), &[])
@@ -88,11 +85,9 @@ fn scene(shape: &str, np: u32, edit: impl Fn(&Path)) -> (tempfile::TempDir, Path
 
 fn closes(r: &Rays) {
     let sum = r.absorbed + r.reflected_out + r.transmitted + r.dropped;
-    assert!((sum - r.emitted).abs() <= 1e-12 * r.emitted,
-        "rays do not close: emitted {} vs absorbed + reflected + transmitted + dropped {}", r.emitted, sum);
+    assert!((sum - r.emitted).abs() <= 1e-12 * r.emitted, "rays do not close: emitted {} vs absorbed + reflected + transmitted + dropped {}", r.emitted, sum);
     // what the rays absorbed is what the energy equation got
-    assert!((r.ledger_absorbed - r.absorbed).abs() <= 1e-6 * r.absorbed,
-        "ledger absorbed {} vs rays {}", r.ledger_absorbed, r.absorbed);
+    assert!((r.ledger_absorbed - r.absorbed).abs() <= 1e-6 * r.absorbed, "ledger absorbed {} vs rays {}", r.ledger_absorbed, r.absorbed);
 }
 
 #[test]
@@ -118,8 +113,7 @@ fn a_60_degree_groove_absorbs_what_three_reflections_predict_on_one_and_two_rank
     let r60 = reflectance(N, K, 60f64.to_radians());
     let expected = 1.0 - r60 * r60 * r0;
     let got = r.absorbed / r.emitted;
-    println!("groove: absorbed/emitted {got} (1 - R60^2 R0 = {expected}; flat {}); max hits {}",
-        1.0 - r0, r.max_hits);
+    println!("groove: absorbed/emitted {got} (1 - R60^2 R0 = {expected}; flat {}); max hits {}", 1.0 - r0, r.max_hits);
     assert!((got / expected - 1.0).abs() < 0.02, "groove absorbs {got}, three reflections predict {expected}");
     assert!(got > 1.0 - r0 + 0.3, "the groove must absorb far more than the plate");
     closes(&r);
@@ -156,9 +150,11 @@ fn bad_ray_input_names_the_file_and_the_entry() {
     let (log, ok) = one_step_refused(|c| {
         let m = c.join("constant/materialProperties");
         let s = std::fs::read_to_string(&m).unwrap();
-        let s: String = s.lines()
+        let s: String = s
+            .lines()
             .filter(|l| !l.trim_start().starts_with("refractiveIndex") && !l.trim_start().starts_with("extinctionCoefficient"))
-            .map(|l| format!("{l}\n")).collect();
+            .map(|l| format!("{l}\n"))
+            .collect();
         std::fs::write(&m, s).unwrap();
     });
     assert_refused(&log, ok, "materialProperties", "refractiveIndex", "Ti6Al4V");
@@ -166,8 +162,7 @@ fn bad_ray_input_names_the_file_and_the_entry() {
     let (log, ok) = one_step_refused(|c| {
         let m = c.join("constant/materialProperties");
         let s = std::fs::read_to_string(&m).unwrap();
-        let s: String = s.lines().filter(|l| !l.trim_start().starts_with("extinctionCoefficient"))
-            .map(|l| format!("{l}\n")).collect();
+        let s: String = s.lines().filter(|l| !l.trim_start().starts_with("extinctionCoefficient")).map(|l| format!("{l}\n")).collect();
         std::fs::write(&m, s).unwrap();
     });
     assert_refused(&log, ok, "materialProperties", "extinctionCoefficient", "go together");

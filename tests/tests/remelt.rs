@@ -84,7 +84,10 @@ fn remelt_depth_is_the_whole_runs_deepest_melt_whatever_the_write_interval() {
     assert!(h_once.len() == 2 && h_once[1].1 == 0.0, "the run written at the end only should have no pool at the end: {h_once:?}");
     // not above any written pool bottom (the envelope's pool contains each time's), within a
     // cell of the deepest
-    assert!(r_often >= deepest - 1e-12 && r_often - deepest <= CELL, "remelt depth {r_often:e} m against the history's deepest {deepest:e} m (cell {CELL:e} m)");
+    assert!(
+        r_often >= deepest - 1e-12 && r_often - deepest <= CELL,
+        "remelt depth {r_often:e} m against the history's deepest {deepest:e} m (cell {CELL:e} m)"
+    );
     // the write times change only where a step is cut to hit them: the same melt within a
     // tenth of a cell
     assert!((r_once - r_often).abs() <= 0.1 * CELL, "remelt depth {r_once:e} m written at the end only, {r_often:e} m written every step");

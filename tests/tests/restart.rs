@@ -93,8 +93,8 @@ fn number_after(line: &str, key: &str) -> f64 {
 /// The ledger's cumulative totals in the checkpoint (uniform/energyLedger) are those
 /// slmFoam's log printed at the end of the step before its CHECKPOINT (10 digits there).
 fn check_ledger_totals(case: &Path, time_dir: &Path) {
-    let totals = std::fs::read_to_string(time_dir.join("uniform/energyLedger"))
-        .unwrap_or_else(|e| panic!("{}: no uniform/energyLedger: {e}", time_dir.display()));
+    let totals =
+        std::fs::read_to_string(time_dir.join("uniform/energyLedger")).unwrap_or_else(|e| panic!("{}: no uniform/energyLedger: {e}", time_dir.display()));
     let saved = |k: &str| -> f64 {
         let line = totals.lines().find(|l| l.split_whitespace().next() == Some(k)).unwrap_or_else(|| panic!("energyLedger has no {k}"));
         line.split_whitespace().nth(1).unwrap().trim_end_matches(';').parse().unwrap()
@@ -485,7 +485,11 @@ fn a_bed_read_as_data_is_continued_as_the_uninterrupted_run() {
     let (p0, _) = final_positions(&whole);
     let (p, _) = final_positions(&parted);
     let worst = worst_displacement(&p0, &p);
-    eprintln!("bed read as data: stop after step {first}; melted {m} / {m0}; absorbed {a} / {a0} J; ledger {e}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
+    eprintln!(
+        "bed read as data: stop after step {first}; melted {m} / {m0}; absorbed {a} / {a0} J; ledger {e}; worst particle {:.3e} % of a diameter ({})",
+        100.0 * worst.0,
+        worst.1
+    );
     assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
 }
 
@@ -539,6 +543,10 @@ fn a_bed_read_as_data_on_two_cfd_and_two_dem_ranks_is_continued_as_the_uninterru
     let (p0, _) = final_positions(&whole);
     let (p, _) = final_positions(&parted);
     let worst = worst_displacement(&p0, &p);
-    eprintln!("bed read as data, 2 CFD + 2 DEM ranks: stop after step {first}; {compared}; worst particle {:.3e} % of a diameter ({})", 100.0 * worst.0, worst.1);
+    eprintln!(
+        "bed read as data, 2 CFD + 2 DEM ranks: stop after step {first}; {compared}; worst particle {:.3e} % of a diameter ({})",
+        100.0 * worst.0,
+        worst.1
+    );
     assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run", worst.1, 100.0 * worst.0);
 }

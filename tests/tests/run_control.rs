@@ -61,11 +61,7 @@ fn step_reports_carry_the_metal_maxima_and_the_cell_steps() {
 fn overheated_run(procs: &str) -> serde_json::Value {
     let (_d, case) = ib_melt(3);
     let props = case.join("CFD/constant/slmProperties");
-    edit(
-        &props,
-        "    energy          on;\n",
-        "    energy          on;\n    laser           on;\n    attenuation     on;\n",
-    );
+    edit(&props, "    energy          on;\n", "    energy          on;\n    laser           on;\n    attenuation     on;\n");
     let mut text_props = std::fs::read_to_string(&props).unwrap();
     text_props.push_str(
         "\nlaser\n{\n    power 1e5;\n    radius 70e-6;\n    wavelength 1.07e-6;\n    focus 0;\n    absorptivity 0.5;\n    \
@@ -95,12 +91,8 @@ fn overheated_run(procs: &str) -> serde_json::Value {
     assert!(s["steps"][0]["peak_metal_temperature"].as_f64().unwrap() >= value);
     // the bad state is not written: only the start time directory (serial or decomposed)
     let cfd = if procs == "1" { case.join("CFD") } else { case.join("CFD/processor0") };
-    let times: Vec<String> = std::fs::read_dir(cfd)
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().to_string())
-        .filter(|n| n.parse::<f64>().is_ok())
-        .collect();
+    let times: Vec<String> =
+        std::fs::read_dir(cfd).unwrap().flatten().map(|e| e.file_name().to_string_lossy().to_string()).filter(|n| n.parse::<f64>().is_ok()).collect();
     assert_eq!(times, vec!["0".to_string()], "time directories after the watchdog stop");
     w
 }

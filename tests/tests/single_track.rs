@@ -138,7 +138,6 @@ fn coupled_single_track_melts_particles_and_closes_the_energy_ledger() {
     // to 13 particles over the 28 steps of the main job: the balance check above is the
     // one that catches it here.)
     assert_eq!(scene["particles_ejected"].as_i64().unwrap(), 0, "particles thrown out of the bed");
-
 }
 
 /// The last particle of a scene melts: LIGGGHTS 3.8 cannot run (nor, with this script, write

@@ -31,10 +31,8 @@ fn table(cfd: &Path, rank: usize) -> BTreeMap<String, (f64, f64, f64)> {
         .collect()
 }
 
-const STAGES: &[&str] = &[
-    "rest", "energy", "laserColumns", "alpha", "momentum", "pressure", "ibProjection", "painting", "exchange",
-    "particleReductions", "mpi", "driverWait",
-];
+const STAGES: &[&str] =
+    &["rest", "energy", "laserColumns", "alpha", "momentum", "pressure", "ibProjection", "painting", "exchange", "particleReductions", "mpi", "driverWait"];
 
 #[test]
 fn stage_times_account_for_the_cfd_steps_on_two_ranks() {

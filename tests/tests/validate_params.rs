@@ -68,7 +68,21 @@ fn erf(x: f64) -> f64 {
 fn stefan_with_gallium() {
     let (k, c, rho, l, tm, tw, time) = (32.0, 381.5, 6093.0, 80160.0, 302.78, 312.78, 600.0);
     let (o, t) = validate(&[
-        "stefan", "--quick", "--set", "k=32", "--set", "c=381.5", "--set", "rho=6093", "--set", "L=80160", "--set", "Tm=302.78", "--set", "Tw=312.78", "--set",
+        "stefan",
+        "--quick",
+        "--set",
+        "k=32",
+        "--set",
+        "c=381.5",
+        "--set",
+        "rho=6093",
+        "--set",
+        "L=80160",
+        "--set",
+        "Tm=302.78",
+        "--set",
+        "Tw=312.78",
+        "--set",
         "time=600",
     ]);
     assert!(o.status.success(), "{t}");
@@ -156,7 +170,18 @@ fn static_drop_3d_with_another_fluid() {
 
 #[test]
 fn params_lists_keys_defaults_units() {
-    let (o, t) = validate(&["eagar-tsai", "stefan", "settling-sphere", "static-drop", "oscillating-drop", "static-drop-3d", "oscillating-drop-3d", "melt-wets-particle", "energy", "--params"]);
+    let (o, t) = validate(&[
+        "eagar-tsai",
+        "stefan",
+        "settling-sphere",
+        "static-drop",
+        "oscillating-drop",
+        "static-drop-3d",
+        "oscillating-drop-3d",
+        "melt-wets-particle",
+        "energy",
+        "--params",
+    ]);
     assert!(o.status.success(), "{t}");
     for (key, default, unit) in [
         ("power", "200", "W"),

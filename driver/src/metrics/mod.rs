@@ -111,7 +111,8 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
     match kind.as_str() {
         "line" => Ok(Some(ScanPath { segments: vec![first], speed, starts: vec![t0], hatch: None })),
         "tracks" => {
-            let hatch = d.scalar("laser/path/hatch", "m").map_err(|e| e.to_string())?.ok_or(format!("{}: entry 'laser/path/hatch' missing", d.path.display()))?;
+            let hatch =
+                d.scalar("laser/path/hatch", "m").map_err(|e| e.to_string())?.ok_or(format!("{}: entry 'laser/path/hatch' missing", d.path.display()))?;
             let n = d.integer("laser/path/nTracks", "a whole number").map_err(|e| e.to_string())?.unwrap_or(1);
             // Defaults as slmFoam's scanPath.C: bidirectional yes, jumpTime 0.
             let bidir = d.switch("laser/path/bidirectional").map_err(|e| e.to_string())?.unwrap_or(true);
@@ -125,7 +126,11 @@ pub fn scan_path(env: &Environment, cfd: &Path) -> Result<Option<ScanPath>, Stri
                 .map(|i| {
                     let o = off(i);
                     let (a, b) = ([start[0] + o[0], start[1] + o[1]], [end[0] + o[0], end[1] + o[1]]);
-                    if bidir && i % 2 == 1 { Segment { start: b, end: a } } else { Segment { start: a, end: b } }
+                    if bidir && i % 2 == 1 {
+                        Segment { start: b, end: a }
+                    } else {
+                        Segment { start: a, end: b }
+                    }
                 })
                 .collect();
             let each = if speed > 0.0 { l / speed } else { 0.0 };
@@ -369,7 +374,18 @@ pub fn read_inputs(env: &Environment, case: &Case) -> Result<Option<Inputs>, Str
     let powder_volume: f64 = rows.iter().filter(|r| r.t <= t0).map(|r| 4.0 / 3.0 * std::f64::consts::PI * r.radius.powi(3)).sum();
     let threshold = 0.5 * cell[2];
     let gap_level = if area > 0.0 && powder_volume > 0.0 { powder_volume / area } else { threshold };
-    Ok(Some(Inputs { map: HeightMap { xs: cols.xs.clone(), ys: cols.ys.clone(), h, z0, molten }, path, time, threshold, gap_level, cell, paths, melt, pool_history, sections }))
+    Ok(Some(Inputs {
+        map: HeightMap { xs: cols.xs.clone(), ys: cols.ys.clone(), h, z0, molten },
+        path,
+        time,
+        threshold,
+        gap_level,
+        cell,
+        paths,
+        melt,
+        pool_history,
+        sections,
+    }))
 }
 
 /// The y-z sections at `SECTION_FRACTIONS` of the first track's length (x of the nearest
@@ -421,7 +437,8 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
     // The melt counts for `collided` (it touched the melt); only the solid track for
     // `sticking_particles`.
     let edges: Vec<Vec<(f64, f64, f64)>> = surfaces.iter().map(|t| t.profile.iter().map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
-    let solid_edges: Vec<Vec<(f64, f64, f64)>> = surfaces.iter().map(|t| t.profile.iter().filter(|s| !s.molten).map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
+    let solid_edges: Vec<Vec<(f64, f64, f64)>> =
+        surfaces.iter().map(|t| t.profile.iter().filter(|s| !s.molten).map(|s| (s.s, s.edges[1], s.edges[0])).collect()).collect();
     let zbase = inp.map.z0.iter().copied().filter(|v| v.is_finite()).fold(f64::NAN, f64::max);
     let extents: Vec<particles::TrackExtent> = inp
         .path
@@ -431,7 +448,8 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
         .zip(&surfaces)
         .map(|((seg, e), t)| particles::TrackExtent { segment: *seg, edges: e, top: Some(zbase + t.profile.iter().map(|s| s.height).fold(0.0, f64::max)) })
         .collect();
-    let solid: Vec<particles::TrackExtent> = extents.iter().zip(&solid_edges).map(|(e, s)| particles::TrackExtent { segment: e.segment, edges: s, top: e.top }).collect();
+    let solid: Vec<particles::TrackExtent> =
+        extents.iter().zip(&solid_edges).map(|(e, s)| particles::TrackExtent { segment: e.segment, edges: s, top: e.top }).collect();
     let tol = 0.5 * inp.cell[0].min(inp.cell[1]);
     let (counts, classes) = particles::count(&inp.paths, &extents, &solid, tol);
     // Per track: the columns nearest its axis and within its length (+ half a span).
@@ -507,23 +525,30 @@ pub fn compute(inp: &Inputs) -> (TrackMetrics, Vec<surface::TrackSurface>, Vec<p
 
 /// Index of the track whose axis is nearest a point.
 fn nearest(extents: &[particles::TrackExtent], p: [f64; 3]) -> Option<usize> {
-    extents
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.segment.coords([p[0], p[1]]).1.abs().total_cmp(&b.1.segment.coords([p[0], p[1]]).1.abs()))
-        .map(|(i, _)| i)
+    extents.iter().enumerate().min_by(|a, b| a.1.segment.coords([p[0], p[1]]).1.abs().total_cmp(&b.1.segment.coords([p[0], p[1]]).1.abs())).map(|(i, _)| i)
 }
 
 /// The metrics and their pictures for a finished run (None: no scan path of straight
 /// tracks or no fields). Pictures go to `pictures`.
 /// Also each particle's class by id (for the ParaView output).
 /// `melted`: ids of particles deleted by melt events (summary.json `melted_ids`).
-pub fn for_case(env: &Environment, case: &Case, pictures: &Path, melted: &[i64]) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
+pub fn for_case(
+    env: &Environment,
+    case: &Case,
+    pictures: &Path,
+    melted: &[i64],
+) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
     // A fault here must not cost the run its summary: a panic becomes a warning.
-    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| for_case_inner(env, case, pictures, melted))).unwrap_or_else(|_| Err("the track metrics failed (a bug: please report it)".into()))
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| for_case_inner(env, case, pictures, melted)))
+        .unwrap_or_else(|_| Err("the track metrics failed (a bug: please report it)".into()))
 }
 
-fn for_case_inner(env: &Environment, case: &Case, pictures: &Path, melted: &[i64]) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
+fn for_case_inner(
+    env: &Environment,
+    case: &Case,
+    pictures: &Path,
+    melted: &[i64],
+) -> Result<Option<(TrackMetrics, Vec<PathBuf>, BTreeMap<i64, particles::Class>)>, String> {
     let Some(mut inp) = read_inputs(env, case)? else { return Ok(None) };
     let melted: std::collections::BTreeSet<i64> = melted.iter().copied().collect();
     for p in &mut inp.paths {
@@ -575,7 +600,13 @@ mod tests {
                     let hot_gas = !metal && c[0] < 8e-6;
                     centres.push(c);
                     a.push(if metal { 1.0 } else { 0.0 });
-                    t.push(if melt || hot_gas { 2500.0 } else if detached { 2000.0 } else { 1000.0 });
+                    t.push(if melt || hot_gas {
+                        2500.0
+                    } else if detached {
+                        2000.0
+                    } else {
+                        1000.0
+                    });
                 }
             }
         }
@@ -616,7 +647,13 @@ mod tests {
                 let on = axes.iter().any(|a| (y - a).abs() <= 50e-6);
                 h.push(if on { 30e-6 } else { 0.0 });
                 let in23 = (y - axes[1]).abs() <= 50e-6 && (y - axes[2]).abs() <= 50e-6;
-                depth.push(if in23 { 20e-6 } else if (y - axes[0]).abs() <= 20e-6 { 12e-6 } else { f64::NAN });
+                depth.push(if in23 {
+                    20e-6
+                } else if (y - axes[0]).abs() <= 20e-6 {
+                    12e-6
+                } else {
+                    f64::NAN
+                });
             }
         }
         let n = h.len();
@@ -710,7 +747,10 @@ mod tests {
         assert!((with_tpeak - 20e-6).abs() < 1e-12, "remelt depth from Tpeak {with_tpeak:e}, expected 20 um");
         let written = deepest_melt(&envelope(vec![0.0; n], "written times"), &|_| true);
         let deepest_written = history.iter().map(|p| p.depth).fold(0.0, f64::max);
-        assert!((written - deepest_written).abs() < 1e-12 && (written - 12e-6).abs() < 1e-12, "from the written times {written:e}, the history's deepest {deepest_written:e}");
+        assert!(
+            (written - deepest_written).abs() < 1e-12 && (written - 12e-6).abs() < 1e-12,
+            "from the written times {written:e}, the history's deepest {deepest_written:e}"
+        );
         // a column the track does not own sees nothing
         assert_eq!(deepest_melt(&envelope(at(20e-6), "Tpeak"), &|_| false), 0.0);
     }
@@ -736,7 +776,11 @@ mod definition_pictures {
             for x in &xs {
                 let across = 1.0 - ((y - 150e-6) / 50e-6).powi(2);
                 let gap = (235e-6..265e-6).contains(x);
-                h.push(if across > 0.0 && !gap && (50e-6..350e-6).contains(x) { 30e-6 * across.sqrt() + 4e-6 * (std::f64::consts::TAU * x / 40e-6).sin() * across.sqrt() } else { 0.0 });
+                h.push(if across > 0.0 && !gap && (50e-6..350e-6).contains(x) {
+                    30e-6 * across.sqrt() + 4e-6 * (std::f64::consts::TAU * x / 40e-6).sin() * across.sqrt()
+                } else {
+                    0.0
+                });
             }
         }
         let n = h.len();
@@ -749,7 +793,18 @@ mod definition_pictures {
             p(4, [120e-6, 60e-6, 12e-6], [125e-6, 60e-6, 12e-6], true),
             p(5, [280e-6, 90e-6, 12e-6], [290e-6, 95e-6, 45e-6], true),
         ];
-        let inp = Inputs { map, path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.0, starts: vec![0.0], hatch: None }, time: 0.0, threshold: 2e-6, gap_level: 12e-6, cell: [d; 3], paths, melt: None, pool_history: vec![], sections: vec![] };
+        let inp = Inputs {
+            map,
+            path: ScanPath { segments: vec![Segment { start: [50e-6, 150e-6], end: [350e-6, 150e-6] }], speed: 0.0, starts: vec![0.0], hatch: None },
+            time: 0.0,
+            threshold: 2e-6,
+            gap_level: 12e-6,
+            cell: [d; 3],
+            paths,
+            melt: None,
+            pool_history: vec![],
+            sections: vec![],
+        };
         let (m, surfaces, classes) = compute(&inp);
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/pictures/track-metrics");
         std::fs::create_dir_all(&dir).unwrap();

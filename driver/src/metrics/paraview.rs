@@ -26,7 +26,13 @@ pub fn read_records(csv: &Path) -> std::io::Result<Vec<Record>> {
         .skip(1)
         .filter_map(|l| {
             let v: Vec<f64> = l.split(',').take(10).map(|x| x.parse().unwrap_or(f64::NAN)).collect();
-            (v.len() == 10 && v.iter().all(|x| x.is_finite())).then(|| Record { t: v[1], id: v[2] as i64, x: [v[3], v[4], v[5]], v: [v[6], v[7], v[8]], radius: v[9] })
+            (v.len() == 10 && v.iter().all(|x| x.is_finite())).then(|| Record {
+                t: v[1],
+                id: v[2] as i64,
+                x: [v[3], v[4], v[5]],
+                v: [v[6], v[7], v[8]],
+                radius: v[9],
+            })
         })
         .collect())
 }
@@ -135,7 +141,10 @@ mod tests {
 
     #[test]
     fn polydata_holds_every_particle() {
-        let p = [Record { t: 1.0, id: 7, x: [1.0, 2.0, 3.0], v: [0.0, 0.0, -1.0], radius: 1e-5 }, Record { t: 1.0, id: 9, x: [4.0, 5.0, 6.0], v: [0.0; 3], radius: 2e-5 }];
+        let p = [
+            Record { t: 1.0, id: 7, x: [1.0, 2.0, 3.0], v: [0.0, 0.0, -1.0], radius: 1e-5 },
+            Record { t: 1.0, id: 9, x: [4.0, 5.0, 6.0], v: [0.0; 3], radius: 2e-5 },
+        ];
         let s = polydata(1.0, &p, &[300.0, 310.0], &[4, 2]);
         assert!(s.contains("POINTS 2 double\n1e0 2e0 3e0\n4e0 5e0 6e0\n"), "{s}");
         assert!(s.contains("SCALARS id long 1\nLOOKUP_TABLE default\n7\n9\n"));

@@ -68,14 +68,14 @@ pub struct TrackExtent<'a> {
 impl TrackExtent<'_> {
     /// The edges at distance s along the track (the nearest station's).
     fn edges_at(&self, s: f64) -> Option<(f64, f64)> {
-        self.edges
-            .iter()
-            .min_by(|a, b| (a.0 - s).abs().total_cmp(&(b.0 - s).abs()))
-            .filter(|e| (e.0 - s).abs() <= 2.0 * self.spacing())
-            .map(|e| (e.1, e.2))
+        self.edges.iter().min_by(|a, b| (a.0 - s).abs().total_cmp(&(b.0 - s).abs())).filter(|e| (e.0 - s).abs() <= 2.0 * self.spacing()).map(|e| (e.1, e.2))
     }
     fn spacing(&self) -> f64 {
-        if self.edges.len() > 1 { (self.edges[1].0 - self.edges[0].0).abs() } else { f64::MAX }
+        if self.edges.len() > 1 {
+            (self.edges[1].0 - self.edges[0].0).abs()
+        } else {
+            f64::MAX
+        }
     }
 }
 

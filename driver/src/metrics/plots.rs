@@ -21,7 +21,11 @@ fn colour_bar(area: &DrawingArea<BitMapBackend, plotters::coord::Shift>, lo: f64
 }
 
 /// Each track's axis (dashed black) and its measured edges (white dots) on a top view.
-fn track_outlines<DB: DrawingBackend>(chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>, inp: &Inputs, tracks: &[TrackSurface]) -> DrawResult
+fn track_outlines<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    inp: &Inputs,
+    tracks: &[TrackSurface],
+) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
@@ -30,7 +34,8 @@ where
         let b = seg.point(seg.length(), 0.0);
         chart.draw_series(DashedLineSeries::new(vec![(a[0] * UM, a[1] * UM), (b[0] * UM, b[1] * UM)], 6, 4, BLACK.stroke_width(1)))?;
         for side in 0..2 {
-            let pts: Vec<(f64, f64)> = t.profile.iter().filter(|s| s.width > 0.0).map(|s| seg.point(s.s, s.edges[side])).map(|p| (p[0] * UM, p[1] * UM)).collect();
+            let pts: Vec<(f64, f64)> =
+                t.profile.iter().filter(|s| s.width > 0.0).map(|s| seg.point(s.s, s.edges[side])).map(|p| (p[0] * UM, p[1] * UM)).collect();
             chart.draw_series(pts.iter().map(|p| Circle::new(*p, 1, WHITE.filled())))?;
         }
     }
@@ -114,7 +119,13 @@ pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawRe
         .x_label_area_size(45)
         .y_label_area_size(70)
         .build_cartesian_2d(s0..s1.max(s0 + 1.0), (e0 - pad)..(e1 + pad))?;
-    chart.configure_mesh().x_desc("distance along the track (um)").y_desc("height (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    chart
+        .configure_mesh()
+        .x_desc("distance along the track (um)")
+        .y_desc("height (um)")
+        .axis_desc_style(("sans-serif", 16))
+        .label_style(("sans-serif", 14))
+        .draw()?;
     let colours = [RGBColor(40, 90, 180), RGBColor(200, 60, 40), RGBColor(40, 150, 60), RGBColor(150, 80, 170)];
     for (i, t) in tracks.iter().enumerate() {
         let c = colours[i % colours.len()];
@@ -124,13 +135,22 @@ pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawRe
             Some((l, a)) => format!("track {}: ripple {:.1} um wavelength, {:.2} um amplitude", i + 1, l * UM, a * UM),
             None => format!("track {}: no ripple measured", i + 1),
         };
-        chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         // Molten stations (left out of the statistics) in grey.
-        chart.draw_series(t.profile.iter().filter(|s| s.molten && s.elevation.is_finite()).map(|s| Circle::new((s.s * UM, s.elevation * UM), 2, RGBColor(150, 150, 150).filled())))?;
+        chart.draw_series(
+            t.profile
+                .iter()
+                .filter(|s| s.molten && s.elevation.is_finite())
+                .map(|s| Circle::new((s.s * UM, s.elevation * UM), 2, RGBColor(150, 150, 150).filled())),
+        )?;
         // The ripple's crests: the local maxima of the profile one wavelength apart.
         if let Some(l) = r.and_then(|r| r.ripple_wavelength) {
             let w = ((l * UM) / (pts.get(1).map_or(1.0, |p| p.0) - pts.first().map_or(0.0, |p| p.0)).max(1e-9) * 0.5).round().max(1.0) as usize;
-            let crests: Vec<(f64, f64)> = (0..pts.len()).filter(|&k| pts[k.saturating_sub(w)..(k + w + 1).min(pts.len())].iter().all(|q| q.1 <= pts[k].1)).map(|k| pts[k]).collect();
+            let crests: Vec<(f64, f64)> =
+                (0..pts.len()).filter(|&k| pts[k.saturating_sub(w)..(k + w + 1).min(pts.len())].iter().all(|q| q.1 <= pts[k].1)).map(|k| pts[k]).collect();
             chart.draw_series(crests.iter().map(|p| TriangleMarker::new(*p, 6, c.filled())))?;
         }
     }
@@ -139,7 +159,13 @@ pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawRe
         .draw_series(DashedLineSeries::new(vec![(s0, g), (s1, g)], 8, 5, BLACK.stroke_width(1)))?
         .label(format!("gap level {:.1} um (powder metal per area)", g))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(SeriesLabelPosition::LowerRight).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.9))
+        .label_font(("sans-serif", 13))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -244,10 +270,19 @@ pub fn pool_vs_time(h: &[super::PoolAt], out: &Path) -> DrawResult {
     ];
     for (label, c, f) in series {
         let pts: Vec<(f64, f64)> = h.iter().map(|p| (p.t * UM, f(p) * UM)).collect();
-        chart.draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|p| Circle::new(*p, 4, c.filled())))?;
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(SeriesLabelPosition::UpperLeft).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.9))
+        .label_font(("sans-serif", 13))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -286,12 +321,22 @@ pub fn cross_sections(sections: &[super::Section], time: f64, out: &Path) -> Dra
                 .x_label_area_size(35)
                 .y_label_area_size(55)
                 .build_cartesian_2d(y0..y1, z0..z1)?;
-            chart.configure_mesh().disable_mesh().x_desc("y (um)").y_desc("z (um)").axis_desc_style(("sans-serif", 14)).label_style(("sans-serif", 12)).draw()?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_desc("y (um)")
+                .y_desc("z (um)")
+                .axis_desc_style(("sans-serif", 14))
+                .label_style(("sans-serif", 12))
+                .draw()?;
             chart.draw_series((0..nz).flat_map(|iz| {
                 (0..ny).map(move |iy| {
                     let v = vals[iz * ny + iy];
                     let (y, z) = (s.ys[iy], s.zs[iz]);
-                    Rectangle::new([((y - 0.5 * dy) * UM, (z - 0.5 * dz) * UM), ((y + 0.5 * dy) * UM, (z + 0.5 * dz) * UM)], ViridisRGB::get_color(((v - lo) / (hi - lo)).clamp(0.0, 1.0)).filled())
+                    Rectangle::new(
+                        [((y - 0.5 * dy) * UM, (z - 0.5 * dz) * UM), ((y + 0.5 * dy) * UM, (z + 0.5 * dz) * UM)],
+                        ViridisRGB::get_color(((v - lo) / (hi - lo)).clamp(0.0, 1.0)).filled(),
+                    )
                 })
             }))?;
             colour_bar(&bar, lo, hi, what)?;
@@ -306,7 +351,10 @@ pub fn cross_sections(sections: &[super::Section], time: f64, out: &Path) -> Dra
 pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], profiles_out: &Path, pool_out: &Path) -> DrawResult {
     let colours = [RGBColor(40, 90, 180), RGBColor(200, 60, 40), RGBColor(40, 150, 60), RGBColor(150, 80, 170), RGBColor(230, 140, 20), RGBColor(20, 160, 170)];
     // profiles
-    let pts: Vec<Vec<Vec<(f64, f64)>>> = cases.iter().map(|(_, _, ts)| ts.iter().map(|t| t.profile.iter().filter(|s| s.elevation.is_finite()).map(|s| (s.s * UM, s.elevation * UM)).collect()).collect()).collect();
+    let pts: Vec<Vec<Vec<(f64, f64)>>> = cases
+        .iter()
+        .map(|(_, _, ts)| ts.iter().map(|t| t.profile.iter().filter(|s| s.elevation.is_finite()).map(|s| (s.s * UM, s.elevation * UM)).collect()).collect())
+        .collect();
     let all: Vec<(f64, f64)> = pts.iter().flatten().flatten().copied().collect();
     if !all.is_empty() {
         let (s0, s1) = all.iter().fold((f64::MAX, f64::MIN), |a, p| (a.0.min(p.0), a.1.max(p.0)));
@@ -320,7 +368,13 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
             .x_label_area_size(45)
             .y_label_area_size(70)
             .build_cartesian_2d(s0..s1.max(s0 + 1.0), (e0 - pad)..(e1 + pad))?;
-        chart.configure_mesh().x_desc("distance along the track (um)").y_desc("height (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+        chart
+            .configure_mesh()
+            .x_desc("distance along the track (um)")
+            .y_desc("height (um)")
+            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", 14))
+            .draw()?;
         for (k, ((name, _, _), tracks)) in cases.iter().zip(&pts).enumerate() {
             let c = colours[k % colours.len()];
             for (i, p) in tracks.iter().enumerate() {
@@ -330,7 +384,13 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
                 }
             }
         }
-        chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(SeriesLabelPosition::LowerRight).draw()?;
+        chart
+            .configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()?;
         root.present()?;
     }
     // pool against time
@@ -349,10 +409,19 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
         let c = colours[k % colours.len()];
         let w: Vec<(f64, f64)> = m.melt_pool_history.iter().map(|p| (p.t * UM, p.width * UM)).collect();
         let d: Vec<(f64, f64)> = m.melt_pool_history.iter().map(|p| (p.t * UM, p.depth * UM)).collect();
-        chart.draw_series(LineSeries::new(w, c.stroke_width(2)))?.label(name.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(w, c.stroke_width(2)))?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(DashedLineSeries::new(d, 8, 5, c.stroke_width(2)))?;
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(SeriesLabelPosition::UpperLeft).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.9))
+        .label_font(("sans-serif", 13))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -369,7 +438,11 @@ pub struct Panel {
 /// The elevation range (um) over every case's map: one colour scale for all panels, so
 /// that equal colours are equal heights across the cases.
 pub fn common_scale(maps: &[&super::surface::HeightMap]) -> (f64, f64) {
-    let (lo, hi) = maps.iter().flat_map(|m| m.h.iter().zip(&m.z0).map(|(h, z)| (h - z) * UM)).filter(|v| v.is_finite()).fold((f64::MAX, f64::MIN), |a, v| (a.0.min(v), a.1.max(v)));
+    let (lo, hi) = maps
+        .iter()
+        .flat_map(|m| m.h.iter().zip(&m.z0).map(|(h, z)| (h - z) * UM))
+        .filter(|v| v.is_finite())
+        .fold((f64::MAX, f64::MIN), |a, v| (a.0.min(v), a.1.max(v)));
     if lo > hi {
         (0.0, 1.0)
     } else {
@@ -397,7 +470,10 @@ fn side_by_side_size(cases: &[(String, &Inputs, &[TrackSurface], &TrackMetrics)]
     (n * 450 + 130, ph + 120)
 }
 
-pub fn draw_side_by_side<DB: DrawingBackend>(root: &DrawingArea<DB, plotters::coord::Shift>, cases: &[(String, &Inputs, &[TrackSurface], &TrackMetrics)]) -> Result<Vec<Panel>, Box<dyn std::error::Error>>
+pub fn draw_side_by_side<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    cases: &[(String, &Inputs, &[TrackSurface], &TrackMetrics)],
+) -> Result<Vec<Panel>, Box<dyn std::error::Error>>
 where
     DB::ErrorType: 'static,
 {
@@ -468,7 +544,10 @@ mod side_by_side_tests {
         // Case A: three tracks 30 um high, 40 um wide, at y = 60 / 150 / 240 um; the middle
         // one has a gap at x 180..220 um. Case B: one flat layer 20 um high everywhere.
         let axes = [60e-6, 150e-6, 240e-6];
-        let a = case(|x, y| if axes.iter().any(|c| (y - c).abs() <= 20e-6) && !((180e-6..220e-6).contains(&x) && (y - 150e-6).abs() <= 20e-6) { 30e-6 } else { 0.0 }, &axes);
+        let a = case(
+            |x, y| if axes.iter().any(|c| (y - c).abs() <= 20e-6) && !((180e-6..220e-6).contains(&x) && (y - 150e-6).abs() <= 20e-6) { 30e-6 } else { 0.0 },
+            &axes,
+        );
         let b = case(|_, _| 20e-6, &[150e-6]);
         let (ma, sa, _) = compute(&a);
         let (mb, sb, _) = compute(&b);

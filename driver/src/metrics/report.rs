@@ -48,7 +48,9 @@ fn surface_cells(t: &super::TrackFigures) -> String {
 pub fn lines(m: &TrackMetrics) -> Vec<String> {
     let mut out = Vec::new();
     for (i, t) in m.tracks.iter().enumerate() {
-        let st = |s: Option<super::surface::Stats>| s.map_or("-".into(), |s| format!("mean {:.4e} std {:.4e} min {:.4e} m ({} stations)", s.mean, s.std, s.min, s.samples));
+        let st = |s: Option<super::surface::Stats>| {
+            s.map_or("-".into(), |s| format!("mean {:.4e} std {:.4e} min {:.4e} m ({} stations)", s.mean, s.std, s.min, s.samples))
+        };
         let o = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.4e} m"));
         let k = i + 1;
         out.push(format!("track {k} track_width: {}", st(t.track_width)));
@@ -67,7 +69,10 @@ pub fn lines(m: &TrackMetrics) -> Vec<String> {
         out.push(format!("tracks {}-{} overlap_remelt_depth: {}", i + 1, i + 2, o.map_or("- (no overlap)".into(), |v| format!("{v:.4e} m"))));
     }
     let p = &m.particles;
-    out.push(format!("particles: melted {} swept {} collided {} ejected {} still {}; sticking_particles {}", p.melted, p.swept, p.collided, p.ejected, p.still, p.sticking_particles));
+    out.push(format!(
+        "particles: melted {} swept {} collided {} ejected {} still {}; sticking_particles {}",
+        p.melted, p.swept, p.collided, p.ejected, p.still, p.sticking_particles
+    ));
     out
 }
 
@@ -83,9 +88,13 @@ pub fn metrics_of(env: &Environment, case: &Case) -> Result<(TrackMetrics, Vec<P
         .and_then(|s| serde_json::from_str::<serde_json::Value>(&s).ok())
         .and_then(|v| v["melted_ids"].as_array().map(|a| a.iter().filter_map(|x| x.as_i64()).collect()))
         .unwrap_or_default();
-    let (m, pics, classes) = super::for_case(env, case, &case.root.join("pictures"), &melted)
-        .map_err(|e| Failure::output(&case.cfd, e))?
-        .ok_or_else(|| Failure::Case(CaseError::entry(&case.cfd.join("constant/slmProperties"), "laser/path", "no track metrics: expected a path of type line or tracks and time folders with alpha.metal")))?;
+    let (m, pics, classes) = super::for_case(env, case, &case.root.join("pictures"), &melted).map_err(|e| Failure::output(&case.cfd, e))?.ok_or_else(|| {
+        Failure::Case(CaseError::entry(
+            &case.cfd.join("constant/slmProperties"),
+            "laser/path",
+            "no track metrics: expected a path of type line or tracks and time folders with alpha.metal",
+        ))
+    })?;
     if let Err(e) = super::paraview::write(&case.root, &case.cfd, &classes) {
         eprintln!("slm-couple: warning: no ParaView particle files: {e}");
     }
@@ -159,11 +168,21 @@ fn scene_rows(env: &Environment, case: &Case) -> Vec<(String, String)> {
 fn costs(case: &Case) -> Vec<String> {
     let Ok(s) = std::fs::read_to_string(case.root.join("summary.json")) else { return vec!["no summary.json".into()] };
     let Ok(v) = serde_json::from_str::<serde_json::Value>(&s) else { return vec!["summary.json unreadable".into()] };
-    let mut out = vec![format!("| whole run | wall {:.1} s | steps {} of {} |", v["wall_seconds"].as_f64().unwrap_or(f64::NAN), v["steps_completed"], v["n_coupling_steps"])];
+    let mut out = vec![format!(
+        "| whole run | wall {:.1} s | steps {} of {} |",
+        v["wall_seconds"].as_f64().unwrap_or(f64::NAN),
+        v["steps_completed"],
+        v["n_coupling_steps"]
+    )];
     if let Some(p) = v["programs"].as_object() {
         for (name, c) in p {
             let cpu: f64 = c["user_cpu_seconds"].as_array().map_or(0.0, |a| a.iter().filter_map(|x| x.as_f64()).sum());
-            out.push(format!("| {name} | {} ranks, {:.1} core-seconds (user CPU) | working wall {:.1} s |", c["ranks"], cpu, c["working_wall_seconds"].as_f64().unwrap_or(f64::NAN)));
+            out.push(format!(
+                "| {name} | {} ranks, {:.1} core-seconds (user CPU) | working wall {:.1} s |",
+                c["ranks"],
+                cpu,
+                c["working_wall_seconds"].as_f64().unwrap_or(f64::NAN)
+            ));
         }
     }
     out
@@ -192,11 +211,18 @@ pub fn markdown(env: &Environment, case: &Case, m: &TrackMetrics, pics: &[PathBu
         let _ = writeln!(s, "\nOverlap remelt depth, tracks {}-{}: {} um", i + 1, i + 2, um(*o));
     }
     let p = &m.particles;
-    let _ = writeln!(s, "\nRipples: {}. Gap level {:.1} um above the substrate; track threshold {:.1} um.\n", m.ripple_method, m.gap_level * 1e6, m.track_threshold * 1e6);
+    let _ = writeln!(
+        s,
+        "\nRipples: {}. Gap level {:.1} um above the substrate; track threshold {:.1} um.\n",
+        m.ripple_method,
+        m.gap_level * 1e6,
+        m.track_threshold * 1e6
+    );
     let _ = writeln!(s, "## Particles (the paper's Fig. 3 classes)\n\n| melted | swept | collided | ejected | still | sticking to the track |\n| --- | --- | --- | --- | --- | --- |");
     let _ = writeln!(s, "| {} | {} | {} | {} | {} | {} |\n", p.melted, p.swept, p.collided, p.ejected, p.still, p.sticking_particles);
     let _ = writeln!(s, "## Pictures\n");
-    for pic in pics.iter().chain([case.root.join("pictures/particle_paths.png"), case.root.join("pictures/surface_height.png")].iter()).filter(|p| p.is_file()) {
+    for pic in pics.iter().chain([case.root.join("pictures/particle_paths.png"), case.root.join("pictures/surface_height.png")].iter()).filter(|p| p.is_file())
+    {
         let rel = pic.strip_prefix(&case.root).unwrap_or(pic);
         let _ = writeln!(s, "![{}]({})\n", rel.display(), rel.display());
     }
@@ -242,14 +268,20 @@ fn compare(env: &Environment, o: &ReportOptions) -> Result<(), Failure> {
     let (profiles, pool) = (o.out.with_file_name(format!("{stem}_profiles.png")), o.out.with_file_name(format!("{stem}_pool.png")));
     match super::plots::compare_overlays(&overlays, &profiles, &pool) {
         Ok(()) => {
-            let _ = writeln!(s, "\n![centreline profiles]({})\n\n![melt pool against time]({})", profiles.file_name().unwrap_or_default().to_string_lossy(), pool.file_name().unwrap_or_default().to_string_lossy());
+            let _ = writeln!(
+                s,
+                "\n![centreline profiles]({})\n\n![melt pool against time]({})",
+                profiles.file_name().unwrap_or_default().to_string_lossy(),
+                pool.file_name().unwrap_or_default().to_string_lossy()
+            );
             println!("pictures: {} {}", profiles.display(), pool.display());
         }
         Err(e) => eprintln!("slm-couple: warning: could not draw the comparison's overlays: {e}"),
     }
     // the cases' surfaces side by side on one colour scale (multiTrack's hatches)
     let tops = o.out.with_file_name(format!("{stem}_top_views.png"));
-    let panels: Vec<(String, &super::Inputs, &[super::surface::TrackSurface], &TrackMetrics)> = overlays.iter().zip(&inputs).map(|((n, m, ts), inp)| (n.clone(), inp, ts.as_slice(), m)).collect();
+    let panels: Vec<(String, &super::Inputs, &[super::surface::TrackSurface], &TrackMetrics)> =
+        overlays.iter().zip(&inputs).map(|((n, m, ts), inp)| (n.clone(), inp, ts.as_slice(), m)).collect();
     match super::plots::top_views_side_by_side(&panels, &tops) {
         Ok(_) => {
             let _ = writeln!(s, "\n![the cases' metal surfaces side by side]({})", tops.file_name().unwrap_or_default().to_string_lossy());

@@ -82,7 +82,8 @@ pub struct Ripple {
     pub explained: f64,
 }
 
-pub const RIPPLE_METHOD: &str = "least-squares sinusoid (Lomb-Scargle periodogram) of the linearly detrended centreline height, wavelengths from 3 samples to 2/3 of the profile";
+pub const RIPPLE_METHOD: &str =
+    "least-squares sinusoid (Lomb-Scargle periodogram) of the linearly detrended centreline height, wavelengths from 3 samples to 2/3 of the profile";
 
 /// Gaps along a track: stretches where the metal is below a level.
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -356,7 +357,11 @@ pub fn gaps(p: &[(f64, f64)], level: f64, window: [f64; 2]) -> Gaps {
     for (k, &(s, e)) in p.iter().enumerate() {
         if below(e) && open.is_none() {
             open = Some(if k == 0 || !p[k - 1].1.is_finite() || !e.is_finite() {
-                if k == 0 { window[0].min(s) } else { s }
+                if k == 0 {
+                    window[0].min(s)
+                } else {
+                    s
+                }
             } else {
                 let (s0, e0) = p[k - 1];
                 s0 + (s - s0) * (e0 - level) / (e0 - e)
@@ -525,8 +530,15 @@ mod tests {
         // one gap of 80 um.
         // And a low stretch x = 610 .. 650 um, molten but for the one station at x = 630 um
         // (between the columns at 629 and 631 um, both solid): alone, it spans no length.
-        let low = |x: f64| (200e-6..260e-6).contains(&x) || (300e-6..340e-6).contains(&x) || (400e-6..430e-6).contains(&x) || (500e-6..580e-6).contains(&x) || (610e-6..650e-6).contains(&x);
-        let hot = |x: f64| (300e-6..=340e-6).contains(&x) || (520e-6..=560e-6).contains(&x) || ((610e-6..=650e-6).contains(&x) && !(628e-6..632e-6).contains(&x));
+        let low = |x: f64| {
+            (200e-6..260e-6).contains(&x)
+                || (300e-6..340e-6).contains(&x)
+                || (400e-6..430e-6).contains(&x)
+                || (500e-6..580e-6).contains(&x)
+                || (610e-6..650e-6).contains(&x)
+        };
+        let hot =
+            |x: f64| (300e-6..=340e-6).contains(&x) || (520e-6..=560e-6).contains(&x) || ((610e-6..=650e-6).contains(&x) && !(628e-6..632e-6).contains(&x));
         let mut m = map(400, 100, 2e-6, |x, y| if (y - 100e-6).abs() < 40e-6 && !low(x) { 30e-6 } else { 0.0 });
         for j in 0..m.ys.len() {
             for i in 0..m.xs.len() {
@@ -554,7 +566,17 @@ mod tests {
     #[test]
     fn molten_stations_are_left_out() {
         // The pool covers the last 100 um: stats and ripples from the rest only.
-        let mut m = map(200, 50, 2e-6, |x, y| if (y - 50e-6).abs() < 20e-6 { if x > 300e-6 { 60e-6 } else { 20e-6 } } else { 0.0 });
+        let mut m = map(200, 50, 2e-6, |x, y| {
+            if (y - 50e-6).abs() < 20e-6 {
+                if x > 300e-6 {
+                    60e-6
+                } else {
+                    20e-6
+                }
+            } else {
+                0.0
+            }
+        });
         for j in 0..m.ys.len() {
             for i in 0..m.xs.len() {
                 m.molten[j * m.xs.len() + i] = m.xs[i] > 300e-6;

@@ -166,7 +166,11 @@ impl Plan {
                     term: t.to_string(),
                     state: if on { State::On } else { State::Off },
                     by: "user",
-                    reason: if s.auto { format!("physics.{t} in slmProperties (auto: {} - {why})", st.text()) } else { format!("physics.{t} in slmProperties") } ,
+                    reason: if s.auto {
+                        format!("physics.{t} in slmProperties (auto: {} - {why})", st.text())
+                    } else {
+                        format!("physics.{t} in slmProperties")
+                    },
                 },
                 None if s.auto => TermPlan { term: t.to_string(), state: st, by: "auto", reason: why },
                 None => TermPlan {
@@ -193,7 +197,11 @@ impl Plan {
                         continue;
                     }
                     if terms[i].by == "user" {
-                        return Err(CaseError::entry(&s.slm_properties, &format!("physics/{d}"), format!("on, but auto's physics.{needs} waits for the solidus (on-when(solidus)): leave {d} to auto or set {needs} on")));
+                        return Err(CaseError::entry(
+                            &s.slm_properties,
+                            &format!("physics/{d}"),
+                            format!("on, but auto's physics.{needs} waits for the solidus (on-when(solidus)): leave {d} to auto or set {needs} on"),
+                        ));
                     }
                     if *d == "viscousDissipation" {
                         // an energy source slmFoam builds at the start only
@@ -238,7 +246,11 @@ impl Plan {
         let coupling = if let Some(&on) = s.user.get("coupling") {
             // the user's, with or without auto
             if on && !s.particles {
-                return Err(CaseError::entry(&s.slm_properties, "physics/coupling", "on, but couplingProperties has dem no: there are no particles to exchange (leave coupling out, or set dem yes)"));
+                return Err(CaseError::entry(
+                    &s.slm_properties,
+                    "physics/coupling",
+                    "on, but couplingProperties has dem no: there are no particles to exchange (leave coupling out, or set dem yes)",
+                ));
             }
             let auto = if s.auto && s.particles { " (auto: on-when(particles))" } else { "" };
             TermPlan {
@@ -258,7 +270,9 @@ impl Plan {
                 term: "coupling".into(),
                 state: State::OnWhenParticles,
                 by: "auto",
-                reason: "the exchange starts at the first DEM state with a particle's sphere overlapping the CFD domain (on from the first exchange if one does)".into(),
+                reason:
+                    "the exchange starts at the first DEM state with a particle's sphere overlapping the CFD domain (on from the first exchange if one does)"
+                        .into(),
             }
         } else {
             TermPlan { term: "coupling".into(), state: State::On, by: "default", reason: "every coupling step exchanges (no physics.auto)".into() }
@@ -323,7 +337,11 @@ impl Plan {
         let mut out = format!(
             "plan of {} ({})\n",
             case.display(),
-            if self.auto { format!("physics.auto yes, boilingTrigger {}, recoilTrigger {}", self.boiling_trigger, self.recoil_trigger) } else { "no physics.auto: the switches as given".into() }
+            if self.auto {
+                format!("physics.auto yes, boilingTrigger {}, recoilTrigger {}", self.boiling_trigger, self.recoil_trigger)
+            } else {
+                "no physics.auto: the switches as given".into()
+            }
         );
         if e.absorbed_w > 0.0 {
             out += &format!(
@@ -410,7 +428,8 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
     // no laser, but the initial fields hold metal above the solidus (a melt beside cold
     // particles: tutorials/validation/ibMelt, smallParticleMelts): its heat is the scene
     let hot_start = !heated && s.metal.as_ref().zip(s.initial_t_max).map_or(false, |(m, t)| t >= m.solidus);
-    let hot_why = || format!("no laser, but the initial fields hold {:.0} K >= the solidus: the melt's heat conducts (and melts)", s.initial_t_max.unwrap_or(0.0));
+    let hot_why =
+        || format!("no laser, but the initial fields hold {:.0} K >= the solidus: the melt's heat conducts (and melts)", s.initial_t_max.unwrap_or(0.0));
     let no_losses_warning = |what: &str, share: f64| -> Option<String> {
         (heated && s.losses.is_none() && share >= LOSS_SHARE)
             .then(|| format!("{what} would be on ({} of the absorbed power) but slmProperties has no surfaceLosses dictionary", g(share)))
@@ -478,7 +497,15 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
                 // an estimate that was low (a thin layer, a hatch, a powder bed) must not
                 // melt without its latent heat: it waits for the first metal cell at the
                 // solidus; slmFoam keeps every cell's enthalpy at the switch (no jump)
-                (OnWhenSolidus, format!("{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt estimated; on when a metal cell reaches the solidus {:.0} K{}", MELT_MARGIN * e.solidus, e.solidus, if flow_waits { " (with the flow)" } else { "" }))
+                (
+                    OnWhenSolidus,
+                    format!(
+                        "{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt estimated; on when a metal cell reaches the solidus {:.0} K{}",
+                        MELT_MARGIN * e.solidus,
+                        e.solidus,
+                        if flow_waits { " (with the flow)" } else { "" }
+                    ),
+                )
             } else {
                 (Off, "no laser absorbed".into())
             }
@@ -509,9 +536,23 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
                     (Off, "no laser, no free surface, no particles: nothing moves".into())
                 }
             } else if !melts && !flow_drive {
-                (Off, format!("{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt, and no free surface or particles: conduction only", MELT_MARGIN * e.solidus))
+                (
+                    Off,
+                    format!(
+                        "{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt, and no free surface or particles: conduction only",
+                        MELT_MARGIN * e.solidus
+                    ),
+                )
             } else if !melts {
-                (OnWhenSolidus, format!("{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt estimated; {} could flow: on when a metal cell reaches the solidus {:.0} K", MELT_MARGIN * e.solidus, if s.particles { "the particles" } else { "the free surface" }, e.solidus))
+                (
+                    OnWhenSolidus,
+                    format!(
+                        "{peak} < {MELT_MARGIN} x T_solidus = {:.0} K: no melt estimated; {} could flow: on when a metal cell reaches the solidus {:.0} K",
+                        MELT_MARGIN * e.solidus,
+                        if s.particles { "the particles" } else { "the free surface" },
+                        e.solidus
+                    ),
+                )
             } else if !flow_drive {
                 (Off, format!("{peak} melts, but the metal fills the domain (no free surface) and there are no particles: nothing drives a flow (no thermal buoyancy in the metal's momentum), conduction only"))
             } else {
@@ -525,7 +566,13 @@ fn decide(term: &str, s: &Scene, e: &Estimate, warnings: &mut Vec<String>) -> (S
             } else if s.particles {
                 // the fluids' hydrostatic pressure is the particles' Archimedes force
                 // against the DEM's gravity (a powder particle in the melt nearly floats)
-                (On, format!("particles: the fluids' hydrostatic pressure carries them against the DEM's gravity (Bond {} alone would say off)", g(e.bond_number)))
+                (
+                    On,
+                    format!(
+                        "particles: the fluids' hydrostatic pressure carries them against the DEM's gravity (Bond {} alone would say off)",
+                        g(e.bond_number)
+                    ),
+                )
             } else if small {
                 (Off, format!("Bond {} and Ra {} / Ma {} below {BUOYANCY_RATIO}", g(e.bond_number), g(e.rayleigh_number), g(e.marangoni_number)))
             } else {
@@ -697,7 +744,15 @@ mod tests {
     use std::collections::BTreeMap;
 
     fn ti64() -> Metal {
-        Metal { name: "Ti64const".into(), rho: Table::constant(4420.0), c: Table::constant(800.0), k: Table::constant(28.8), solidus: 1878.0, liquidus: 1923.0, boiling: 3133.0 }
+        Metal {
+            name: "Ti64const".into(),
+            rho: Table::constant(4420.0),
+            c: Table::constant(800.0),
+            k: Table::constant(28.8),
+            solidus: 1878.0,
+            liquidus: 1923.0,
+            boiling: 3133.0,
+        }
     }
 
     fn scene(power: f64, free_surface: bool) -> Scene {

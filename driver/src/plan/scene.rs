@@ -271,7 +271,11 @@ impl Scene {
                     let v = req(slm.scalar(&entry, what)?, &sp, &entry, "a number")?;
                     let (lo, hi) = RECOIL_TRIGGER_RANGE;
                     if !(v >= lo && v <= hi) {
-                        return Err(CaseError::entry(&sp, &entry, format!("{v}: expected {what} in [{lo}, {hi}] (recoil is switched on where its pressure reaches it)")));
+                        return Err(CaseError::entry(
+                            &sp,
+                            &entry,
+                            format!("{v}: expected {what} in [{lo}, {hi}] (recoil is switched on where its pressure reaches it)"),
+                        ));
                     }
                     recoil_trigger = v;
                 } else if k == "auto" {
@@ -303,7 +307,15 @@ impl Scene {
                     let e = format!("{name}/{p}");
                     req(mat.scalar(&e, "a temperature in K")?, &mat.path, &e, "a temperature in K")
                 };
-                Some(Metal { rho: table("rho")?, c: table("C")?, k: table("k")?, solidus: temp("solidus")?, liquidus: temp("liquidus")?, boiling: temp("boiling")?, name })
+                Some(Metal {
+                    rho: table("rho")?,
+                    c: table("C")?,
+                    k: table("k")?,
+                    solidus: temp("solidus")?,
+                    liquidus: temp("liquidus")?,
+                    boiling: temp("boiling")?,
+                    name,
+                })
             }
             _ => None,
         };
@@ -318,7 +330,9 @@ impl Scene {
                 let absorptivity = match num("laser/absorptivity", "a fraction in [0, 1]")? {
                     Some(a) => a,
                     None => match (&metal, slm.value("metal")?) {
-                        (Some(_), Some(name)) => FoamDict::open(env, &mat_path)?.scalar(&format!("{name}/absorptivity"), "a fraction in [0, 1]")?.unwrap_or(1.0),
+                        (Some(_), Some(name)) => {
+                            FoamDict::open(env, &mat_path)?.scalar(&format!("{name}/absorptivity"), "a fraction in [0, 1]")?.unwrap_or(1.0)
+                        }
                         _ => 1.0,
                     },
                 };
@@ -458,8 +472,8 @@ fn free_surface(env: &Environment, cfd: &Path) -> Result<bool, CaseError> {
         }),
         None => false,
     };
-    let painted = cfd.join("system/setFieldsDict").is_file()
-        && std::fs::read_to_string(cfd.join("system/setFieldsDict")).map_or(false, |s| s.contains("alpha.metal"));
+    let painted =
+        cfd.join("system/setFieldsDict").is_file() && std::fs::read_to_string(cfd.join("system/setFieldsDict")).map_or(false, |s| s.contains("alpha.metal"));
     Ok(!uniform_one || painted)
 }
 

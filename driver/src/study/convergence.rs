@@ -70,9 +70,7 @@ pub fn pareto(points: &[(f64, f64)]) -> Vec<usize> {
     (0..points.len())
         .filter(|&i| {
             let (ci, ei) = points[i];
-            ci.is_finite()
-                && ei.is_finite()
-                && !points.iter().any(|&(c, e)| c.is_finite() && e.is_finite() && c <= ci && e <= ei && (c < ci || e < ei))
+            ci.is_finite() && ei.is_finite() && !points.iter().any(|&(c, e)| c.is_finite() && e.is_finite() && c <= ci && e <= ei && (c < ci || e < ei))
         })
         .collect()
 }

@@ -90,7 +90,11 @@ pub enum Setting {
     Refine(u32),
     /// A dictionary entry: file relative to the case's OpenFOAM directory (or to the case
     /// root for FILE:ENTRY found there), entry, value as written.
-    Entry { file: PathBuf, entry: String, value: String },
+    Entry {
+        file: PathBuf,
+        entry: String,
+        value: String,
+    },
 }
 
 /// A `--vary KEY=V1,V2,...` checked: the key as given, and one Setting per value.
@@ -230,9 +234,9 @@ pub fn parse_vary(arg: &str, case: &Path, kind: CaseKind) -> Result<Vary, Failur
 /// case has a DEM script). Checked before anything runs, so that a study of intervals does
 /// not find out one run at a time.
 pub fn coupling_steps(interval: f64, span: f64, dem_dt: Option<f64>) -> Result<i64, String> {
-    let n = crate::case::whole_ratio(span, interval)
-        .filter(|n| *n >= 1)
-        .ok_or_else(|| format!("{interval:e} s does not divide the run time endTime - startTime = {span:e} s into whole coupling steps (the study keeps the case's end time)"))?;
+    let n = crate::case::whole_ratio(span, interval).filter(|n| *n >= 1).ok_or_else(|| {
+        format!("{interval:e} s does not divide the run time endTime - startTime = {span:e} s into whole coupling steps (the study keeps the case's end time)")
+    })?;
     if let Some(dt) = dem_dt {
         crate::case::whole_ratio(interval, dt)
             .filter(|k| *k >= 1)
@@ -276,7 +280,8 @@ pub fn check_coupling_intervals(case: &Path, runs: &[Vec<Setting>]) -> Result<Ve
         let script = case.join("DEM").join(script);
         // no script: the driver says so when the run starts
         let dem_dt = if script.is_file() { Some(crate::liggghts_script::timestep(&script)?) } else { None };
-        let n = coupling_steps(interval, span, dem_dt).map_err(|m| bad(format!("--vary couplingInterval: {m} (run time from {}, DEM timestep from {})", control.display(), script.display())))?;
+        let n = coupling_steps(interval, span, dem_dt)
+            .map_err(|m| bad(format!("--vary couplingInterval: {m} (run time from {}, DEM timestep from {})", control.display(), script.display())))?;
         out.push(Some(n));
     }
     Ok(out)
@@ -310,8 +315,11 @@ pub fn refine(cfd: &Path, r: u32) -> Result<(), Failure> {
     let blocks = crate::verify::harness::foam::entry(&bmd, "blocks")?;
     let refined = refine_blocks(&blocks, r).map_err(|m| Failure::Entry { file: bmd.clone(), entry: "blocks".into(), message: m })?;
     let text = std::fs::read_to_string(&bmd)?;
-    let out = replace_top_level_entry(&text, "blocks", &refined)
-        .ok_or_else(|| Failure::Entry { file: bmd.clone(), entry: "blocks".into(), message: "no top-level 'blocks ( ... );' entry found".into() })?;
+    let out = replace_top_level_entry(&text, "blocks", &refined).ok_or_else(|| Failure::Entry {
+        file: bmd.clone(),
+        entry: "blocks".into(),
+        message: "no top-level 'blocks ( ... );' entry found".into(),
+    })?;
     std::fs::write(&bmd, out)?;
 
     let control = cfd.join("system/controlDict");
@@ -448,7 +456,8 @@ mod tests {
 
     #[test]
     fn blocks_are_refined_with_zones_and_gradings() {
-        let b = "( hex ( 0 1 2 3 4 5 6 7 ) ( 35 8 6 ) simpleGrading ( 1 1 1 ) hex (8 9 10 11 12 13 14 15) zoneA (4 5 6) edgeGrading (1 1 1 1 2 2 2 2 1 1 1 1) )";
+        let b =
+            "( hex ( 0 1 2 3 4 5 6 7 ) ( 35 8 6 ) simpleGrading ( 1 1 1 ) hex (8 9 10 11 12 13 14 15) zoneA (4 5 6) edgeGrading (1 1 1 1 2 2 2 2 1 1 1 1) )";
         let r = refine_blocks(b, 2).unwrap();
         assert!(r.contains("( 70 16 12 ) simpleGrading"), "{r}");
         assert!(r.contains("zoneA ( 8 10 12 ) edgeGrading"), "{r}");

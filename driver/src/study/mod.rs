@@ -207,11 +207,7 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
                     cpu_seconds: r.cpu_seconds,
                     metrics: r.metrics.clone(),
                     estimated_error_pct: BTreeMap::new(),
-                    reference_error_pct: r
-                        .reference
-                        .iter()
-                        .filter_map(|(k, rv)| r.metrics.get(k).map(|v| (k.clone(), error_pct(*v, *rv))))
-                        .collect(),
+                    reference_error_pct: r.reference.iter().filter_map(|(k, rv)| r.metrics.get(k).map(|v| (k.clone(), error_pct(*v, *rv)))).collect(),
                     finest_error_pct: BTreeMap::new(),
                     pareto: false,
                 };
@@ -239,7 +235,10 @@ pub fn study(o: &StudyOptions) -> Result<(), Failure> {
     let failed = st.rows.iter().filter(|r| !r.ok).count();
     if failed > 0 {
         // the study is written; the exit code still tells a script that runs failed
-        return Err(Failure::Check { name: "study".into(), message: format!("{failed} of {} runs failed; their rows in {} say why", st.rows.len(), out.join("study.md").display()) });
+        return Err(Failure::Check {
+            name: "study".into(),
+            message: format!("{failed} of {} runs failed; their rows in {} say why", st.rows.len(), out.join("study.md").display()),
+        });
     }
     Ok(())
 }
@@ -259,16 +258,14 @@ fn prepare_base(case: &Path, kind: CaseKind, out: &Path) -> Result<(PathBuf, Opt
     println!("study: making the powder bed once in {} (slm-couple powder)", base.display());
     let t0 = std::time::Instant::now();
     let st = crate::children::status(
-        std::process::Command::new(std::env::current_exe()?)
-            .arg("powder")
-            .arg(&base)
-            .stdin(std::process::Stdio::null())
-            .stdout(log.try_clone()?)
-            .stderr(log),
+        std::process::Command::new(std::env::current_exe()?).arg("powder").arg(&base).stdin(std::process::Stdio::null()).stdout(log.try_clone()?).stderr(log),
     )?;
     let wall = t0.elapsed().as_secs_f64();
     if !st.success() {
-        return Err(Failure::Check { name: "study".into(), message: format!("slm-couple powder {} failed (exit {}); its log: {}", base.display(), st.code().unwrap_or(-1), log_path.display()) });
+        return Err(Failure::Check {
+            name: "study".into(),
+            message: format!("slm-couple powder {} failed (exit {}); its log: {}", base.display(), st.code().unwrap_or(-1), log_path.display()),
+        });
     }
     let what = format!("slm-couple powder {}", base.display());
     Ok((base, Some((what, wall))))
@@ -346,26 +343,43 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
         match hit {
             Some((r, (_, e))) => format!(
                 "target {pct} %: {} (run {}) is the cheapest within it: error {:.3} % ({}) at most on {}, {:.1} core-seconds ({:.1} s wall)",
-                r.label, r.id, e, kind_of, target_metrics.join(", "), r.core_seconds, r.wall_seconds
+                r.label,
+                r.id,
+                e,
+                kind_of,
+                target_metrics.join(", "),
+                r.core_seconds,
+                r.wall_seconds
             ),
             None => {
                 let best = rows.iter().zip(&pts).filter(|(_, (_, e))| e.is_finite()).min_by(|a, b| a.1 .1.partial_cmp(&b.1 .1).unwrap());
                 match best {
-                    Some((r, (_, e))) => format!("target {pct} %: no run reaches it on {}; the best is {} at {:.3} % ({})", target_metrics.join(", "), r.label, e, kind_of),
+                    Some((r, (_, e))) => {
+                        format!("target {pct} %: no run reaches it on {}; the best is {} at {:.3} % ({})", target_metrics.join(", "), r.label, e, kind_of)
+                    }
                     None => {
                         // some target metrics have estimates and some none (e.g. a depth
                         // that does not converge monotonically): say which, and what the
                         // others reach, rather than nothing
-                        let (with, without): (Vec<&String>, Vec<&String>) = target_metrics.iter().partition(|m| rows.iter().any(|r| r.ok && error_of(r, m).is_some()));
+                        let (with, without): (Vec<&String>, Vec<&String>) =
+                            target_metrics.iter().partition(|m| rows.iter().any(|r| r.ok && error_of(r, m).is_some()));
                         if with.is_empty() {
-                            format!("target {pct} %: no run has an error estimate on {} (vary refine over >= 3 levels, or use a validation scene)", target_metrics.join(", "))
+                            format!(
+                                "target {pct} %: no run has an error estimate on {} (vary refine over >= 3 levels, or use a validation scene)",
+                                target_metrics.join(", ")
+                            )
                         } else {
                             let per: Vec<String> = with
                                 .iter()
                                 .map(|m| match rows.iter().find(|r| r.ok && error_of(r, m).is_some_and(|e| e <= pct)) {
                                     Some(r) => format!("{m}: {} ({:.3} %, {:.1} core-seconds)", r.label, error_of(r, m).unwrap(), r.core_seconds),
                                     None => {
-                                        let b = rows.iter().filter(|r| r.ok).filter_map(|r| error_of(r, m).map(|e| (r, e))).min_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+                                        let b = rows
+                                            .iter()
+                                            .filter(|r| r.ok)
+                                            .filter_map(|r| error_of(r, m).map(|e| (r, e)))
+                                            .min_by(|a, b| a.1.total_cmp(&b.1))
+                                            .unwrap();
                                         format!("{m}: no run (best {} at {:.3} %)", b.0.label, b.1)
                                     }
                                 })
@@ -377,7 +391,12 @@ pub fn analyse(case: &Path, kind: CaseKind, o: &StudyOptions, mut rows: Vec<Row>
                                     format!("{m}{}", note.map(|n| format!(" ({n})")).unwrap_or_default())
                                 })
                                 .collect();
-                            format!("target {pct} %: no error estimate on {}; the cheapest within it per metric: {} ({})", why.join(", "), per.join("; "), kind_of)
+                            format!(
+                                "target {pct} %: no error estimate on {}; the cheapest within it per metric: {} ({})",
+                                why.join(", "),
+                                per.join("; "),
+                                kind_of
+                            )
                         }
                     }
                 }
@@ -425,7 +444,11 @@ fn against_the_finest(o: &StudyOptions, rows: &mut [Row]) -> Option<String> {
     let value = |r: &Row| r.settings.get(key).and_then(|v| v.parse::<f64>().ok());
     let finest = rows.iter().filter(|r| r.ok && value(r).is_some()).min_by(|a, b| {
         let (x, y) = (value(a).unwrap(), value(b).unwrap());
-        if smaller { x.total_cmp(&y) } else { y.total_cmp(&x) }
+        if smaller {
+            x.total_cmp(&y)
+        } else {
+            y.total_cmp(&x)
+        }
     })?;
     let (id, label, reference) = (finest.id.clone(), finest.label.clone(), finest.metrics.clone());
     for r in rows.iter_mut().filter(|r| r.ok) {
@@ -473,14 +496,19 @@ mod tests {
     /// shape, docs/accuracy-cost.md: 2e-5 a cell short, 1e-5 the finest's pool).
     #[test]
     fn an_interval_study_is_judged_against_the_finest_interval() {
-        let o = StudyOptions { case: "c".into(), vary: vec!["couplingInterval=2e-5,1e-5,2.5e-6".into()], metric: vec![], target: Some(5.0), jobs: 1, out: None };
+        let o =
+            StudyOptions { case: "c".into(), vary: vec!["couplingInterval=2e-5,1e-5,2.5e-6".into()], metric: vec![], target: Some(5.0), jobs: 1, out: None };
         let run = |id: &str, dt: &str, cost: f64, l: f64, w: f64, d: f64| {
             let mut r = row(id, 1, cost, &[("melt_pool_length", l), ("melt_pool_width", w), ("melt_pool_depth", d)]);
             r.settings = [("couplingInterval".to_string(), dt.to_string())].into_iter().collect();
             r.label = format!("couplingInterval={dt}");
             r
         };
-        let rows = vec![run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362), run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354), run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351)];
+        let rows = vec![
+            run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362),
+            run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354),
+            run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351),
+        ];
         let st = analyse(Path::new("c"), CaseKind::Coupled, &o, rows, None);
         assert_eq!(st.finest.as_deref(), Some("run-03 (couplingInterval=2.5e-6)"));
         let r1 = st.rows.iter().find(|r| r.id == "run-01").unwrap();
@@ -499,7 +527,11 @@ mod tests {
             vary: vec!["couplingInterval=2e-5,1e-5,2.5e-6".into(), "constant/slmProperties:laser/power=150".into(), "system/controlDict:endTime=1.2e-4".into()],
             ..o2
         };
-        let rows3 = vec![run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362), run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354), run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351)];
+        let rows3 = vec![
+            run("run-01", "2e-5", 50.0, 100.0, 50.0, 0.362),
+            run("run-02", "1e-5", 60.0, 112.5, 62.5, 0.354),
+            run("run-03", "2.5e-6", 80.0, 112.5, 62.5, 0.351),
+        ];
         let st3 = analyse(Path::new("c"), CaseKind::Coupled, &o3, rows3, None);
         assert_eq!(st3.finest.as_deref(), Some("run-03 (couplingInterval=2.5e-6)"));
         assert!((st3.rows.iter().find(|r| r.id == "run-01").unwrap().finest_error_pct["melt_pool_width"] - 20.0).abs() < 1e-9);

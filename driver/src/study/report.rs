@@ -82,7 +82,11 @@ pub fn markdown(st: &Study) -> String {
         if g.convergence.is_empty() {
             continue;
         }
-        let which = if g.settings.is_empty() { String::new() } else { format!(" ({})", g.settings.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(", ")) };
+        let which = if g.settings.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", g.settings.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(", "))
+        };
         s += &format!("\nConvergence over refine{which}:\n\n| metric | levels | observed order | Richardson value | reference | Richardson vs reference % |\n| --- | --- | --- | --- | --- | --- |\n");
         for m in &st.metrics {
             let Some(c) = g.convergence.get(m) else { continue };
@@ -167,7 +171,14 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
     if series.is_empty() {
         // one line each: the whole sentence is wider than the picture
-        for (i, line) in ["no error to plot:", "vary refine over 3 or more levels, study a validation scene,", "or vary one interval or limit alone (keys with one value are fixed settings)"].iter().enumerate() {
+        for (i, line) in [
+            "no error to plot:",
+            "vary refine over 3 or more levels, study a validation scene,",
+            "or vary one interval or limit alone (keys with one value are fixed settings)",
+        ]
+        .iter()
+        .enumerate()
+        {
             root.draw(&Text::new(*line, (40, 260 + 30 * i as i32), ("sans-serif", 20)))?;
         }
         root.present()?;
@@ -191,13 +202,7 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
         .x_label_area_size(45)
         .y_label_area_size(70)
         .build_cartesian_2d((c0 / 1.5..c1 * 1.5).log_scale(), (e0 / 2.0..e1 * 2.0).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("core-seconds")
-        .y_desc("error (%)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 14))
-        .draw()?;
+    chart.configure_mesh().x_desc("core-seconds").y_desc("error (%)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
     let mut front: Vec<(f64, f64)> = st
         .rows
         .iter()
@@ -220,10 +225,19 @@ fn picture(st: &Study, out: &Path) -> Result<(), Box<dyn std::error::Error>> {
         let c = Palette99::pick(i).to_rgba();
         let mut p = pts.clone();
         p.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
-        chart.draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))?.label(m.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(p.clone(), c.stroke_width(2)))?
+            .label(m.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(p.iter().map(|q| Circle::new(*q, 4, c.filled())))?;
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).border_style(BLACK).background_style(WHITE).label_font(("sans-serif", 14)).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .label_font(("sans-serif", 14))
+        .draw()?;
     root.present()?;
     Ok(())
 }

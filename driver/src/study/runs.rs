@@ -153,13 +153,7 @@ fn run_coupled(case: &Path, dir: &Path, o: &mut Outcome) -> Result<(), Failure> 
     let exe = std::env::current_exe()?;
     let t0 = Instant::now();
     let status = crate::children::status(
-        Command::new(exe)
-            .arg("run")
-            .arg(case)
-            .args(["--quiet", "--overwrite"])
-            .stdin(Stdio::null())
-            .stdout(log.try_clone()?)
-            .stderr(log),
+        Command::new(exe).arg("run").arg(case).args(["--quiet", "--overwrite"]).stdin(Stdio::null()).stdout(log.try_clone()?).stderr(log),
     )?;
     o.wall = t0.elapsed().as_secs_f64();
     let summary = case.join("summary.json");
@@ -170,7 +164,10 @@ fn run_coupled(case: &Path, dir: &Path, o: &mut Outcome) -> Result<(), Failure> 
         let text = std::fs::read_to_string(&log_path).unwrap_or_default();
         let why: Vec<&str> = text.lines().filter(|l| l.contains("error")).collect();
         let why = if why.is_empty() { crate::solver::tail_text(&text, 5) } else { why.join(" | ") };
-        return Err(Failure::Check { name: "slm-couple run".into(), message: format!("exit {}: {} (log: {})", status.code().unwrap_or(-1), why.trim(), log_path.display()) });
+        return Err(Failure::Check {
+            name: "slm-couple run".into(),
+            message: format!("exit {}: {} (log: {})", status.code().unwrap_or(-1), why.trim(), log_path.display()),
+        });
     }
     Ok(())
 }
@@ -273,9 +270,11 @@ fn run_stand_alone(case: &Path, o: &mut Outcome, alone: bool) -> Result<(), Fail
     let slm = FoamDict::open(&env, &case.join("constant/slmProperties"))?;
     let mat = FoamDict::open(&env, &case.join("constant/materialProperties"))?;
     let metal = slm.value("metal")?.ok_or_else(|| Failure::output(&slm.path, "no entry 'metal'"))?;
-    let tm = mat
-        .scalar(&format!("{metal}/solidus"), "K")?
-        .ok_or_else(|| Failure::Entry { file: mat.path.clone(), entry: format!("{metal}/solidus"), message: "missing; the melt pool is bounded by it".into() })?;
+    let tm = mat.scalar(&format!("{metal}/solidus"), "K")?.ok_or_else(|| Failure::Entry {
+        file: mat.path.clone(),
+        entry: format!("{metal}/solidus"),
+        message: "missing; the melt pool is bounded by it".into(),
+    })?;
     let y_beam = slm.value("laser/path/start")?.and_then(|v| vector(&v)).map(|v| v[1]);
     // a plate under gas (a bare-plate copy of a coupled scene): the pool is measured below
     // the metal's surface, not the mesh top
@@ -324,7 +323,9 @@ fn eagar_tsai_scene(slm: &FoamDict, mat: &FoamDict, metal: &str) -> Result<Optio
     if slm.value("laser/path/type")?.as_deref() != Some("line") || num(slm, "laser/focus")?.unwrap_or(0.0) != 0.0 {
         return Ok(None);
     }
-    let (Some(p), Some(eta), Some(r), Some(v)) = (num(slm, "laser/power")?, num(slm, "laser/absorptivity")?, num(slm, "laser/radius")?, num(slm, "laser/path/speed")?) else {
+    let (Some(p), Some(eta), Some(r), Some(v)) =
+        (num(slm, "laser/power")?, num(slm, "laser/absorptivity")?, num(slm, "laser/radius")?, num(slm, "laser/path/speed")?)
+    else {
         return Ok(None);
     };
     let (Some(rho), Some(c), Some(k)) = (num(mat, &format!("{metal}/rho"))?, num(mat, &format!("{metal}/C"))?, num(mat, &format!("{metal}/k"))?) else {

@@ -3,15 +3,12 @@
 //! and 1e5 particles on 1 and 2 DEM ranks, driven by the stand-in driver of the DEM
 //! validations (`slm-couple dem-probe bench`), on the tutorials/bench/dem lattice.
 
-use crate::verify::benches::Bench;
 use crate::error::Failure;
+use crate::verify::benches::Bench;
 use crate::verify::harness::Scratch;
 
-pub const BENCHES: &[Bench] = &[Bench {
-    name: "dem-exchange",
-    about: "slm-dem gather + force scatter per round, 1e3/1e4/1e5 particles on 1 and 2 DEM ranks",
-    run: dem_exchange,
-}];
+pub const BENCHES: &[Bench] =
+    &[Bench { name: "dem-exchange", about: "slm-dem gather + force scatter per round, 1e3/1e4/1e5 particles on 1 and 2 DEM ranks", run: dem_exchange }];
 
 fn dem_exchange() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = Vec::new();

@@ -1,8 +1,8 @@
 //! The cost of one coupling exchange round (particles DEM -> driver -> CFD, forces
 //! CFD -> driver -> DEM) against the particle count, and the CPU the waiting programs use.
 
-use crate::verify::benches::Bench;
 use crate::error::Failure;
+use crate::verify::benches::Bench;
 use crate::verify::harness::{self, Scratch};
 
 pub const BENCHES: &[Bench] = &[Bench {
@@ -10,7 +10,6 @@ pub const BENCHES: &[Bench] = &[Bench {
     about: "one exchange round for 1,000 and 10,648 particles (fallingParticles mesh, bench/exchange DEM lattice)",
     run: exchange,
 }];
-
 
 fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
     let mut out = Vec::new();
@@ -43,9 +42,7 @@ fn exchange() -> Result<Vec<(String, f64, String)>, Failure> {
         out.push((format!("particles={n} cfd_painting_and_exchange_per_round"), cfd_coupling, "s".into()));
         out.push((format!("particles={n} exchange_round_total"), transfer + cfd_coupling, "s".into()));
         out.push((format!("particles={n} coupling_step_wall"), wall, "s".into()));
-        let cpu = |p: &str| -> f64 {
-            summary["programs"][p]["user_cpu_seconds"].as_array().map_or(0.0, |a| a.iter().filter_map(|v| v.as_f64()).sum())
-        };
+        let cpu = |p: &str| -> f64 { summary["programs"][p]["user_cpu_seconds"].as_array().map_or(0.0, |a| a.iter().filter_map(|v| v.as_f64()).sum()) };
         let run_wall = summary["wall_seconds"].as_f64().unwrap_or(1.0);
         for p in ["driver", "slmFoam", "slm-dem"] {
             out.push((format!("particles={n} user_cpu_{p}"), cpu(p), format!("s (run wall {run_wall:.2} s)")));

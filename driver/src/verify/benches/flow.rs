@@ -3,12 +3,12 @@
 //! term on; the hard cases against the plain ones. Time per step from the solvers' own
 //! ExecutionTime over a fixed number of fixed-size steps (2D drop, 64 x 64 cells).
 
-use crate::verify::benches::Bench;
 use crate::env::Environment;
 use crate::error::Failure;
+use crate::verify::benches::Bench;
 use crate::verify::harness::cases::grid2d::{drop_case, layer_case, Grid};
-use crate::verify::harness::logs::flow_lines;
 use crate::verify::harness::foam::set;
+use crate::verify::harness::logs::flow_lines;
 use std::path::Path;
 
 pub const BENCHES: &[Bench] = &[Bench {
@@ -26,7 +26,12 @@ fn per_step(exe: &Path, case: &Path) -> Result<(f64, usize), Failure> {
     let log = String::from_utf8_lossy(&out.stdout).to_string();
     std::fs::write(case.join(format!("log.{}", exe.file_name().unwrap().to_string_lossy())), &log)?;
     if !out.status.success() {
-        return Err(Failure::program(exe.display().to_string(), case, out.status, log.lines().rev().take(15).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join("\n")));
+        return Err(Failure::program(
+            exe.display().to_string(),
+            case,
+            out.status,
+            log.lines().rev().take(15).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join("\n"),
+        ));
     }
     let steps = log.lines().filter(|l| l.starts_with("Time = ")).count();
     let exec: f64 = log
@@ -75,17 +80,27 @@ fn flow() -> Result<Vec<(String, f64, String)>, Failure> {
         // every term on: T imposed 1850 .. 2150 K across the drop region
         let c = drop_case("oscillatingDrop", grid, 0.3e-3, 0.05)?;
         fixed_steps(&c.case, 1e-6)?;
-        std::fs::write(
-            c.case.join("0/T"),
-            std::fs::read_to_string(crate::verify::harness::tutorials()?.join("validation/marangoniLayer/0.orig/T"))?,
-        )?;
+        std::fs::write(c.case.join("0/T"), std::fs::read_to_string(crate::verify::harness::tutorials()?.join("validation/marangoniLayer/0.orig/T"))?)?;
         let tv: Vec<f64> = (0..grid.nx * grid.ny).map(|i| 1850.0 + 300.0 * ((i % grid.nx) as f64 / grid.nx as f64)).collect();
         crate::verify::harness::fields::write_field(&c.case, "T", &tv)?;
         for (e, v) in [
-            ("physics.buoyancy", "on"), ("physics.marangoni", "on"), ("physics.recoil", "on"), ("physics.darcy", "on"),
-            ("flow.curvature", "smoothedAlpha"), ("flow.curvatureSmoothing", "2"), ("flow.dSigmadT", "-2.6e-4"), ("flow.Tsolidus", "1878"), ("flow.Tliquidus", "1923"),
-            ("flow.Kc", "1e8"), ("flow.Ck", "1e-3"), ("flow.muSolidus", "1.41"), ("flow.muLiquidus", "0.005"),
-            ("flow.Lv", "4.7e6"), ("flow.molarMass", "0.0446"), ("flow.Tboil", "3133"), ("flow.p0", "101000"),
+            ("physics.buoyancy", "on"),
+            ("physics.marangoni", "on"),
+            ("physics.recoil", "on"),
+            ("physics.darcy", "on"),
+            ("flow.curvature", "smoothedAlpha"),
+            ("flow.curvatureSmoothing", "2"),
+            ("flow.dSigmadT", "-2.6e-4"),
+            ("flow.Tsolidus", "1878"),
+            ("flow.Tliquidus", "1923"),
+            ("flow.Kc", "1e8"),
+            ("flow.Ck", "1e-3"),
+            ("flow.muSolidus", "1.41"),
+            ("flow.muLiquidus", "0.005"),
+            ("flow.Lv", "4.7e6"),
+            ("flow.molarMass", "0.0446"),
+            ("flow.Tboil", "3133"),
+            ("flow.p0", "101000"),
         ] {
             set(&c.case, "constant/slmProperties", e, v)?;
         }

@@ -6,10 +6,10 @@
 //! Cost per cell per step = (wall(N2 steps) - wall(N1 steps)) / ((N2 - N1) cells): start-up
 //! (mesh, fields, column structure) cancels.
 
-use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::verify::harness::Scratch;
+use crate::verify::benches::Bench;
 use crate::verify::harness::foam::{prepare, run_slm_foam, set};
+use crate::verify::harness::Scratch;
 
 pub const BENCHES: &[Bench] = &[Bench {
     name: "heat",

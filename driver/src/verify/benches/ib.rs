@@ -24,12 +24,12 @@
 //!   per coupling step, default 1), SLM_IB_BED_CFD_PROCS (slmFoam ranks, default 1).
 //!   nside 22 at D/dx 4 is 110^3 = 1.33M cells (slmFoam peaks at 3.3 GB).
 
-use crate::verify::benches::Bench;
 use crate::error::Failure;
-use crate::verify::harness;
 use crate::liggghts_script::set_index_variable;
-use crate::verify::harness::params::{print_cost_table, CostRow};
+use crate::verify::benches::Bench;
+use crate::verify::harness;
 use crate::verify::harness::cases::settling_sphere::{check_mesh, track, Column, Sphere, D};
+use crate::verify::harness::params::{print_cost_table, CostRow};
 use std::time::Instant;
 
 pub const BENCHES: &[Bench] = &[
@@ -51,8 +51,7 @@ pub const BENCHES: &[Bench] = &[
 ];
 
 /// (name, rho_f, mu_f, u_max of the experiment)
-const CASES: &[(&str, f64, f64, f64)] =
-    &[("E1", 970.0, 0.373, 0.0360), ("E2", 965.0, 0.212, 0.0572), ("E4", 960.0, 0.058, 0.1222)];
+const CASES: &[(&str, f64, f64, f64)] = &[("E1", 970.0, 0.373, 0.0360), ("E2", 965.0, 0.212, 0.0572), ("E4", 960.0, 0.058, 0.1222)];
 
 fn env_list(name: &str, default: &str) -> Vec<String> {
     std::env::var(name).unwrap_or_else(|_| default.into()).split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()).collect()
@@ -107,10 +106,15 @@ fn settling() -> Result<Vec<(String, f64, String)>, Failure> {
                     .map(|r| (r.t, -r.v[2], r.z))
                     .fold((f64::NAN, f64::MIN, f64::NAN), |a, b| if b.1 > a.1 { b } else { a });
                 let at = |t: f64| rows.iter().min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs())).map_or(f64::NAN, |r| -r.v[2]);
-                let tag = format!("{n} D/dx={dpd} {mesh} cells={}x{}x{}={} dt={dt:e}s end={end}s", cells[0], cells[1], cells[2], cells[0] * cells[1] * cells[2]);
+                let tag =
+                    format!("{n} D/dx={dpd} {mesh} cells={}x{}x{}={} dt={dt:e}s end={end}s", cells[0], cells[1], cells[2], cells[0] * cells[1] * cells[2]);
                 let u_t: Vec<String> = [0.2, 0.4, 0.6, 0.8, 1.0, 1.2].iter().filter(|&&t| t <= end + 1e-9).map(|&t| format!("{:.4}", at(t))).collect();
                 out.push((format!("{tag} u(0.2,0.4,..s)"), at(0.2), format!("m/s: {}", u_t.join(" / "))));
-                out.push((format!("{tag} u_max"), u_max, format!("m/s (t >= {U_MAX_FROM} s; at t = {t_max:.3} s, z = {:.1} mm; experiment {u_ref})", 1e3 * z_max)));
+                out.push((
+                    format!("{tag} u_max"),
+                    u_max,
+                    format!("m/s (t >= {U_MAX_FROM} s; at t = {t_max:.3} s, z = {:.1} mm; experiment {u_ref})", 1e3 * z_max),
+                ));
                 out.push((format!("{tag} u_max_error"), 100.0 * (u_max - u_ref) / u_ref, "%".into()));
                 out.push((format!("{tag} cfd_cpu_per_step"), cpu, "s".into()));
                 out.push((format!("{tag} wall"), wall, "s".into()));
@@ -237,8 +241,11 @@ fn coupling_cost_resolved() -> Result<Vec<(String, f64, String)>, Failure> {
         let script = s.case.join("DEM/in.liggghts_run");
         let mut text = std::fs::read_to_string(&script)?;
         for (name, value) in [("nside", nside as f64), ("d", BED_D), ("a", a)] {
-            text = set_index_variable(&text, name, value)
-                .ok_or_else(|| Failure::Entry { file: script.clone(), entry: name.into(), message: "no 'variable NAME index' line".into() })?;
+            text = set_index_variable(&text, name, value).ok_or_else(|| Failure::Entry {
+                file: script.clone(),
+                entry: name.into(),
+                message: "no 'variable NAME index' line".into(),
+            })?;
         }
         std::fs::write(&script, text)?;
         let set = crate::verify::harness::foam::set_entry;

@@ -65,9 +65,7 @@ pub fn read_stage_tables(cfd: &Path) -> Result<Vec<StageTable>, Failure> {
         for line in text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
             let w: Vec<&str> = line.split_whitespace().collect();
             let num = |i: usize| -> Result<f64, Failure> {
-                w.get(i)
-                    .and_then(|v| v.parse().ok())
-                    .ok_or_else(|| Failure::output(&file, format!("line '{line}': expected 'stage wall_s cpu_s calls'")))
+                w.get(i).and_then(|v| v.parse().ok()).ok_or_else(|| Failure::output(&file, format!("line '{line}': expected 'stage wall_s cpu_s calls'")))
             };
             t.insert(w[0].to_string(), (num(1)?, num(2)?, num(3)?));
         }
@@ -158,19 +156,8 @@ fn run_at(bed: &Path, procs: usize, yields: bool, steps: usize) -> Result<Run, F
     Ok(Run { procs, yields, ranks, cfd_steps: sum("cfd_sub_steps"), cells, wall, dem_wall: sum("dem_wall"), load: (l0, l1) })
 }
 
-const STAGES: &[&str] = &[
-    "pressure",
-    "alpha",
-    "energy",
-    "laserColumns",
-    "momentum",
-    "ibProjection",
-    "painting",
-    "exchange",
-    "particleReductions",
-    "rest",
-    "mpi",
-];
+const STAGES: &[&str] =
+    &["pressure", "alpha", "energy", "laserColumns", "momentum", "ibProjection", "painting", "exchange", "particleReductions", "rest", "mpi"];
 
 fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
     let steps = std::env::var("SLM_SCALING_STEPS").ok().and_then(|v| v.parse().ok()).unwrap_or(2usize).max(1);
@@ -209,7 +196,11 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
         out.push((format!("{tag} dem_wall"), r.dem_wall, "s (the DEM's turns, one rank; not shrunk by CFD ranks)".into()));
         for rank in 0..r.ranks.len() {
             out.push((format!("{tag} rank={rank} busy_cpu"), r.busy(rank), "s (CPU outside driverWait, MPI included)".into()));
-            out.push((format!("{tag} rank={rank} mpi_cpu"), r.cpu(rank, "mpi"), "s (inside blocking MPI calls: communication and the wait for the other ranks)".into()));
+            out.push((
+                format!("{tag} rank={rank} mpi_cpu"),
+                r.cpu(rank, "mpi"),
+                "s (inside blocking MPI calls: communication and the wait for the other ranks)".into(),
+            ));
             out.push((format!("{tag} rank={rank} work_cpu"), r.work(rank), "s (busy less MPI)".into()));
         }
         let crit = r.critical();
@@ -241,7 +232,11 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
         let cn = r.critical() / r.cfd_steps.max(1.0);
         let tag = format!("run{}:cfd_procs={}{}_vs_run1", k + 1, r.procs, if r.yields { "y" } else { "" });
         let cm = r.critical_with_mpi() / r.cfd_steps.max(1.0);
-        out.push((format!("{tag} speedup_cpu_critical_path"), c1 / cn, format!("x (work CPU per CFD step, reference over max over ranks; ideal {:.0})", r.procs as f64 / r1.procs as f64)));
+        out.push((
+            format!("{tag} speedup_cpu_critical_path"),
+            c1 / cn,
+            format!("x (work CPU per CFD step, reference over max over ranks; ideal {:.0})", r.procs as f64 / r1.procs as f64),
+        ));
         out.push((format!("{tag} speedup_cpu_with_least_mpi"), c1 / cm, "x (the same with the smallest rank MPI CPU added: a lower bound)".into()));
         out.push((format!("{tag} parallel_efficiency"), 100.0 * c1 / cn * r1.procs as f64 / r.procs as f64, "% (of the work critical path)".into()));
         let b1 = r1.busy(0) / r1.cfd_steps.max(1.0);
@@ -252,12 +247,19 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
         out.push((
             format!("{tag} speedup_wall"),
             w1 / wn,
-            format!("x (busy wall per CFD step; meaningful on a quiet machine only: load {:.1}-{:.1} and {:.1}-{:.1})", r1.load.0, r1.load.1, r.load.0, r.load.1),
+            format!(
+                "x (busy wall per CFD step; meaningful on a quiet machine only: load {:.1}-{:.1} and {:.1}-{:.1})",
+                r1.load.0, r1.load.1, r.load.0, r.load.1
+            ),
         ));
         for st in ["laserColumns", "particleReductions", "exchange"] {
             let a = r1.stage_max(st) / r1.cfd_steps.max(1.0);
             let b = r.stage_max(st) / r.cfd_steps.max(1.0);
-            out.push((format!("{tag} stage={st} cost_ratio"), if a > 0.0 { b / a } else { f64::NAN }, format!("(per CFD step: {a:.3e} s at {} rank(s), {b:.3e} s at {}; ideal {:.2})", r1.procs, r.procs, r1.procs as f64 / r.procs as f64)));
+            out.push((
+                format!("{tag} stage={st} cost_ratio"),
+                if a > 0.0 { b / a } else { f64::NAN },
+                format!("(per CFD step: {a:.3e} s at {} rank(s), {b:.3e} s at {}; ideal {:.2})", r1.procs, r.procs, r1.procs as f64 / r.procs as f64),
+            ));
         }
     }
     Ok(out)

@@ -53,11 +53,7 @@ pub fn read_list(path: &Path) -> Result<Vec<f64>, Failure> {
     }
     let open = rest.find('(').ok_or_else(bad)?;
     let close = rest.find(")\n;").or_else(|| rest.find(")\r\n;")).ok_or_else(bad)?;
-    Ok(rest[open + 1..close]
-        .split(|c: char| c.is_whitespace() || c == '(' || c == ')')
-        .filter(|t| !t.is_empty())
-        .filter_map(|t| t.parse().ok())
-        .collect())
+    Ok(rest[open + 1..close].split(|c: char| c.is_whitespace() || c == '(' || c == ')').filter(|t| !t.is_empty()).filter_map(|t| t.parse().ok()).collect())
 }
 
 /// Time folders of a serial case, sorted, with their times.

@@ -2,8 +2,8 @@
 //! (blockMesh, setFields, decomposePar), and slmFoam run stand-alone (no DEM).
 
 use crate::env::Environment;
-use crate::verify::harness::tutorials;
 use crate::error::Failure;
+use crate::verify::harness::tutorials;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -14,9 +14,7 @@ pub fn material_library() -> Result<PathBuf, Failure> {
 }
 
 pub fn slm_foam_exe(env: &Environment) -> Result<PathBuf, Failure> {
-    env.slm_foam
-        .clone()
-        .ok_or_else(|| Failure::Environment("slmFoam not found (build it: scripts/setup-openfoam.sh)".into()))
+    env.slm_foam.clone().ok_or_else(|| Failure::Environment("slmFoam not found (build it: scripts/setup-openfoam.sh)".into()))
 }
 
 /// Set an entry of a case file with foamDictionary.
@@ -83,11 +81,7 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
         });
     }
     let env = crate::env::Environment::discover();
-    let out = env
-        .foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/")))
-        .args(["-entry", entry, "-set", value])
-        .arg(file)
-        .output()?;
+    let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
     if !out.status.success() {
         return Err(Failure::Entry {
             file: file.to_path_buf(),

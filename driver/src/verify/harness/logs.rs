@@ -9,12 +9,7 @@ use std::collections::HashMap;
 pub fn flow_lines(log: &str) -> Vec<HashMap<String, f64>> {
     log.lines()
         .filter_map(|l| l.strip_prefix("slmFlow: "))
-        .map(|l| {
-            l.split_whitespace()
-                .filter_map(|kv| kv.split_once('='))
-                .map(|(k, v)| (k.to_string(), v.parse::<f64>().unwrap_or(f64::NAN)))
-                .collect()
-        })
+        .map(|l| l.split_whitespace().filter_map(|kv| kv.split_once('=')).map(|(k, v)| (k.to_string(), v.parse::<f64>().unwrap_or(f64::NAN))).collect())
         .collect()
 }
 
@@ -50,6 +45,11 @@ pub fn stability(name: &str, label: &str, log: &str, b: &Bounds, wall: f64) -> V
         // max T under the documented bound: value = max(0, maxT - bound) in K
         fig(format!("{label} max_T_over_bound({tmax:.1} K, bound {} K)", b.t_max), (tmax - b.t_max).max(0.0), 0.0, 0.0),
         // smallest dt above the floor: value = steps held at the floor
-        fig(format!("{label} steps_at_dt_floor(min dt {dtmin:.3e} s, floor {:.1e} s)", b.dt_floor), if dtmin >= b.dt_floor { floored } else { f64::max(floored, 1.0) }, 0.0, 0.0),
+        fig(
+            format!("{label} steps_at_dt_floor(min dt {dtmin:.3e} s, floor {:.1e} s)", b.dt_floor),
+            if dtmin >= b.dt_floor { floored } else { f64::max(floored, 1.0) },
+            0.0,
+            0.0,
+        ),
     ]
 }

@@ -91,14 +91,9 @@ impl Values {
         }
         let mut set = Vec::new();
         for s in sets {
-            let (k, v) = s
-                .split_once('=')
-                .ok_or_else(|| bad(validation, s, format!("expected KEY=VALUE; the keys are {}", valid())))?;
+            let (k, v) = s.split_once('=').ok_or_else(|| bad(validation, s, format!("expected KEY=VALUE; the keys are {}", valid())))?;
             let (k, v) = (k.trim(), v.trim());
-            let p = params
-                .iter()
-                .find(|p| p.key == k)
-                .ok_or_else(|| bad(validation, k, format!("unknown key; the keys of {validation} are {}", valid())))?;
+            let p = params.iter().find(|p| p.key == k).ok_or_else(|| bad(validation, k, format!("unknown key; the keys of {validation} are {}", valid())))?;
             p.check(v).map_err(|e| bad(validation, k, e))?;
             if set.contains(&p.key) {
                 return Err(bad(validation, k, "set twice".into()));
@@ -186,13 +181,7 @@ pub fn print_cost_table(validation: &str, rows: &[CostRow]) {
     println!("| mesh | cells | {} | wall (s) |", names.iter().map(|n| format!("{n} error (%)")).collect::<Vec<_>>().join(" | "));
     println!("|{}", " --- |".repeat(names.len() + 3));
     for r in rows {
-        println!(
-            "| {} | {} | {} | {:.1} |",
-            r.mesh,
-            r.cells,
-            r.errors.iter().map(|e| format!("{:.2}", e.1)).collect::<Vec<_>>().join(" | "),
-            r.wall
-        );
+        println!("| {} | {} | {} | {:.1} |", r.mesh, r.cells, r.errors.iter().map(|e| format!("{:.2}", e.1)).collect::<Vec<_>>().join(" | "), r.wall);
     }
 }
 

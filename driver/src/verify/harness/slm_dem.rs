@@ -27,11 +27,6 @@ pub fn probe_n(kind: &str, case: &Path, np: i32, n: Option<i64>) -> Result<Value
     let line = so.lines().rev().find_map(|l| l.strip_prefix("PROBE "));
     match (out.status.success(), line) {
         (true, Some(l)) => serde_json::from_str(l).map_err(|e| Failure::check(&format!("dem-probe {kind}"), format!("its PROBE line: {e}"))),
-        _ => Err(Failure::program(
-            format!("dem-probe {kind} ({np} rank(s))"),
-            case,
-            out.status,
-            format!("{so}{}", String::from_utf8_lossy(&out.stderr)),
-        )),
+        _ => Err(Failure::program(format!("dem-probe {kind} ({np} rank(s))"), case, out.status, format!("{so}{}", String::from_utf8_lossy(&out.stderr)))),
     }
 }

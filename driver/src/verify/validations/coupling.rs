@@ -25,9 +25,7 @@ fn particle_cells(_quick: bool) -> Result<Vec<Figure>, Failure> {
     let s = Scratch::of("fallingParticles")?;
     let (summary, _) = harness::run_case(&s.case, &[])?;
     let centres = harness::fields::cell_centres(&s.case.join("CFD"))?;
-    let parts = summary["last_exchange"]["particles"]
-        .as_array()
-        .ok_or_else(|| Failure::output(&s.case.join("summary.json"), "no last_exchange"))?;
+    let parts = summary["last_exchange"]["particles"].as_array().ok_or_else(|| Failure::output(&s.case.join("summary.json"), "no last_exchange"))?;
     let (mut got, mut want, mut vol, mut vol_ref) = (0i64, 0i64, 0.0, 0.0);
     for p in parts {
         let x: Vec<f64> = p["x"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
@@ -35,10 +33,7 @@ fn particle_cells(_quick: bool) -> Result<Vec<Figure>, Failure> {
         got += p["n_cells"].as_i64().unwrap();
         vol += p["solid_volume"].as_f64().unwrap();
         vol_ref += 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-        want += centres
-            .iter()
-            .filter(|c| (c[0] - x[0]).powi(2) + (c[1] - x[1]).powi(2) + (c[2] - x[2]).powi(2) < r * r)
-            .count() as i64;
+        want += centres.iter().filter(|c| (c[0] - x[0]).powi(2) + (c[1] - x[1]).powi(2) + (c[2] - x[2]).powi(2) < r * r).count() as i64;
     }
     let wall = t0.elapsed().as_secs_f64();
     Ok(vec![

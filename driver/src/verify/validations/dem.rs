@@ -22,16 +22,8 @@ pub const VALIDATIONS: &[Validation] = &[
         about: "slm-dem: free fall against z0 - g t^2/2, wall bounce against the set restitution, a force set through the protocol gives F/m",
         run: motion,
     },
-    Validation {
-        name: "dem-delete",
-        about: "slm-dem: deleting k of N particles (on both of 2 ranks) leaves N-k with ids and states unchanged",
-        run: delete,
-    },
-    Validation {
-        name: "dem-gather",
-        about: "slm-dem: the 2-rank gather of a colliding cloud equals the 1-rank gather",
-        run: gather,
-    },
+    Validation { name: "dem-delete", about: "slm-dem: deleting k of N particles (on both of 2 ranks) leaves N-k with ids and states unchanged", run: delete },
+    Validation { name: "dem-gather", about: "slm-dem: the 2-rank gather of a colliding cloud equals the 1-rank gather", run: gather },
     Validation {
         name: "dem-bed",
         about: "slm-couple powder: settled bed's interior packing fraction in [0.50, 0.64], mean diameter within 5 % of the PSD table",
@@ -153,10 +145,8 @@ impl Child {
     fn spawn(case: &Path, np: i32, vars: &[(&str, String)]) -> Result<Child, String> {
         let env = crate::env::Environment::discover();
         let exe = env.slm_dem.ok_or("slm-dem is not built")?;
-        let mut args: Vec<String> = ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")]
-            .iter()
-            .map(|s| s.to_string())
-            .collect();
+        let mut args: Vec<String> =
+            ["--case", &case.to_string_lossy(), "--script", "in.liggghts_run", "--log", &format!("log.probe{np}")].iter().map(|s| s.to_string()).collect();
         for (k, v) in vars {
             args.extend(["--var".to_string(), k.to_string(), v.clone()]);
         }
@@ -269,9 +259,7 @@ fn probe_delete(c: &Child) -> Result<Value, String> {
 }
 
 fn probe_gather(c: &Child) -> Result<Value, String> {
-    let row = |p: &[slm_particle]| -> Vec<Value> {
-        p.iter().map(|q| json!([q.id, q.x[0], q.x[1], q.x[2], q.v[0], q.v[1], q.v[2], q.radius])).collect()
-    };
+    let row = |p: &[slm_particle]| -> Vec<Value> { p.iter().map(|q| json!([q.id, q.x[0], q.x[1], q.x[2], q.v[0], q.v[1], q.v[2], q.radius])).collect() };
     let (p0, _) = c.advance(0, 0)?;
     let (p1, _) = c.advance(1, 2000)?;
     Ok(json!({ "initial": row(&p0), "after_2000_steps": row(&p1) }))
@@ -281,8 +269,7 @@ fn probe_gather(c: &Child) -> Result<Value, String> {
 /// every particle (applied by slm-dem before it serves the next ADVANCE).
 fn probe_bench(c: &Child, rounds: usize) -> Result<Value, String> {
     let (p, _) = c.advance(0, 0)?;
-    let forces: Vec<slm_particle_force> =
-        p.iter().map(|q| slm_particle_force { id: q.id, force: [1e-12, 0.0, 0.0], ..Default::default() }).collect();
+    let forces: Vec<slm_particle_force> = p.iter().map(|q| slm_particle_force { id: q.id, force: [1e-12, 0.0, 0.0], ..Default::default() }).collect();
     let n_forces = forces.len();
     let forces = Message::Forces(forces);
     c.send(Stamp::step(0), &forces);
@@ -318,7 +305,14 @@ pub fn probe_main(kind: &str, case: &Path, np: i32, n: Option<i64>) -> i32 {
             "motion" => probe_motion(&c)?,
             "delete" => probe_delete(&c)?,
             "gather" => probe_gather(&c)?,
-            "bench" => probe_bench(&c, match n.unwrap_or(1000) { n if n <= 2000 => 50, n if n <= 20000 => 20, _ => 5 })?,
+            "bench" => probe_bench(
+                &c,
+                match n.unwrap_or(1000) {
+                    n if n <= 2000 => 50,
+                    n if n <= 20000 => 20,
+                    _ => 5,
+                },
+            )?,
             other => return Err(format!("unknown probe '{other}'")),
         };
         c.stop()?;

@@ -80,8 +80,7 @@ const fn drop_params(r_dx: Param, nu_d: &'static str) -> [Param; 6] {
 
 /// The keys of the 2D drops (`validate static-drop|oscillating-drop --set`): resolution and
 /// the two fluids; the drop radius (0.3 mm) and the 1 mm box stay.
-pub const STATIC_DROP_PARAMS: &[Param] =
-    &drop_params(Param::new("R/dx", "12", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)"), "1e-6");
+pub const STATIC_DROP_PARAMS: &[Param] = &drop_params(Param::new("R/dx", "12", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)"), "1e-6");
 
 pub const OSCILLATING_DROP_PARAMS: &[Param] =
     &drop_params(Param::new("R/dx", "38.4", "1", ParamKind::Positive, "cells per drop radius (box 1 mm, R 0.3 mm)").quick("19.2"), "1e-5");
@@ -119,7 +118,11 @@ fn set_fluids(case: &Path, p: &Values) -> Result<(), Failure> {
 /// " key=value ..." of the set keys for the figure lines, empty without any.
 fn set_tag(p: &Values) -> String {
     let t = p.set_text();
-    if t.is_empty() { t } else { format!(" {t}") }
+    if t.is_empty() {
+        t
+    } else {
+        format!(" {t}")
+    }
 }
 
 fn static_drop(quick: bool) -> Result<Vec<Figure>, Failure> {
@@ -162,7 +165,14 @@ fn static_drop_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let late = u[3 * n / 4..].iter().cloned().fold(0.0, f64::max);
     let mu = p.num("rho_d") * p.num("nu_d");
     let tag = set_tag(p);
-    let fig = |metric: &str, value: f64, reference: f64, tol: f64| Figure { name: "static-drop".into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall };
+    let fig = |metric: &str, value: f64, reference: f64, tol: f64| Figure {
+        name: "static-drop".into(),
+        metric: metric.into(),
+        value,
+        reference,
+        tolerance_pct: tol,
+        wall,
+    };
     let mut v = vec![
         fig(&format!("pressure_jump_2d_cylinder(sigma/R, R/dx {:.1}{tag})", r / grid.d), jump, sigma / r, 5.0),
         // capillary number of the spurious currents mu u / sigma: absolute tolerance 1e-2
@@ -191,10 +201,14 @@ fn drop_period(case: &Path, grid: Grid) -> Result<(f64, usize), Failure> {
             sy += ac * y;
         }
         let (xc, yc) = (sx / s, sy / s);
-        let d: f64 = a.iter().enumerate().map(|(c, ac)| {
-            let (x, y) = grid.centre(c);
-            ac * ((x - xc).powi(2) - (y - yc).powi(2))
-        }).sum();
+        let d: f64 = a
+            .iter()
+            .enumerate()
+            .map(|(c, ac)| {
+                let (x, y) = grid.centre(c);
+                ac * ((x - xc).powi(2) - (y - yc).powi(2))
+            })
+            .sum();
         t.push(ti);
         m.push(d);
     }
@@ -353,12 +367,7 @@ fn darcy_still(quick: bool) -> Result<Vec<Figure>, Failure> {
     // 1000 K .. 1200 K, all below the solidus 1878 K; the Marangoni stress is still there
     let s = layer_case("darcyStill", grid, h, 1000.0, 1e5)?;
     let (log, u, a) = run_layer(&s.case, grid, if quick { 1e-3 } else { 2e-3 })?;
-    let umax = u
-        .iter()
-        .zip(&a)
-        .filter(|(_, ac)| **ac > 0.5)
-        .map(|(uc, _)| (uc[0] * uc[0] + uc[1] * uc[1] + uc[2] * uc[2]).sqrt())
-        .fold(0.0, f64::max);
+    let umax = u.iter().zip(&a).filter(|(_, ac)| **ac > 0.5).map(|(uc, _)| (uc[0] * uc[0] + uc[1] * uc[1] + uc[2] * uc[2]).sqrt()).fold(0.0, f64::max);
     let wall = t0.elapsed().as_secs_f64();
     let mut v = vec![Figure {
         name: "darcy-still".into(),

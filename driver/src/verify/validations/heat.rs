@@ -77,7 +77,8 @@ fn energy(_quick: bool) -> Result<Vec<Figure>, Failure> {
 
     let laser: Vec<&str> = log.lines().filter(|l| l.starts_with("Laser: on")).collect();
     let first = laser.first().ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no 'Laser: on' line"))?;
-    let absorbed = after(first, "absorbed").ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), format!("cannot read the absorbed power from '{first}'")))?;
+    let absorbed =
+        after(first, "absorbed").ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), format!("cannot read the absorbed power from '{first}'")))?;
     let incident = after(first, "incident").unwrap_or(f64::NAN);
 
     let last = log
@@ -103,11 +104,7 @@ fn energy(_quick: bool) -> Result<Vec<Figure>, Failure> {
     set(&s2.case, "system/controlDict", "endTime", "2e-5")?;
     prepare(&s2.case, 2)?;
     let (log2, _) = run_slm_foam(&s2.case, 2, &[])?;
-    let absorbed2 = log2
-        .lines()
-        .find(|l| l.starts_with("Laser: on"))
-        .and_then(|l| after(l, "absorbed"))
-        .unwrap_or(f64::NAN);
+    let absorbed2 = log2.lines().find(|l| l.starts_with("Laser: on")).and_then(|l| after(l, "absorbed")).unwrap_or(f64::NAN);
     let wall2 = t1.elapsed().as_secs_f64();
 
     Ok(vec![
@@ -119,14 +116,7 @@ fn energy(_quick: bool) -> Result<Vec<Figure>, Failure> {
             tolerance_pct: 0.1,
             wall: wall1,
         },
-        Figure {
-            name: "energy".into(),
-            metric: "incident_power(W)".into(),
-            value: incident,
-            reference: eta * p * inside,
-            tolerance_pct: 0.1,
-            wall: wall1,
-        },
+        Figure { name: "energy".into(), metric: "incident_power(W)".into(), value: incident, reference: eta * p * inside, tolerance_pct: 0.1, wall: wall1 },
         Figure {
             name: "energy".into(),
             metric: "ledger_error_pct(absolute)".into(),
@@ -353,13 +343,7 @@ impl EagarTsai {
         // behind the start: the beam's flux beyond 2 R = 4 sigma is exp(-8) of its peak,
         // so the wall at x = 0 gets none of it directly
         let x_start = 4.0 * self.sigma;
-        EagarTsaiDomain {
-            x_start,
-            track,
-            xlen: up(x_start + track + steady.front + ahead),
-            ylen: up(hw + side),
-            zlen: up(steady.depth + bottom),
-        }
+        EagarTsaiDomain { x_start, track, xlen: up(x_start + track + steady.front + ahead), ylen: up(hw + side), zlen: up(steady.depth + bottom) }
     }
 }
 
@@ -500,7 +484,10 @@ fn eagar_tsai_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let dom = et.domain(tm, factors[0] * dx);
     let (w_ref, d_ref, l_ref) = et.pool(tm);
     if w_ref < 4.0 * factors[0] * dx {
-        return Err(p.refuse("dx", format!("the reference pool is {:.1} um wide: the coarsest mesh ({:.1} um) needs at least 4 cells across it", w_ref * 1e6, factors[0] * dx * 1e6)));
+        return Err(p.refuse(
+            "dx",
+            format!("the reference pool is {:.1} um wide: the coarsest mesh ({:.1} um) needs at least 4 cells across it", w_ref * 1e6, factors[0] * dx * 1e6),
+        ));
     }
     let wall_ref = t0.elapsed().as_secs_f64();
     println!(
@@ -563,16 +550,11 @@ fn eagar_tsai_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
         });
     }
     // the error (sum over width, depth, length) must fall from mesh to mesh
-    let total = |r: &PoolRun| {
-        (r.width - w_ref).abs() / w_ref + (r.depth - d_ref).abs() / d_ref + (r.length - l_ref).abs() / l_ref
-    };
+    let total = |r: &PoolRun| (r.width - w_ref).abs() / w_ref + (r.depth - d_ref).abs() / d_ref + (r.length - l_ref).abs() / l_ref;
     let falling = runs.windows(2).all(|w| total(&w[1]) < total(&w[0]));
     figs.push(Figure {
         name: "eagar-tsai".into(),
-        metric: format!(
-            "error_falls_over_meshes({})",
-            runs.iter().map(|r| format!("{:.2}%", 100.0 * total(r) / 3.0)).collect::<Vec<_>>().join(">")
-        ),
+        metric: format!("error_falls_over_meshes({})", runs.iter().map(|r| format!("{:.2}%", 100.0 * total(r) / 3.0)).collect::<Vec<_>>().join(">")),
         value: if falling { 1.0 } else { 0.0 },
         reference: 1.0,
         tolerance_pct: 0.0,
@@ -649,7 +631,9 @@ fn stefan_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     set(&s.case, "system/controlDict", "endTime", &format!("{t_end:e}"))?;
     set(&s.case, "system/controlDict", "writeInterval", &format!("{t_end:e}"))?;
     let mp = "constant/materialProperties";
-    for (e, v) in [("rho", rho), ("C", c), ("k", k), ("latentHeatFusion", l), ("solidus", tm - half), ("liquidus", tm + half), ("boiling", (2.0 * tw).max(1000.0))] {
+    for (e, v) in
+        [("rho", rho), ("C", c), ("k", k), ("latentHeatFusion", l), ("solidus", tm - half), ("liquidus", tm + half), ("boiling", (2.0 * tw).max(1000.0))]
+    {
         set(&s.case, mp, &format!("pcm/{e}"), &format!("{v:e}"))?;
     }
     set(&s.case, "constant/slmProperties", "initialTemperature", &format!("{:e}", tm - half))?;
@@ -664,7 +648,11 @@ fn stefan_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let tag = p.set_text();
     Ok(vec![Figure {
         name: "stefan".into(),
-        metric: format!("front_at_{t_end}s(m) St={st:.4} lambda={lambda:.4} cells={n} dt={dt:.4}s length={:.4}m{}{tag}", len, if tag.is_empty() { "" } else { " " }),
+        metric: format!(
+            "front_at_{t_end}s(m) St={st:.4} lambda={lambda:.4} cells={n} dt={dt:.4}s length={:.4}m{}{tag}",
+            len,
+            if tag.is_empty() { "" } else { " " }
+        ),
         value: front,
         reference: s_ref,
         tolerance_pct: 3.0,

@@ -102,10 +102,7 @@ pub fn run(names: &[String], quick: bool, sets: &[String]) -> Result<(), Failure
             return Err(bad(format!("--set needs exactly one validation name, got {}", names.len())));
         };
         let p = parameterised().into_iter().find(|q| q.name == n).ok_or_else(|| {
-            bad(format!(
-                "validation {n} takes no parameters; these do: {}",
-                parameterised().iter().map(|q| q.name).collect::<Vec<_>>().join(", ")
-            ))
+            bad(format!("validation {n} takes no parameters; these do: {}", parameterised().iter().map(|q| q.name).collect::<Vec<_>>().join(", ")))
         })?;
         let v = Values::parse(p.name, p.params, sets, quick)?;
         Some((p, v))
@@ -133,4 +130,3 @@ pub fn run(names: &[String], quick: bool, sets: &[String]) -> Result<(), Failure
         Err(Failure::OutsideTolerance { figures: failed })
     }
 }
-

@@ -153,14 +153,7 @@ pub struct Run {
 
 /// The entries of the bare plate's constant/slmProperties that make its scene (material,
 /// latent heat, surface losses), copied into the conduction-only run.
-pub const SCENE: &[&str] = &[
-    "metal",
-    "physics/latentHeat",
-    "physics/convection",
-    "physics/radiation",
-    "physics/evaporation",
-    "surfaceLosses",
-];
+pub const SCENE: &[&str] = &["metal", "physics/latentHeat", "physics/convection", "physics/radiation", "physics/evaporation", "surfaceLosses"];
 
 /// (absorbed, VoF) of the last cumulative energy ledger line (J).
 pub fn ledger(log: &str) -> (f64, f64) {
@@ -258,17 +251,17 @@ pub fn run_with(kind: Kind, power: f64, sz: Size, extra: &[(&str, &str)]) -> Res
     let field = Field { nx, ny, nz, nzm, dx: sz.dx, t, alpha };
     let (width, depth, ix) = field.pool();
     // largest T of any step (TEqn: ... T min/max lo hi K)
-    let max_t = log
-        .lines()
-        .filter_map(|l| l.strip_prefix("TEqn: ")?.split("T min/max ").nth(1)?.split_whitespace().nth(1)?.parse::<f64>().ok())
-        .fold(0.0, f64::max);
+    let max_t =
+        log.lines().filter_map(|l| l.strip_prefix("TEqn: ")?.split("T min/max ").nth(1)?.split_whitespace().nth(1)?.parse::<f64>().ok()).fold(0.0, f64::max);
     let l = flow_lines(&log);
     let last = |k: &str| l.last().and_then(|m| m.get(k).copied()).unwrap_or(0.0) as u64;
     let (clipped, floored) = (last("marangoniClipped"), last("sigmaFloored"));
     // cells the enthalpy transport held at its neighbours' bounds (slmFoam limit lines)
     let bounded: u64 = log
         .lines()
-        .filter_map(|l| l.strip_prefix("slmFoam limit: enthalpy transport held T at its neighbours' bounds in ")?.split_whitespace().next()?.parse::<u64>().ok())
+        .filter_map(|l| {
+            l.strip_prefix("slmFoam limit: enthalpy transport held T at its neighbours' bounds in ")?.split_whitespace().next()?.parse::<u64>().ok()
+        })
         .sum();
     let max_u = l.iter().filter_map(|m| m.get("maxU").copied()).fold(0.0, f64::max);
     let nsteps = if kind == Kind::FlowOn { l.len() } else { steps };

@@ -2,8 +2,8 @@
 //! fluid, coupled through slm-dem): its mesh, fluid, sphere and run set per run, and its
 //! particles.csv track read back.
 
-use crate::liggghts_script::set_index_variable;
 use crate::error::Failure;
+use crate::liggghts_script::set_index_variable;
 use crate::verify::harness::foam::{set_entry, set_macro};
 use crate::verify::harness::Scratch;
 use std::path::Path;
@@ -146,8 +146,11 @@ impl Sphere {
             ("integrate", if self.integrate { 1.0 } else { 0.0 }),
         ];
         for (name, value) in vars {
-            text = set_index_variable(&text, name, value)
-                .ok_or_else(|| Failure::Entry { file: script.clone(), entry: name.into(), message: "no 'variable NAME index' line".into() })?;
+            text = set_index_variable(&text, name, value).ok_or_else(|| Failure::Entry {
+                file: script.clone(),
+                entry: name.into(),
+                message: "no 'variable NAME index' line".into(),
+            })?;
         }
         std::fs::write(&script, text)?;
         Ok(s)

@@ -9,8 +9,8 @@
 
 use crate::error::Failure;
 use crate::verify::harness::foam::set_entry;
-use crate::verify::harness::{self, fields, Figure, Scratch};
 use crate::verify::harness::params::{Kind, Param, Values};
+use crate::verify::harness::{self, fields, Figure, Scratch};
 use crate::verify::validations::{Parameterised, Validation};
 use std::path::Path;
 use std::time::Instant;
@@ -210,12 +210,8 @@ pub fn cap_contact_angle_deg(r: f64, rd: f64, d: f64) -> f64 {
 /// outside its surface, where the painting and the contact cells blur alpha1).
 fn drop_angle(dir: &Path, c: &[[f64; 3]], xp: [f64; 3], r: f64, dx: f64) -> Result<Option<f64>, Failure> {
     let a = fields::read_scalar_in(dir, "alpha.metal", c.len())?;
-    let pts: Vec<[f64; 3]> = c
-        .iter()
-        .zip(&a)
-        .filter(|(x, &al)| al > 0.1 && al < 0.9 && norm([x[0] - xp[0], x[1] - xp[1], x[2] - xp[2]]) > r + 1.5 * dx)
-        .map(|(x, _)| *x)
-        .collect();
+    let pts: Vec<[f64; 3]> =
+        c.iter().zip(&a).filter(|(x, &al)| al > 0.1 && al < 0.9 && norm([x[0] - xp[0], x[1] - xp[1], x[2] - xp[2]]) > r + 1.5 * dx).map(|(x, _)| *x).collect();
     Ok(fit_sphere(&pts).map(|(cd, rd)| {
         let d = norm([cd[0] - xp[0], cd[1] - xp[1], cd[2] - xp[2]]);
         cap_contact_angle_deg(r, rd, d)
@@ -239,7 +235,11 @@ fn melt_motion_without_momentum(case: &Path, m_d: f64) -> Result<Option<f64>, Fa
     };
     let (mut t_prev, mut c0, mut int_p, mut worst) = (0.0, None, [0.0; 3], None::<f64>);
     for line in log.lines().filter(|l| l.starts_with("IB surface budget: t= ")) {
-        let t: f64 = line["IB surface budget: t= ".len()..].split_whitespace().next().and_then(|x| x.parse().ok()).ok_or_else(|| Failure::output(&file, "IB surface budget line without a time"))?;
+        let t: f64 = line["IB surface budget: t= ".len()..]
+            .split_whitespace()
+            .next()
+            .and_then(|x| x.parse().ok())
+            .ok_or_else(|| Failure::output(&file, "IB surface budget line without a time"))?;
         let (Some(pm), Some(pg), Some(c)) = (vec_after(line, "P melt="), vec_after(line, "ghost="), vec_after(line, "melt centre=")) else {
             return Err(Failure::output(&file, format!("IB surface budget line not understood: {line}")));
         };
@@ -392,7 +392,8 @@ fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
             angles.push((*t, th));
         }
     }
-    let without = melt_motion_without_momentum(&s.case, m_d)?.ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no IB surface budget lines (ibMomentumLog yes in CFD/constant/couplingProperties)"))?;
+    let without = melt_motion_without_momentum(&s.case, m_d)?
+        .ok_or_else(|| Failure::output(&s.case.join("log.slmFoam"), "no IB surface budget lines (ibMomentumLog yes in CFD/constant/couplingProperties)"))?;
     let (theta, spread, n_avg, series) = angle_course(&angles, t_avg);
     let first = angles.first().map_or(f64::NAN, |a| a.1);
     // The angle as set up: drop R_d 12 um centred 24.5 um from the particle's centre
@@ -422,14 +423,7 @@ fn melt_wets_particle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
             1.0,
             wall,
         ),
-        fig(
-            "melt-wets-particle",
-            "particle_displacement_beyond_the_melt_momentum_over_R(|dx_p + m_d/m_p dx_d|, bound 0.01)",
-            beyond / r,
-            0.0,
-            0.01,
-            wall,
-        ),
+        fig("melt-wets-particle", "particle_displacement_beyond_the_melt_momentum_over_R(|dx_p + m_d/m_p dx_d|, bound 0.01)", beyond / r, 0.0, 0.01, wall),
         fig(
             "melt-wets-particle",
             format!("particle_displacement_over_R(info: the free particle pulled in; tracked to {t_last:.1e}s)"),
@@ -471,7 +465,10 @@ fn wall_contact_angle_with(_quick: bool, p: &Values) -> Result<Vec<Figure>, Fail
     // above the 1.5 cells the fit leaves out) and the fit is ill-conditioned: 30 deg read
     // 114 deg (docs/contact.md)
     if theta_set < 45.0 {
-        return Err(p.refuse("contactAngle", format!("expected an angle in [45, 180) deg for the wall drop (a flatter cap is too few cells high to fit), got {theta_set}")));
+        return Err(p.refuse(
+            "contactAngle",
+            format!("expected an angle in [45, 180) deg for the wall drop (a flatter cap is too few cells high to fit), got {theta_set}"),
+        ));
     }
     let s = Scratch::of("validation/wallDrop")?;
     set_entry(&s.case.join("0.orig/alpha.metal"), "boundaryField.wall.theta0", &format!("{theta_set}"))?;

@@ -37,7 +37,6 @@ pub const VALIDATIONS: &[Validation] = &[
 /// settling-sphere takes parameters (`validate settling-sphere --set KEY=VALUE`).
 pub const PARAMETERISED: &[Parameterised] = &[Parameterised { name: "settling-sphere", params: SETTLING_SPHERE_PARAMS, run: settling_sphere_with }];
 
-
 fn fig(name: &str, metric: impl Into<String>, value: f64, reference: f64, tol: f64, wall: f64) -> Figure {
     Figure { name: name.into(), metric: metric.into(), value, reference, tolerance_pct: tol, wall }
 }
@@ -171,11 +170,7 @@ fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
         _ => return Err(Failure::output(&s.case.join("log.slmFoam"), "ib-melt: the particle did not melt (no afterMelt line)")),
     };
     let melt_time = log_value(after, "time").unwrap_or(f64::NAN);
-    let before = log
-        .lines()
-        .filter(|l| l.starts_with("metalVolume stage=beforeMelt") && log_value(l, "time") == Some(melt_time))
-        .last()
-        .unwrap_or(before);
+    let before = log.lines().filter(|l| l.starts_with("metalVolume stage=beforeMelt") && log_value(l, "time") == Some(melt_time)).last().unwrap_or(before);
     let v_p = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
     let dv = (log_value(after, "total").unwrap_or(f64::NAN) - log_value(before, "total").unwrap_or(f64::NAN)).abs();
     let event_volume = log
@@ -203,9 +198,15 @@ fn melt(_quick: bool) -> Result<Vec<Figure>, Failure> {
         .count();
 
     Ok(vec![
-        fig("ib-melt", format!("centre_temperature_rise_K(t={t:.2e}s, cold ball R={:.1}um, surface {surface:.0} K)", r_cold * 1e6), centre - tp, rise_ref, 5.0, wall),
-        fig("ib-melt", "surface_minus_centre_K(resolved gradient, > 0)", surface - centre, surface - centre, 0.0, wall)
-            .guard(surface - centre > 50.0),
+        fig(
+            "ib-melt",
+            format!("centre_temperature_rise_K(t={t:.2e}s, cold ball R={:.1}um, surface {surface:.0} K)", r_cold * 1e6),
+            centre - tp,
+            rise_ref,
+            5.0,
+            wall,
+        ),
+        fig("ib-melt", "surface_minus_centre_K(resolved gradient, > 0)", surface - centre, surface - centre, 0.0, wall).guard(surface - centre > 50.0),
         fig("ib-melt", "melt_events", n_melted as f64, 1.0, 0.0, wall),
         fig("ib-melt", "liggghts_particles_lost", (first - last) as f64, 1.0, 0.0, wall),
         fig("ib-melt", "particle_1_rows_after_melt", id1_after as f64, 0.0, 0.0, wall),
@@ -294,12 +295,20 @@ fn settling_sphere_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure>
         let share = history_share(mu_f, rho_f, end, 0.5 * d);
         let reference = if share <= HISTORY_SHARE { a0 } else { f64::NAN };
         if reference.is_nan() {
-            println!("{name}: no reference: the history force is {:.0} % of the added-mass force at {end:e} s (bound {:.0} %)", 100.0 * share, 100.0 * HISTORY_SHARE);
+            println!(
+                "{name}: no reference: the history force is {:.0} % of the added-mass force at {end:e} s (bound {:.0} %)",
+                100.0 * share,
+                100.0 * HISTORY_SHARE
+            );
         }
         let wall = t0.elapsed().as_secs_f64();
         return Ok(vec![fig(
             name,
-            format!("initial_acceleration_m_s2({from:.1e}-{end:.1e}s, a0 = (rho_p - rho_f) g / (rho_p + rho_f/2), D/dx={dpd} {} {}^3{tag})", p.text("mesh"), cells[0]),
+            format!(
+                "initial_acceleration_m_s2({from:.1e}-{end:.1e}s, a0 = (rho_p - rho_f) g / (rho_p + rho_f/2), D/dx={dpd} {} {}^3{tag})",
+                p.text("mesh"),
+                cells[0]
+            ),
             a,
             reference,
             10.0,

@@ -80,8 +80,7 @@ pub fn q_evaporation(t: f64) -> f64 {
 /// are taken from a public transcription of the same table (a third-party code repository's
 /// `nist_ambench_2018_02.py`, CBM_CASES: A 150 W 0.4 m/s 171/151 um, B 195 W 0.8 m/s
 /// 133/91 um, C 195 W 1.2 m/s 100/60 um), not re-read from the paper here.
-pub const MEASURED: &[(&str, f64, f64, f64, f64)] =
-    &[("A", 150.0, 0.4, 171e-6, 151e-6), ("B", 195.0, 0.8, 133e-6, 91e-6), ("C", 195.0, 1.2, 100e-6, 60e-6)];
+pub const MEASURED: &[(&str, f64, f64, f64, f64)] = &[("A", 150.0, 0.4, 171e-6, 151e-6), ("B", 195.0, 0.8, 133e-6, 91e-6), ("C", 195.0, 1.2, 100e-6, 60e-6)];
 const WIDTH_TOL_PCT: f64 = 10.0;
 /// "Deeper than conduction mode" means deeper than Eagar-Tsai by more than the 5 % within
 /// which the code's conduction pool meets Eagar-Tsai (validate eagar-tsai's tolerance; its
@@ -204,23 +203,13 @@ fn am_bench_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     let wall = t0.elapsed().as_secs_f64();
 
     let dir = latest_time(c)?;
-    let field = Field {
-        nx,
-        ny,
-        nz,
-        nzm,
-        dx,
-        t: read_scalar_in(&dir, "T", cells)?,
-        alpha: Some(read_scalar_in(&dir, "alpha.metal", cells)?),
-    };
+    let field = Field { nx, ny, nz, nzm, dx, t: read_scalar_in(&dir, "T", cells)?, alpha: Some(read_scalar_in(&dir, "alpha.metal", cells)?) };
     let (width, depth, ix) = field.pool_at(T_MELT_BOUNDARY);
     let (dip, hump) = field.surface_range();
     let steps = flow_lines(&log).len();
     let max_u = flow_lines(&log).iter().filter_map(|m| m.get("maxU").copied()).fold(0.0, f64::max);
-    let max_t = log
-        .lines()
-        .filter_map(|l| l.strip_prefix("TEqn: ")?.split("T min/max ").nth(1)?.split_whitespace().nth(1)?.parse::<f64>().ok())
-        .fold(0.0, f64::max);
+    let max_t =
+        log.lines().filter_map(|l| l.strip_prefix("TEqn: ")?.split("T min/max ").nth(1)?.split_whitespace().nth(1)?.parse::<f64>().ok()).fold(0.0, f64::max);
     // the absorbed power of the whole beam: the half domain holds half of it
     let (absorbed_j, vof) = ledger(&log);
     let absorbed_w = 2.0 * absorbed_j / t_end;
@@ -299,11 +288,7 @@ fn am_bench_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> {
     // the set optical keys name the picture too, so that a ray-count or n, k run does not
     // overwrite the default's
     let optics_name: String = ["rays", "n", "k"].iter().filter(|k| p.is_set(k)).map(|k| format!("_{k}{}", p.text(k))).collect();
-    let png = dir.join(format!(
-        "cross_section_{power:.0}W_{speed}mps_{absorption}{optics_name}_dx{:.1}um{}.png",
-        dx * 1e6,
-        if quick { "_quick" } else { "" }
-    ));
+    let png = dir.join(format!("cross_section_{power:.0}W_{speed}mps_{absorption}{optics_name}_dx{:.1}um{}.png", dx * 1e6, if quick { "_quick" } else { "" }));
     let section = am_bench_picture::Section {
         field: &field,
         melt_boundary: T_MELT_BOUNDARY,

@@ -12,10 +12,7 @@ type DrawResult = Result<(), Box<dyn std::error::Error>>;
 /// Where the pictures go: <repo>/runs/validation/am-bench-in625 (ignored by git), else the
 /// system's temporary folder.
 pub fn picture_dir() -> PathBuf {
-    let base = crate::verify::harness::tutorials()
-        .ok()
-        .and_then(|t| t.parent().map(|p| p.join("runs")))
-        .unwrap_or_else(std::env::temp_dir);
+    let base = crate::verify::harness::tutorials().ok().and_then(|t| t.parent().map(|p| p.join("runs"))).unwrap_or_else(std::env::temp_dir);
     base.join("validation").join("am-bench-in625")
 }
 
@@ -59,10 +56,7 @@ pub fn draw(s: &Section, out: &Path) -> DrawResult {
     // y-z at the station
     let measured_text = s.measured.map_or("no measurement".to_string(), |(w, dp)| format!("red {:.0} x {:.0}", w * um, dp * um));
     let mut chart = ChartBuilder::on(&left)
-        .caption(
-            format!("y-z, x = {:.0} um: {:.0} x {:.0} um; {measured_text}", (s.ix as f64 + 0.5) * d, s.width * um, s.depth * um),
-            ("sans-serif", 14),
-        )
+        .caption(format!("y-z, x = {:.0} um: {:.0} x {:.0} um; {measured_text}", (s.ix as f64 + 0.5) * d, s.width * um, s.depth * um), ("sans-serif", 14))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(55)

@@ -26,8 +26,8 @@
 //! hold by construction) and says so.
 
 use crate::error::Failure;
-use crate::verify::harness::{self, foam, logs, Figure, Scratch};
 use crate::verify::harness::params::{Kind, Param, Values};
+use crate::verify::harness::{self, foam, logs, Figure, Scratch};
 use crate::verify::validations::{Parameterised, Validation};
 use serde_json::Value;
 use std::path::Path;
@@ -41,8 +41,16 @@ pub const VALIDATIONS: &[Validation] = &[Validation {
 }];
 
 pub const PARAMS: &[Param] = &[
-    Param::new("powers", "150,200,300", "W", Kind::Choice(&["150,200,300", "150,300", "150", "200", "300"]), "laser powers, run one after another").quick("300"),
-    Param::new("end", "3.4e-4", "s", Kind::Positive, "endTime of each run (the tutorial's 3.4e-4 s is the whole 0.2 mm track; a multiple of the 1e-5 s coupling interval)").quick("2e-5"),
+    Param::new("powers", "150,200,300", "W", Kind::Choice(&["150,200,300", "150,300", "150", "200", "300"]), "laser powers, run one after another")
+        .quick("300"),
+    Param::new(
+        "end",
+        "3.4e-4",
+        "s",
+        Kind::Positive,
+        "endTime of each run (the tutorial's 3.4e-4 s is the whole 0.2 mm track; a multiple of the 1e-5 s coupling interval)",
+    )
+    .quick("2e-5"),
 ];
 
 pub const PARAMETERISED: &[Parameterised] = &[Parameterised { name: "paper-track", params: PARAMS, run: paper_track_with }];

@@ -63,8 +63,8 @@ const QUICK_CELL: f64 = 16e-6; // m
 const QUICK_POWER_DOMAIN: [[f64; 2]; 3] = [[0.0, 4.0e-4], [0.0, 3.2e-4], [-1.28e-4, 1.28e-4]];
 const QUICK_POWER_PATH: &str = "{ type line; start (1e-4 1.6e-4); end (3e-4 1.6e-4); speed 0.6; }";
 const QUICK_POWER_END: f64 = 7e-4; // s: the track ends at 3.33e-4 s; 35 coupling steps of 2e-5 s
-// s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
-// since 2026-12-17; before, the deepest melt over these writes)
+                                   // s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
+                                   // since 2026-12-17; before, the deepest melt over these writes)
 const QUICK_POWER_WRITE: f64 = 4e-5;
 /// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
 /// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track, as
@@ -121,7 +121,11 @@ fn coarsen(case: &Path, h: f64, domain: Option<[[f64; 2]; 3]>) -> Result<(), Fai
     for k in 0..3 {
         let n = (d[k][1] - d[k][0]) / h;
         if (n - n.round()).abs() > 1e-6 || n.round() < 1.0 {
-            return Err(Failure::Entry { file: dict.clone(), entry: "vertices".into(), message: format!("the {} extent {:e} m is not a whole number of {h:e} m cells", ["x", "y", "z"][k], d[k][1] - d[k][0]) });
+            return Err(Failure::Entry {
+                file: dict.clone(),
+                entry: "vertices".into(),
+                message: format!("the {} extent {:e} m is not a whole number of {h:e} m cells", ["x", "y", "z"][k], d[k][1] - d[k][0]),
+            });
         }
         counts[k] = n.round() as usize;
     }
@@ -135,7 +139,11 @@ fn coarsen(case: &Path, h: f64, domain: Option<[[f64; 2]; 3]>) -> Result<(), Fai
         (v[3 * i] * scale - own[0][x]).abs() < 1e-12 && (v[3 * i + 1] * scale - own[1][y]).abs() < 1e-12 && (v[3 * i + 2] * scale - own[2][z]).abs() < 1e-12
     });
     if !order_ok || old_counts.len() < 11 {
-        return Err(Failure::Entry { file: dict, entry: "vertices".into(), message: "expected one box-shaped hex block, vertices in blockMesh's order from the low corner".into() });
+        return Err(Failure::Entry {
+            file: dict,
+            entry: "vertices".into(),
+            message: "expected one box-shaped hex block, vertices in blockMesh's order from the low corner".into(),
+        });
     }
     let old_h = (own[0][1] - own[0][0]) / old_counts[8];
     foam::set_entry(&dict, "vertices", &format!("( {} )", (0..8).map(corner).collect::<Vec<_>>().join(" ")))?;
@@ -143,11 +151,19 @@ fn coarsen(case: &Path, h: f64, domain: Option<[[f64; 2]; 3]>) -> Result<(), Fai
     let ratio = h / old_h;
     let control = case.join("CFD/system/controlDict");
     for e in ["deltaT", "maxDeltaT"] {
-        let v: f64 = foam::entry(&control, e)?.parse().map_err(|_| Failure::Entry { file: control.clone(), entry: e.into(), message: "expected a number (s)".into() })?;
+        let v: f64 = foam::entry(&control, e)?.parse().map_err(|_| Failure::Entry {
+            file: control.clone(),
+            entry: e.into(),
+            message: "expected a number (s)".into(),
+        })?;
         foam::set_entry(&control, e, &format!("{:e}", v * ratio.powf(1.5)))?;
     }
     let coupling = case.join("CFD/constant/couplingProperties");
-    let ci: f64 = foam::entry(&coupling, "couplingInterval")?.parse().map_err(|_| Failure::Entry { file: coupling.clone(), entry: "couplingInterval".into(), message: "expected a number (s)".into() })?;
+    let ci: f64 = foam::entry(&coupling, "couplingInterval")?.parse().map_err(|_| Failure::Entry {
+        file: coupling.clone(),
+        entry: "couplingInterval".into(),
+        message: "expected a number (s)".into(),
+    })?;
     // a whole number of the DEM's 1 ns steps (DEM/in.liggghts_run)
     foam::set_entry(&coupling, "couplingInterval", &format!("{:e}", ((ci * ratio) / 1e-9).round() * 1e-9))?;
     if domain.is_some() {
@@ -169,7 +185,11 @@ fn coarsen(case: &Path, h: f64, domain: Option<[[f64; 2]; 3]>) -> Result<(), Fai
                 })
                 .collect();
             if found != 2 {
-                return Err(Failure::Entry { file: p, entry: "variable lx/ly".into(), message: "expected 'variable lx index ...' and 'variable ly index ...' (the bed's extent)".into() });
+                return Err(Failure::Entry {
+                    file: p,
+                    entry: "variable lx/ly".into(),
+                    message: "expected 'variable lx index ...' and 'variable ly index ...' (the bed's extent)".into(),
+                });
             }
             std::fs::write(&p, out.join("\n") + "\n")?;
         }
@@ -274,7 +294,14 @@ fn comparison(name: &str, metric: &str, lo: (&str, Option<f64>), hi: (&str, Opti
         (Some(a), Some(b)) => (if holds(a, b) { 0.0 } else { 1.0 }, format!("{:+.1} um = {:+.2} cells of {:.0} um", (b - a) * 1e6, (b - a) / cell, cell * 1e6)),
         _ => (f64::NAN, "not measured".to_string()),
     };
-    Figure { name: name.into(), metric: format!("{metric}({} {}, {} {}: {diff})", lo.0, text(lo.1), hi.0, text(hi.1)), value, reference: 0.0, tolerance_pct: 0.0, wall }
+    Figure {
+        name: name.into(),
+        metric: format!("{metric}({} {}, {} {}: {diff})", lo.0, text(lo.1), hi.0, text(hi.1)),
+        value,
+        reference: 0.0,
+        tolerance_pct: 0.0,
+        wall,
+    }
 }
 
 /// Make a copy of tutorials/paper/singleTrack into the power scene at `power` W: the full
@@ -373,9 +400,19 @@ fn hatch_trend(quick: bool) -> Result<Vec<Figure>, Failure> {
     let (sw, sn) = (sticking(wide), sticking(narrow));
     figs.push(Figure {
         name: name.into(),
-        metric: format!("sticking_particles_no_larger({a} {}, {b} {})", sw.map_or("none".into(), |v| format!("{v:.0}")), sn.map_or("none".into(), |v| format!("{v:.0}"))),
+        metric: format!(
+            "sticking_particles_no_larger({a} {}, {b} {})",
+            sw.map_or("none".into(), |v| format!("{v:.0}")),
+            sn.map_or("none".into(), |v| format!("{v:.0}"))
+        ),
         value: match (sw, sn) {
-            (Some(w), Some(n)) => if n <= w { 0.0 } else { 1.0 },
+            (Some(w), Some(n)) => {
+                if n <= w {
+                    0.0
+                } else {
+                    1.0
+                }
+            }
             _ => f64::NAN,
         },
         reference: 0.0,

@@ -35,10 +35,7 @@ pub const VALIDATIONS: &[Validation] = &[Validation {
 /// Where the pictures go: <repo>/runs/validation/bare-plate (ignored by git), else the
 /// system's temporary folder.
 fn picture_dir() -> PathBuf {
-    let base = crate::verify::harness::tutorials()
-        .ok()
-        .and_then(|t| t.parent().map(|p| p.join("runs")))
-        .unwrap_or_else(std::env::temp_dir);
+    let base = crate::verify::harness::tutorials().ok().and_then(|t| t.parent().map(|p| p.join("runs"))).unwrap_or_else(std::env::temp_dir);
     base.join("validation").join("bare-plate")
 }
 
@@ -74,14 +71,7 @@ fn cross_sections(off: &Run, on: &Run, title: &str, out: &Path) -> DrawResult {
             .x_label_area_size(40)
             .y_label_area_size(55)
             .build_cartesian_2d(-ymax..ymax, zmin..zmax)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc("y (um)")
-            .y_desc("z (um)")
-            .axis_desc_style(("sans-serif", 15))
-            .label_style(("sans-serif", 13))
-            .draw()?;
+        chart.configure_mesh().disable_mesh().x_desc("y (um)").y_desc("z (um)").axis_desc_style(("sans-serif", 15)).label_style(("sans-serif", 13)).draw()?;
         let d = f.dx * um;
         let i = r.ix;
         let mut rects = Vec::new();
@@ -90,11 +80,7 @@ fn cross_sections(off: &Run, on: &Run, title: &str, out: &Path) -> DrawResult {
             for j in 0..f.ny {
                 let c = f.c(i, j, k);
                 let (z0, z1) = (zmin + k as f64 * d, zmin + (k + 1) as f64 * d);
-                let colour = if f.metal(c) {
-                    ViridisRGB::get_color(((f.t[c] - tlo) / (thi - tlo)).clamp(0.0, 1.0))
-                } else {
-                    RGBColor(225, 225, 225)
-                };
+                let colour = if f.metal(c) { ViridisRGB::get_color(((f.t[c] - tlo) / (thi - tlo)).clamp(0.0, 1.0)) } else { RGBColor(225, 225, 225) };
                 let hot = |c: usize| f.metal(c) && f.t[c] >= TM;
                 for s in [-1.0, 1.0] {
                     let (y0, y1) = (s * j as f64 * d, s * (j + 1) as f64 * d);
@@ -153,10 +139,16 @@ fn bare_plate(quick: bool) -> Result<Vec<Figure>, Failure> {
             on.clipped, on.floored, on.bounded, on.steps, cond.wall, off.wall, on.wall
         );
         let png = dir.join(format!("cross_section_{power:.0}W{}.png", if quick { "_quick" } else { "" }));
-        cross_sections(&off, &on, &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6), &png)
-            .map_err(|e| Failure::output(&png, e.to_string()))?;
+        cross_sections(
+            &off,
+            &on,
+            &format!("bare plate, Ti-6Al-4V, {power:.0} W x 0.35, 0.6 m/s, cells {:.0} um: cross-section at the deepest point", sz.dx * 1e6),
+            &png,
+        )
+        .map_err(|e| Failure::output(&png, e.to_string()))?;
         let wall = cond.wall + off.wall + on.wall;
-        let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "bare-plate".into(), metric, value, reference, tolerance_pct: tol, wall };
+        let fig =
+            |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "bare-plate".into(), metric, value, reference, tolerance_pct: tol, wall };
         figs.push(fig(format!("{tag} flow_off_width_vs_conduction_only(m)"), off.width, cond.width, 0.5));
         figs.push(fig(format!("{tag} flow_off_depth_vs_conduction_only(m)"), off.depth, cond.depth, 0.5));
         // the transport conserves the enthalpy (closed walls): 1 + VoF/absorbed = 1, but for

@@ -5,16 +5,16 @@
 //! The cases use the height-function curvature; SLM_DROP_CURVATURE=smoothedAlpha runs them
 //! with the smoothed one for comparison (docs/flow.md).
 
-use crate::error::Failure;
-use crate::verify::harness::{Figure, Scratch};
-use crate::verify::harness::params::{print_cost_table, CostRow, Kind as ParamKind, Param, Values};
-use crate::verify::validations::{Parameterised, Validation};
 use super::{damped_reference, drop_params, set_fluids, set_tag};
+use crate::error::Failure;
 use crate::verify::harness::cases::grid2d::curvature_override;
 use crate::verify::harness::fields::{read_list, times, write_field};
+use crate::verify::harness::foam::{prepare, run_slm_foam, set, set_macro};
 use crate::verify::harness::logs::{flow_lines, series, stability, Bounds};
 use crate::verify::harness::math::crossings;
-use crate::verify::harness::foam::{prepare, run_slm_foam, set, set_macro};
+use crate::verify::harness::params::{print_cost_table, CostRow, Kind as ParamKind, Param, Values};
+use crate::verify::harness::{Figure, Scratch};
+use crate::verify::validations::{Parameterised, Validation};
 use std::time::Instant;
 
 pub const VALIDATIONS: &[Validation] = &[
@@ -189,9 +189,20 @@ fn one_mesh(n: usize, end: f64, p: &Values) -> Result<(Vec<Figure>, f64), Failur
     let late = u[3 * u.len() / 4..].iter().cloned().fold(0.0, f64::max);
     let label = format!("R/dx {:.1}", R / d);
     let tag = set_tag(p);
-    let fig = |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "static-drop-3d".into(), metric, value, reference, tolerance_pct: tol, wall };
+    let fig =
+        |metric: String, value: f64, reference: f64, tol: f64| Figure { name: "static-drop-3d".into(), metric, value, reference, tolerance_pct: tol, wall };
     let mut v = vec![
-        fig(format!("pressure_jump(2 sigma/R, {label}, {} cells, {} steps, {wall:.1} s, mean of {} writes, spread {spread:.3e} Pa{tag})", n * n * n, u.len(), jumps.len()), jump, reference, 5.0),
+        fig(
+            format!(
+                "pressure_jump(2 sigma/R, {label}, {} cells, {} steps, {wall:.1} s, mean of {} writes, spread {spread:.3e} Pa{tag})",
+                n * n * n,
+                u.len(),
+                jumps.len()
+            ),
+            jump,
+            reference,
+            5.0,
+        ),
         // capillary number of the spurious currents mu u / sigma, a bound rather than a
         // reference (CSF without balanced-force curvature leaves Ca of order 1e-3; the 2D
         // static drop keeps the same bound): absolute tolerance 1e-2
@@ -220,7 +231,12 @@ fn static_drop_3d_with(quick: bool, p: &Values) -> Result<Vec<Figure>, Failure> 
         let t0 = Instant::now();
         let (v, e) = one_mesh(n, end, p)?;
         all.extend(v);
-        rows.push(CostRow { mesh: format!("R/dx {:.1}", R * n as f64 / BOX), cells: n * n * n, errors: vec![("pressure jump".into(), 100.0 * e)], wall: t0.elapsed().as_secs_f64() });
+        rows.push(CostRow {
+            mesh: format!("R/dx {:.1}", R * n as f64 / BOX),
+            cells: n * n * n,
+            errors: vec![("pressure jump".into(), 100.0 * e)],
+            wall: t0.elapsed().as_secs_f64(),
+        });
     }
     // what accuracy costs: the error and wall time per mesh
     print_cost_table("static-drop-3d", &rows);
