@@ -40,11 +40,17 @@ extern "C" fn on_signal(sig: libc::c_int) {
 
 /// Install the handlers (once, at the start of a command that runs children).
 pub fn forward_stop_signals() {
+    on_stop_signals(on_signal, libc::SA_RESTART);
+}
+
+/// `handler` for SIGTERM and SIGINT, with sigaction `flags` (the run's handler adds
+/// SA_RESETHAND; this one re-raises itself on a second signal).
+pub fn on_stop_signals(handler: extern "C" fn(libc::c_int), flags: libc::c_int) {
     for sig in [libc::SIGTERM, libc::SIGINT] {
         unsafe {
             let mut sa: libc::sigaction = std::mem::zeroed();
-            sa.sa_sigaction = on_signal as extern "C" fn(libc::c_int) as usize;
-            sa.sa_flags = libc::SA_RESTART;
+            sa.sa_sigaction = handler as usize;
+            sa.sa_flags = flags;
             libc::sigemptyset(&mut sa.sa_mask);
             libc::sigaction(sig, &sa, std::ptr::null_mut());
         }

@@ -1134,15 +1134,7 @@ fn stop_signal() -> i32 {
 /// them while spawned). The handler is reset by its first signal: a second one ends the
 /// driver at once, as without a handler.
 fn catch_stop_signals() {
-    for sig in [libc::SIGTERM, libc::SIGINT] {
-        unsafe {
-            let mut sa: libc::sigaction = std::mem::zeroed();
-            sa.sa_sigaction = on_stop_signal as extern "C" fn(libc::c_int) as usize;
-            sa.sa_flags = libc::SA_RESTART | libc::SA_RESETHAND;
-            libc::sigemptyset(&mut sa.sa_mask);
-            libc::sigaction(sig, &sa, std::ptr::null_mut());
-        }
-    }
+    crate::children::on_stop_signals(on_stop_signal, libc::SA_RESTART | libc::SA_RESETHAND);
 }
 
 /// The watchdog's verdict in a CFD report, if it tripped.
