@@ -181,12 +181,13 @@ fn coupled_run(tmp: &Path, np: i32) {
     let m5 = mass(&p5);
     let i6 = 0.4 * mass(&p6) * p6.radius * p6.radius;
     let alpha = 1000.0; // rad/s^2
-                        // ... and implicit drags (slm_couple.h, slm_particle_force): the load at the particle's
-                        // velocity v_p is c (u_f - v_p); the DEM relaxes v to u_f as exp(-c t/m) (the drag's
-                        // exact solution per DEM step, so in x, where nothing else acts, exactly). Particle 7:
-                        // c t/m = 20 over the advance (an explicit exchange would overshoot u_f 19 times
-                        // over), in z it settles at u_f - m g/c; particle 4: c t/m = 2.5; particle 2: spin
-                        // drag c_w t/I = 5 toward w_f.
+
+    // ... and implicit drags (slm_couple.h, slm_particle_force): the load at the particle's
+    // velocity v_p is c (u_f - v_p); the DEM relaxes v to u_f as exp(-c t/m) (the drag's
+    // exact solution per DEM step, so in x, where nothing else acts, exactly). Particle 7:
+    // c t/m = 20 over the advance (an explicit exchange would overshoot u_f 19 times
+    // over), in z it settles at u_f - m g/c; particle 4: c t/m = 2.5; particle 2: spin
+    // drag c_w t/I = 5 toward w_f.
     let drag = |q: &slm_particle, ct_m: f64, uf: [f64; 3]| {
         let c = ct_m * mass(q) / t;
         let force = [0, 1, 2].map(|k| c * (uf[k] - q.v[k]));

@@ -63,8 +63,8 @@ const QUICK_CELL: f64 = 16e-6; // m
 const QUICK_POWER_DOMAIN: [[f64; 2]; 3] = [[0.0, 4.0e-4], [0.0, 3.2e-4], [-1.28e-4, 1.28e-4]];
 const QUICK_POWER_PATH: &str = "{ type line; start (1e-4 1.6e-4); end (3e-4 1.6e-4); speed 0.6; }";
 const QUICK_POWER_END: f64 = 7e-4; // s: the track ends at 3.33e-4 s; 35 coupling steps of 2e-5 s
-                                   // s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
-                                   // since 2026-12-17; before, the deepest melt over these writes)
+/// s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
+/// since 2026-12-17; before, the deepest melt over these writes)
 const QUICK_POWER_WRITE: f64 = 4e-5;
 /// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
 /// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track, as
