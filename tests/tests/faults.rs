@@ -105,26 +105,20 @@ fn killing_the_dem_ends_the_run() {
     kill_one_rank_of("slm-dem", "1");
 }
 
-/// A solver program that exits before its MPI_Init completes (here slm-dem's binary replaced
-/// by one that fails as a missing shared library does; slmFoam is the real one, already
-/// running) ends the run within seconds. Open MPI never returns from MPI_Comm_spawn then;
-/// before the spawn watch the driver waited until it was killed.
-#[test]
-fn a_solver_that_exits_before_mpi_init_ends_the_run() {
+/// A run whose slm-dem binary is replaced (SLM_DEM) by `script`, slmFoam the real one and
+/// started first; ends it after 120 s if it has not ended by itself (the preprocessing,
+/// blockMesh, setFields and slmFoam -checkCase, comes first: 120 s is ample on a loaded
+/// machine). Asserts exit code 1, a message naming slm-dem with `why`, and that nothing of
+/// the run is left.
+fn run_with_broken_dem(script: &str, args: &[&str], why: &str) -> String {
     let (dir, case) = scratch_case("fallingParticles");
     let broken = dir.path().join("slm-dem-broken");
-    std::fs::write(
-        &broken,
-        "#!/bin/sh\necho 'slm-dem: error while loading shared libraries: libliggghts.so.3: cannot open shared object file' >&2\nexit 127\n",
-    )
-    .unwrap();
+    std::fs::write(&broken, script).unwrap();
     std::fs::set_permissions(&broken, std::os::unix::fs::PermissionsExt::from_mode(0o755)).unwrap();
     let mut c = Command::new(slm_couple());
-    foam_env(&mut c).env("SLM_DEM", &broken).args(["run", case.to_str().unwrap()]).stdout(Stdio::piped()).stderr(Stdio::piped());
+    foam_env(&mut c).env("SLM_DEM", &broken).args(["run", case.to_str().unwrap()]).args(args).stdout(Stdio::piped()).stderr(Stdio::piped());
     let mut child = c.spawn().unwrap();
     let t0 = Instant::now();
-    // preprocessing (blockMesh, setFields, slmFoam -checkCase) comes first: 120 s is ample
-    // on a loaded machine; without the watch the driver never returns
     while child.try_wait().unwrap().is_none() {
         if t0.elapsed() > Duration::from_secs(120) {
             child.kill().ok();
@@ -136,17 +130,37 @@ fn a_solver_that_exits_before_mpi_init_ends_the_run() {
     let out = child.wait_with_output().unwrap();
     let t = text(&out);
     assert_eq!(out.status.code(), Some(1), "exit code (1: the run failed):\n{t}");
-    assert!(t.contains("cannot start slm-dem: rank 0"), "message does not name slm-dem and its rank:\n{t}");
-    assert!(t.contains("before its MPI_Init completed"), "message does not say why:\n{t}");
-    assert!(t.contains("log.slm-dem") && t.contains("libliggghts.so.3"), "message lacks the log and its last lines:\n{t}");
+    assert!(t.contains("cannot start slm-dem: ") && t.contains(why), "message does not name slm-dem and '{why}':\n{t}");
+    assert!(t.contains("log.slm-dem"), "message lacks the log:\n{t}");
     // slmFoam was started first and is gone, as is everything else of the run
     let foam = pids(&case, "slmFoam");
     assert!(!foam.is_empty(), "slmFoam was not started first:\n{t}");
+    let all: Vec<i32> = foam.iter().copied().chain(pids(&case, "slm-dem")).collect();
     let t1 = Instant::now();
-    while foam.iter().any(|p| alive(*p)) && t1.elapsed() < Duration::from_secs(5) {
+    while all.iter().any(|p| alive(*p)) && t1.elapsed() < Duration::from_secs(5) {
         std::thread::sleep(Duration::from_millis(100));
     }
-    assert!(foam.iter().all(|p| !alive(*p)), "slmFoam left running: {foam:?}");
+    assert!(all.iter().all(|p| !alive(*p)), "ranks left running: {all:?}");
     let stray = processes_mentioning(case.to_str().unwrap());
     assert!(stray.is_empty(), "processes of the run still there: {stray:?}");
+    t
+}
+
+/// A solver program that exits before its MPI_Init completes (here one that fails as a
+/// missing shared library does) ends the run within seconds. Open MPI never returns from
+/// MPI_Comm_spawn then; before the spawn watch the driver waited until it was killed.
+#[test]
+fn a_solver_that_exits_before_mpi_init_ends_the_run() {
+    let script = "#!/bin/sh\necho 'slm-dem: error while loading shared libraries: libliggghts.so.3: cannot open shared object file' >&2\nexit 127\n";
+    let t = run_with_broken_dem(script, &[], "rank 0 (pid ");
+    assert!(t.contains("before its MPI_Init completed"), "message does not say why:\n{t}");
+    assert!(t.contains("libliggghts.so.3"), "message lacks the log's last lines:\n{t}");
+}
+
+/// A solver that never reaches MPI_Init (here one that sleeps) ends the run after
+/// --startup-timeout, its process killed.
+#[test]
+fn a_solver_that_never_starts_ends_the_run_after_the_startup_timeout() {
+    let t = run_with_broken_dem("#!/bin/sh\nexec sleep 600\n", &["--startup-timeout", "5"], "MPI_Comm_spawn has not returned after 5 s");
+    assert!(t.contains("1 of 1 ranks wrote their pid"), "message does not say which ranks started:\n{t}");
 }
