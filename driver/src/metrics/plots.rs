@@ -16,6 +16,30 @@ fn extent(inp: &Inputs) -> (f64, f64, f64, f64, f64, f64) {
     ((xs[0] - 0.5 * dx) * UM, (xs[xs.len() - 1] + 0.5 * dx) * UM, (ys[0] - 0.5 * dy) * UM, (ys[ys.len() - 1] + 0.5 * dy) * UM, dx, dy)
 }
 
+type LineChart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// The axes of a line chart (the profiles and the pool against time): caption, ranges and
+/// axis names, one style for all.
+fn line_chart<'a, 'b>(
+    root: &'a DrawingArea<BitMapBackend<'b>, plotters::coord::Shift>,
+    caption: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<LineChart<'a, 'b>, Box<dyn std::error::Error>> {
+    let mut chart =
+        ChartBuilder::on(root).caption(caption, ("sans-serif", 20)).margin(15).x_label_area_size(45).y_label_area_size(70).build_cartesian_2d(x, y)?;
+    chart.configure_mesh().x_desc(x_desc).y_desc(y_desc).axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    Ok(chart)
+}
+
+/// The series labels of a line chart, on a pale box at `at`.
+fn series_labels<'a, 'b: 'a>(chart: &mut LineChart<'a, 'b>, at: SeriesLabelPosition) -> DrawResult {
+    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.9)).label_font(("sans-serif", 13)).position(at).draw()?;
+    Ok(())
+}
+
 fn colour_bar(area: &DrawingArea<BitMapBackend, plotters::coord::Shift>, lo: f64, hi: f64, label: &str) -> DrawResult {
     crate::pictures::viridis_colour_bar(area, lo, hi, label, 40)
 }
@@ -113,19 +137,14 @@ pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawRe
     let pad = 0.08 * (e1 - e0).max(1.0);
     let root = BitMapBackend::new(out, (1000, 550)).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("centreline metal height above the original substrate", ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(s0..s1.max(s0 + 1.0), (e0 - pad)..(e1 + pad))?;
-    chart
-        .configure_mesh()
-        .x_desc("distance along the track (um)")
-        .y_desc("height (um)")
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 14))
-        .draw()?;
+    let mut chart = line_chart(
+        &root,
+        "centreline metal height above the original substrate",
+        s0..s1.max(s0 + 1.0),
+        (e0 - pad)..(e1 + pad),
+        "distance along the track (um)",
+        "height (um)",
+    )?;
     let colours = [RGBColor(40, 90, 180), RGBColor(200, 60, 40), RGBColor(40, 150, 60), RGBColor(150, 80, 170)];
     for (i, t) in tracks.iter().enumerate() {
         let c = colours[i % colours.len()];
@@ -159,13 +178,7 @@ pub fn profiles(tracks: &[TrackSurface], m: &TrackMetrics, out: &Path) -> DrawRe
         .draw_series(DashedLineSeries::new(vec![(s0, g), (s1, g)], 8, 5, BLACK.stroke_width(1)))?
         .label(format!("gap level {:.1} um (powder metal per area)", g))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(1)));
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE.mix(0.9))
-        .label_font(("sans-serif", 13))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()?;
+    series_labels(&mut chart, SeriesLabelPosition::LowerRight)?;
     root.present()?;
     Ok(())
 }
@@ -256,13 +269,7 @@ pub fn pool_vs_time(h: &[super::PoolAt], out: &Path) -> DrawResult {
     let top = h.iter().map(|p| p.length.max(p.width).max(p.depth) * UM).fold(0.0, f64::max).max(1.0) * 1.1;
     let root = BitMapBackend::new(out, (1000, 550)).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("melt pool (metal at or above the liquidus) at the written times", ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..t1, 0.0..top)?;
-    chart.configure_mesh().x_desc("time (us)").y_desc("size (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    let mut chart = line_chart(&root, "melt pool (metal at or above the liquidus) at the written times", 0.0..t1, 0.0..top, "time (us)", "size (um)")?;
     let series: [(&str, RGBColor, fn(&super::PoolAt) -> f64); 3] = [
         ("length (x extent)", RGBColor(40, 90, 180), |p| p.length),
         ("width (y extent)", RGBColor(200, 60, 40), |p| p.width),
@@ -276,13 +283,7 @@ pub fn pool_vs_time(h: &[super::PoolAt], out: &Path) -> DrawResult {
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|p| Circle::new(*p, 4, c.filled())))?;
     }
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE.mix(0.9))
-        .label_font(("sans-serif", 13))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()?;
+    series_labels(&mut chart, SeriesLabelPosition::UpperLeft)?;
     root.present()?;
     Ok(())
 }
@@ -362,19 +363,14 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
         let pad = 0.08 * (e1 - e0).max(1.0);
         let root = BitMapBackend::new(profiles_out, (1000, 550)).into_drawing_area();
         root.fill(&WHITE)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption("centreline metal height above the original substrate, per case and track", ("sans-serif", 20))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(70)
-            .build_cartesian_2d(s0..s1.max(s0 + 1.0), (e0 - pad)..(e1 + pad))?;
-        chart
-            .configure_mesh()
-            .x_desc("distance along the track (um)")
-            .y_desc("height (um)")
-            .axis_desc_style(("sans-serif", 16))
-            .label_style(("sans-serif", 14))
-            .draw()?;
+        let mut chart = line_chart(
+            &root,
+            "centreline metal height above the original substrate, per case and track",
+            s0..s1.max(s0 + 1.0),
+            (e0 - pad)..(e1 + pad),
+            "distance along the track (um)",
+            "height (um)",
+        )?;
         for (k, ((name, _, _), tracks)) in cases.iter().zip(&pts).enumerate() {
             let c = colours[k % colours.len()];
             for (i, p) in tracks.iter().enumerate() {
@@ -384,13 +380,7 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
                 }
             }
         }
-        chart
-            .configure_series_labels()
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.9))
-            .label_font(("sans-serif", 13))
-            .position(SeriesLabelPosition::LowerRight)
-            .draw()?;
+        series_labels(&mut chart, SeriesLabelPosition::LowerRight)?;
         root.present()?;
     }
     // pool against time
@@ -398,13 +388,7 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
     let top = cases.iter().flat_map(|(_, m, _)| m.melt_pool_history.iter().map(|p| p.width.max(p.depth) * UM)).fold(0.0, f64::max).max(1.0) * 1.1;
     let root = BitMapBackend::new(pool_out, (1000, 550)).into_drawing_area();
     root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("melt pool width (solid) and depth below the substrate (dashed), per case", ("sans-serif", 20))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..t1, 0.0..top)?;
-    chart.configure_mesh().x_desc("time (us)").y_desc("size (um)").axis_desc_style(("sans-serif", 16)).label_style(("sans-serif", 14)).draw()?;
+    let mut chart = line_chart(&root, "melt pool width (solid) and depth below the substrate (dashed), per case", 0.0..t1, 0.0..top, "time (us)", "size (um)")?;
     for (k, (name, m, _)) in cases.iter().enumerate() {
         let c = colours[k % colours.len()];
         let w: Vec<(f64, f64)> = m.melt_pool_history.iter().map(|p| (p.t * UM, p.width * UM)).collect();
@@ -415,13 +399,7 @@ pub fn compare_overlays(cases: &[(String, TrackMetrics, Vec<TrackSurface>)], pro
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(DashedLineSeries::new(d, 8, 5, c.stroke_width(2)))?;
     }
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE.mix(0.9))
-        .label_font(("sans-serif", 13))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()?;
+    series_labels(&mut chart, SeriesLabelPosition::UpperLeft)?;
     root.present()?;
     Ok(())
 }
