@@ -6,13 +6,14 @@
 //! runs as a child process.
 
 use crate::error::Failure;
+use crate::solver::{Solver, SpawnSpec};
 use crate::verify::harness::slm_dem::probe;
 use crate::verify::harness::{Figure, Scratch};
 use crate::verify::validations::Validation;
 use mpi::ffi;
 use serde_json::{json, Value};
 use slm_ffi::wire::{slm_melt_event, slm_particle, slm_particle_force};
-use slm_ffi::{Channel, Message, SpawnRequest, Stamp};
+use slm_ffi::{Channel, Message, Stamp};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -150,9 +151,26 @@ impl Child {
         for (k, v) in vars {
             args.extend(["--var".to_string(), k.to_string(), v.clone()]);
         }
-        let req = SpawnRequest { program: exe, args, nprocs: np, map_by: Some("slot:OVERSUBSCRIBE".into()), ..Default::default() };
-        let comm = slm_ffi::spawn(&req).map_err(|e| format!("MPI_Comm_spawn of slm-dem failed: {e}"))?;
-        Ok(Child { ch: Channel::new(comm, 0) })
+        // as the driver spawns it: the ranks' output in a log, and the spawn watched, so that
+        // a slm-dem that exits before its MPI_Init completes ends the probe instead of hanging it
+        let spec = SpawnSpec {
+            name: "slm-dem",
+            program: exe,
+            args,
+            nprocs: np,
+            log: probe_log(case, np),
+            env: Vec::new(),
+            cwd: case.to_path_buf(),
+            pid_dir: case.join(".slm-couple"),
+            map_by: Some("slot:OVERSUBSCRIBE".into()),
+            bind_to: None,
+            hostfile: None,
+            append_log: false,
+            timeout: Duration::from_secs(120),
+            started: Vec::new(),
+        };
+        let s = Solver::spawn(&spec)?;
+        Ok(Child { ch: Channel::new(s.comm, 0) })
     }
 
     /// The next message, from any DEM rank (an ERROR may come from any of them).
@@ -287,6 +305,11 @@ fn probe_bench(c: &Child, rounds: usize) -> Result<Value, String> {
     Ok(json!({ "n": p.len(), "rounds": rounds, "seconds_per_round": per }))
 }
 
+/// Where a probe's slm-dem ranks write their output (rank r > 0: `<log>.<r>`).
+fn probe_log(case: &Path, np: i32) -> std::path::PathBuf {
+    case.join(format!("log.slm-dem.probe{np}"))
+}
+
 /// `slm-couple dem-probe KIND CASE NP [N]` (hidden): one stand-in driver session with slm-dem.
 pub fn probe_main(kind: &str, case: &Path, np: i32, n: Option<i64>) -> i32 {
     let Some(_universe) = mpi::initialize() else {
@@ -324,7 +347,8 @@ pub fn probe_main(kind: &str, case: &Path, np: i32, n: Option<i64>) -> i32 {
             0
         }
         Err(e) => {
-            eprintln!("dem-probe {kind}: {e}");
+            let log = probe_log(case, np);
+            eprintln!("dem-probe {kind}: {e}\n  slm-dem's output: {}\n{}", log.display(), crate::solver::tail(&log, 15));
             1
         }
     }
