@@ -82,7 +82,7 @@ fn mpi_yield_value(mode: &str, hostfile: bool, ranks: i64) -> Option<&'static st
 
 /// The bind_to info key the spawns get for `--bind-to`, if any. An
 /// OMPI_MCA_hwloc_base_binding_policy in the environment is the user's and is left alone.
-fn bind_to_value(mode: &str, hostfile: bool) -> Option<String> {
+pub(crate) fn bind_to_value(mode: &str, hostfile: bool) -> Option<String> {
     let user_policy = std::env::var_os("OMPI_MCA_hwloc_base_binding_policy").is_some();
     match mode {
         "mpi" => None,

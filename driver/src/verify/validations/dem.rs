@@ -163,7 +163,9 @@ impl Child {
             cwd: case.to_path_buf(),
             pid_dir: case.join(".slm-couple"),
             map_by: Some("slot:OVERSUBSCRIBE".into()),
-            bind_to: None,
+            // `--bind-to auto`'s rule: a probe is a singleton of its own, and validations run
+            // side by side would otherwise all be bound to the first cores
+            bind_to: crate::run::bind_to_value("auto", false),
             hostfile: None,
             append_log: false,
             timeout: Duration::from_secs(120),
