@@ -30,7 +30,9 @@ pub struct SpawnSpec {
     pub append_log: bool,
     /// How long MPI_Comm_spawn may take (zero: no limit); see `SpawnWatch`.
     pub timeout: Duration,
-    /// The solvers already started, watched while this one is spawned.
+    /// The solvers already started: killed with this one's ranks if its spawn fails. Not
+    /// watched here: one that dies meanwhile does not hold up this spawn (another job), and
+    /// the run loop then reports it with its ERROR message and writes summary.json.
     pub started: Vec<Watched>,
 }
 
@@ -170,9 +172,9 @@ fn pid_file(dir: &Path, name: &str, rank: i32) -> Option<(String, i32)> {
 /// A thread that watches an MPI_Comm_spawn under way. Open MPI does not return from the
 /// spawn when a spawned rank exits before its MPI_Init completes (a missing library, a
 /// failed orte_init): it aborts the child job and the driver would wait for ever. So every
-/// 50 ms the thread checks the ranks that wrote their pid files, the solvers started before
-/// and the time. On a failure it prints the error, kills the run's ranks on this host and
-/// ends the driver with exit code 1; the singleton's orted goes with it (its pipe closes).
+/// 50 ms the thread checks the ranks that wrote their pid files and the time. On a failure
+/// it prints the error, kills the run's ranks on this host and ends the driver with exit
+/// code 1; the singleton's orted goes with it (its pipe closes).
 struct SpawnWatch {
     done: std::sync::Arc<std::sync::atomic::AtomicBool>,
     thread: std::thread::JoinHandle<()>,
@@ -190,33 +192,21 @@ impl SpawnWatch {
             let t0 = Instant::now();
             while !flag.load(Ordering::SeqCst) {
                 let own: Vec<Option<(String, i32)>> = (0..nprocs).map(|r| pid_file(&dir, name, r)).collect();
-                let failure = own
-                    .iter()
-                    .enumerate()
-                    .find_map(|(r, p)| {
-                        let (h, pid) = p.as_ref()?;
-                        let gone = dead_rank(&[(h.clone(), *pid)], &host).is_some();
-                        gone.then(|| (format!("rank {r} (pid {pid}) exited before its MPI_Init completed, so MPI_Comm_spawn cannot return"), log.clone()))
+                let exited = own.iter().enumerate().find_map(|(r, p)| {
+                    let (h, pid) = p.as_ref()?;
+                    dead_rank(&[(h.clone(), *pid)], &host)
+                        .map(|_| format!("rank {r} (pid {pid}) exited before its MPI_Init completed, so MPI_Comm_spawn cannot return"))
+                });
+                let failure = exited.or_else(|| {
+                    (!timeout.is_zero() && t0.elapsed() > timeout).then(|| {
+                        format!(
+                            "MPI_Comm_spawn has not returned after {:.0} s (--startup-timeout); {} of {nprocs} ranks wrote their pid",
+                            timeout.as_secs_f64(),
+                            own.iter().flatten().count()
+                        )
                     })
-                    .or_else(|| {
-                        started.iter().find_map(|w| {
-                            let r = dead_rank(&w.procs, &host)?;
-                            Some((format!("{} rank {r} (pid {}) died while {name} was being started", w.name, w.procs[r].1), w.log.clone()))
-                        })
-                    })
-                    .or_else(|| {
-                        (!timeout.is_zero() && t0.elapsed() > timeout).then(|| {
-                            (
-                                format!(
-                                    "MPI_Comm_spawn has not returned after {:.0} s (--startup-timeout); {} of {nprocs} ranks wrote their pid",
-                                    timeout.as_secs_f64(),
-                                    own.iter().flatten().count()
-                                ),
-                                log.clone(),
-                            )
-                        })
-                    });
-                if let Some((why, log)) = failure {
+                });
+                if let Some(why) = failure {
                     if flag.load(Ordering::SeqCst) {
                         return; // the spawn returned meanwhile: the run loop's watch takes over
                     }
