@@ -369,6 +369,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             append_log: resume.is_some(),
             timeout: opts.startup_timeout,
             started,
+            ending: "last completed coupling step: none; ending the run",
         };
         let mut s = Solver::spawn(&spec).map_err(|message| Failure::Spawn { program: name.into(), message })?;
         s.read_pids(Duration::from_secs(5));

@@ -34,6 +34,8 @@ pub struct SpawnSpec {
     /// watched here: one that dies meanwhile does not hold up this spawn (another job), and
     /// the run loop then reports it with its ERROR message and writes summary.json.
     pub started: Vec<Watched>,
+    /// The last line of a failed start's message: what ends, and how far it got.
+    pub ending: &'static str,
 }
 
 /// The processes of a solver of the run, watched while the driver waits for any one: the
@@ -185,7 +187,7 @@ impl SpawnWatch {
         use std::sync::atomic::Ordering;
         let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
         let flag = done.clone();
-        let (name, nprocs, log, dir, timeout) = (spec.name, spec.nprocs, spec.log.clone(), spec.pid_dir.clone(), spec.timeout);
+        let (name, nprocs, log, dir, timeout, ending) = (spec.name, spec.nprocs, spec.log.clone(), spec.pid_dir.clone(), spec.timeout, spec.ending);
         let started = spec.started.clone();
         let thread = std::thread::spawn(move || {
             let host = local_host();
@@ -211,7 +213,7 @@ impl SpawnWatch {
                         return; // the spawn returned meanwhile: the run loop's watch takes over
                     }
                     eprintln!(
-                        "slm-couple: error: cannot start {name}: {why}.\n  log: {}\n  last lines of the log:\n{}\nslm-couple: last completed coupling step: none; ending the run",
+                        "slm-couple: error: cannot start {name}: {why}.\n  log: {}\n  last lines of the log:\n{}\nslm-couple: {ending}",
                         log.display(),
                         tail(&log, 15).lines().map(|l| format!("    {l}")).collect::<Vec<_>>().join("\n")
                     );

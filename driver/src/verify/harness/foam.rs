@@ -141,20 +141,31 @@ pub fn run_slm_foam(case: &Path, np: usize, extra: &[&str]) -> Result<(String, f
     let env = Environment::discover();
     let exe = slm_foam_exe(&env)?;
     let t0 = Instant::now();
-    let out = if np > 1 {
+    let mut c = if np > 1 {
         let mut c = env.foam_command(Path::new("mpirun"), case);
         c.env("OMPI_ALLOW_RUN_AS_ROOT", "1").env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1");
-        crate::children::output(c.args(["-np", &np.to_string(), "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(&exe).arg("-parallel").args(extra))?
+        c.args(["-np", &np.to_string(), "--oversubscribe", "-x", "WM_PROJECT_DIR"]).arg(&exe).arg("-parallel").args(extra);
+        c
     } else {
-        crate::children::output(env.foam_command(&exe, case).args(extra))?
+        let mut c = env.foam_command(&exe, case);
+        c.args(extra);
+        c
     };
+    // the log is written as the run goes, so that a long validation can be followed with
+    // `tail -f` (SLM_KEEP_SCRATCH keeps the case); stderr beside it
+    let (log_path, err_path) = (case.join("log.slmFoam"), case.join("log.slmFoam.stderr"));
+    c.stdin(std::process::Stdio::null()).stdout(std::fs::File::create(&log_path)?).stderr(std::fs::File::create(&err_path)?);
+    let progress = super::progress::Progress::follow("slmFoam".into(), log_path.clone(), super::progress::end_time(case));
+    let status = crate::children::status(&mut c);
+    drop(progress);
+    let status = status?;
     let wall = t0.elapsed().as_secs_f64();
-    let log = String::from_utf8_lossy(&out.stdout).to_string();
-    std::fs::write(case.join("log.slmFoam"), &log)?;
-    if !out.status.success() {
+    let log = String::from_utf8_lossy(&std::fs::read(&log_path)?).to_string();
+    if !status.success() {
         let tail: Vec<&str> = log.lines().rev().take(30).collect();
-        let output = format!("{}\n{}", tail.into_iter().rev().collect::<Vec<_>>().join("\n"), String::from_utf8_lossy(&out.stderr));
-        return Err(Failure::program("slmFoam", case, out.status, output));
+        let stderr = String::from_utf8_lossy(&std::fs::read(&err_path).unwrap_or_default()).to_string();
+        let output = format!("{}\n{}", tail.into_iter().rev().collect::<Vec<_>>().join("\n"), stderr);
+        return Err(Failure::program("slmFoam", case, status, output));
     }
     Ok((log, wall))
 }

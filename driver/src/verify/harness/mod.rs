@@ -2,8 +2,9 @@
 //! modules: a scratch copy of a tutorial case, a run of `slm-couple run` on it as a separate
 //! process (the user's own code path) and its summary, the `Figure` a validation prints;
 //! in the submodules, case edits and slmFoam runs (`foam`), fields (`fields`), log lines
-//! (`logs`), special functions (`math`), slm-dem probes (`slm_dem`), and the case builders
-//! more than one validation or benchmark uses (`cases`).
+//! (`logs`), special functions (`math`), slm-dem probes (`slm_dem`), a long run's progress
+//! lines (`progress`), and the case builders more than one validation or benchmark uses
+//! (`cases`).
 
 pub mod cases;
 pub mod fields;
@@ -11,6 +12,7 @@ pub mod foam;
 pub mod logs;
 pub mod math;
 pub mod params;
+pub mod progress;
 pub mod slm_dem;
 
 use crate::error::Failure;
@@ -60,7 +62,11 @@ impl Drop for Scratch {
 pub fn run_case(case: &Path, args: &[&str]) -> Result<(Value, f64), Failure> {
     let exe = std::env::current_exe()?;
     let t0 = Instant::now();
-    let out = crate::children::output(Command::new(exe).arg("run").arg(case).args(args).arg("--quiet"))?;
+    let end = progress::end_time(&case.join("CFD")).or_else(|| progress::end_time(case));
+    let progress = progress::Progress::follow(format!("slm-couple run {}", case.display()), case.join("log.slmFoam"), end);
+    let out = crate::children::output(Command::new(exe).arg("run").arg(case).args(args).arg("--quiet"));
+    drop(progress);
+    let out = out?;
     let wall = t0.elapsed().as_secs_f64();
     if !out.status.success() {
         return Err(Failure::program("slm-couple run", case, out.status, String::from_utf8_lossy(&out.stderr)));

@@ -170,6 +170,7 @@ impl Child {
             append_log: false,
             timeout: Duration::from_secs(120),
             started: Vec::new(),
+            ending: "ending the DEM probe (no coupled run was started)",
         };
         let s = Solver::spawn(&spec)?;
         Ok(Child { ch: Channel::new(s.comm, 0) })
