@@ -11,6 +11,8 @@
 //!   once per outer corrector (the enthalpy transport), `painting` once per coupling step.
 //! * `rest` (outside every named stage) stays below 25 % of the busy time: the named
 //!   stages say where the time goes.
+//! * The rows `mpiOf:<stage>` (stage `mpi` by the stage that made the calls) add up to
+//!   `mpi`, in seconds and in calls.
 
 use slm_tests::*;
 use std::collections::BTreeMap;
@@ -63,6 +65,14 @@ fn stage_times_account_for_the_cfd_steps_on_two_ranks() {
         let total = t["total"].0;
         let summed: f64 = STAGES.iter().map(|st| t[*st].0).sum();
         assert!((summed - total).abs() <= 1e-6 * total, "rank {rank}: stages sum to {summed} s, total {total} s");
+
+        // stage mpi split by the stage that made the blocking calls: the parts add up to it
+        let by_caller: Vec<(f64, f64)> = t.iter().filter(|(k, _)| k.starts_with("mpiOf:")).map(|(_, v)| (v.0, v.2)).collect();
+        assert!(!by_caller.is_empty(), "rank {rank}: no mpiOf:<stage> rows on 2 ranks");
+        let (w, n) = by_caller.iter().fold((0.0, 0.0), |a, b| (a.0 + b.0, a.1 + b.1));
+        assert!((w - t["mpi"].0).abs() <= 1e-6 * t["mpi"].0.max(1e-3), "rank {rank}: mpiOf rows sum to {w} s, mpi {} s", t["mpi"].0);
+        assert_eq!(n, t["mpi"].2, "rank {rank}: mpiOf calls against mpi's");
+        assert!(!t.contains_key("mpiOf:mpi") && !t.contains_key("mpiOf:driverWait"), "rank {rank}: mpi charged to mpi or driverWait");
 
         let busy = total - t["driverWait"].0;
         let tol = 0.03 * cfd_wall + 0.1;

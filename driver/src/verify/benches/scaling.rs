@@ -202,6 +202,20 @@ fn scaling() -> Result<Vec<(String, f64, String)>, Failure> {
                 "s (inside blocking MPI calls: communication and the wait for the other ranks)".into(),
             ));
             out.push((format!("{tag} rank={rank} work_cpu"), r.work(rank), "s (busy less MPI)".into()));
+            // the MPI time by the stage that made the calls (rows mpiOf:<stage>), largest first
+            let mut by_caller: Vec<(&str, (f64, f64, f64))> = r.ranks[rank].iter().filter_map(|(k, v)| Some((k.strip_prefix("mpiOf:")?, *v))).collect();
+            by_caller.sort_by(|a, b| b.1 .1.total_cmp(&a.1 .1));
+            for (stage, (_, cpu, calls)) in by_caller {
+                out.push((
+                    format!("{tag} rank={rank} mpi_of={stage}"),
+                    cpu,
+                    format!(
+                        "s (inside blocking MPI calls made by {stage}: {calls:.0} calls, {:.2} per CFD step, {:.1} us each)",
+                        calls / r.cfd_steps.max(1.0),
+                        1e6 * cpu / calls.max(1.0)
+                    ),
+                ));
+            }
         }
         let crit = r.critical();
         out.push((format!("{tag} critical_path_cpu"), crit, format!("s (work, max over ranks; {:.4e} s per CFD step)", crit / r.cfd_steps.max(1.0))));

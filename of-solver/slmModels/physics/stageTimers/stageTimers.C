@@ -46,6 +46,10 @@ struct timers
     double wall[nStages] = {};
     double cpu[nStages] = {};
     Foam::label calls[nStages] = {};
+    // stage mpi split by the stage that made the calls
+    double mpiWall[nStages] = {};
+    double mpiCpu[nStages] = {};
+    Foam::label mpiCalls[nStages] = {};
     stage stack[maxDepth] = {};
     int depth = 0;                 // stack[depth] is the stage being charged
     int overflow = 0;              // scopes deeper than maxDepth (charged to the top)
@@ -171,6 +175,16 @@ Foam::label Foam::stageTimers::calls(stage s)
 }
 
 
+void Foam::stageTimers::chargeMpiCall(stage caller, double wallS, double cpuS)
+{
+    timers& t = the();
+    if (!t.running || caller < 0 || caller >= nStages) return;
+    t.mpiWall[caller] += wallS;
+    t.mpiCpu[caller] += cpuS;
+    ++t.mpiCalls[caller];
+}
+
+
 void Foam::stageTimers::write(const Time& runTime, const fvMesh& mesh)
 {
     timers& t = the();
@@ -200,6 +214,16 @@ void Foam::stageTimers::write(const Time& runTime, const fvMesh& mesh)
                 << ' ' << t.calls[s] << '\n';
         }
         os  << "total " << totalWall << ' ' << totalCpu << " 1\n";
+        os  << "# mpiOf:<stage> wall_s cpu_s calls: stage mpi by the stage"
+               " that made the blocking calls (their sum is mpi)\n";
+        for (int s = 0; s < nStages; ++s)
+        {
+            if (t.mpiCalls[s] > 0)
+            {
+                os  << "mpiOf:" << stageNames[s] << ' ' << t.mpiWall[s] << ' '
+                    << t.mpiCpu[s] << ' ' << t.mpiCalls[s] << '\n';
+            }
+        }
         if (!os)
         {
             WarningInFunction

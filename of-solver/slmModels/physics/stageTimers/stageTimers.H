@@ -22,7 +22,9 @@ Description
 
     write() puts one table per rank into postProcessing/stageTimes/
     (rank<N>.dat, whitespace-separated: stage wall_s cpu_s calls) and a
-    summary over ranks in the log.
+    summary over ranks in the log. The same file splits stage mpi by the
+    stage that made the calls (rows mpiOf:<stage> wall_s cpu_s calls): which
+    part of the loop waits at its reductions and halo exchanges.
 
 SourceFiles
     stageTimers.C
@@ -85,6 +87,10 @@ stage current();
 double wall(stage s);
 double cpu(stage s);
 label calls(stage s);
+
+//- Charge the time of one blocking MPI call (already in stage mpi) to the
+//  stage that made it as well, for the table of MPI time by caller
+void chargeMpiCall(stage caller, double wallS, double cpuS);
 
 //- Write this rank's table into postProcessing/stageTimes/ and the
 //  summary over ranks (collective: every rank calls it) into the log
