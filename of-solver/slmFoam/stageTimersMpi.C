@@ -23,13 +23,11 @@ namespace
 {
 
 // Charges a blocking call to "mpi", except inside driverWait (the wait for
-// the driver stays the DEM's time) or before the timers start
-// and to the stage that made it, in the table of MPI time by caller
+// the driver stays the DEM's time) or before the timers start; leaving the
+// scope books the call to the stage that made it too (stageTimers::pop)
 struct mpiScope
 {
     bool on;
-    Foam::stageTimers::stage caller;
-    double wall0, cpu0;
     mpiScope()
     :
         on
@@ -37,17 +35,11 @@ struct mpiScope
             Foam::stageTimers::running()
          && Foam::stageTimers::current() != Foam::stageTimers::driverWait
          && Foam::stageTimers::current() != Foam::stageTimers::mpi
-        ),
-        caller(Foam::stageTimers::current()),
-        wall0(0),
-        cpu0(0)
+        )
     {
         if (on)
         {
             Foam::stageTimers::push(Foam::stageTimers::mpi);
-            // the mpi stage's totals at the call's start (push charged the caller)
-            wall0 = Foam::stageTimers::wall(Foam::stageTimers::mpi);
-            cpu0 = Foam::stageTimers::cpu(Foam::stageTimers::mpi);
         }
     }
     ~mpiScope()
@@ -55,12 +47,6 @@ struct mpiScope
         if (on)
         {
             Foam::stageTimers::pop();
-            Foam::stageTimers::chargeMpiCall
-            (
-                caller,
-                Foam::stageTimers::wall(Foam::stageTimers::mpi) - wall0,
-                Foam::stageTimers::cpu(Foam::stageTimers::mpi) - cpu0
-            );
         }
     }
 };

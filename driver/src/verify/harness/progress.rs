@@ -26,8 +26,13 @@ impl Progress {
         let thread = std::thread::spawn(move || {
             let t0 = Instant::now();
             let mut next = FIRST;
-            while !flag.load(Ordering::SeqCst) {
-                std::thread::sleep(Duration::from_millis(200));
+            loop {
+                // Drop unparks the thread, so the run's end is not held up by a sleep;
+                // park_timeout may also return early for no reason, hence the re-check
+                std::thread::park_timeout(next.saturating_sub(t0.elapsed()));
+                if flag.load(Ordering::SeqCst) {
+                    break;
+                }
                 if t0.elapsed() < next {
                     continue;
                 }
@@ -45,6 +50,7 @@ impl Drop for Progress {
     fn drop(&mut self) {
         self.done.store(true, Ordering::SeqCst);
         if let Some(t) = self.thread.take() {
+            t.thread().unpark();
             t.join().ok();
         }
     }
@@ -93,6 +99,17 @@ mod tests {
         assert!(l.contains("about 30.0 min left"), "{l}");
         let l = line("slmFoam", 2.5e-4, None, 60.0, Path::new("/x/log.slmFoam"));
         assert!(!l.contains('%') && l.contains("1.0 min so far"), "{l}");
+    }
+
+    #[test]
+    fn dropping_it_ends_the_thread_at_once() {
+        let d = tempfile::tempdir().unwrap();
+        let p = Progress::follow("x".into(), d.path().join("log"), None);
+        std::thread::sleep(Duration::from_millis(20));
+        let t0 = Instant::now();
+        drop(p);
+        // without the unpark the thread would sleep on to its first line, FIRST (60 s)
+        assert!(t0.elapsed() < Duration::from_secs(5), "{:?}", t0.elapsed());
     }
 
     #[test]

@@ -78,15 +78,24 @@ double cpuNow()
     return double(ts.tv_sec) + 1e-9*double(ts.tv_nsec);
 }
 
-// Charge the clock since the last boundary to the stage on top
-void charge(timers& t)
+// Charge the clock since the last boundary to the stage on top; the wall
+// and CPU seconds charged are left in dWall, dCpu
+void charge(timers& t, double& dWall, double& dCpu)
 {
     const double w = wallNow(), c = cpuNow();
     const stage s = t.stack[t.depth];
-    t.wall[s] += w - t.lastWall;
-    t.cpu[s] += c - t.lastCpu;
+    dWall = w - t.lastWall;
+    dCpu = c - t.lastCpu;
+    t.wall[s] += dWall;
+    t.cpu[s] += dCpu;
     t.lastWall = w;
     t.lastCpu = c;
+}
+
+void charge(timers& t)
+{
+    double dWall, dCpu;
+    charge(t, dWall, dCpu);
 }
 
 } // End anonymous namespace
@@ -142,9 +151,20 @@ void Foam::stageTimers::pop()
         --t.overflow;
         return;
     }
-    charge(t);
+    double dWall, dCpu;
+    charge(t, dWall, dCpu);
     if (t.depth > 0)
     {
+        // A blocking MPI call is one mpi scope with nothing nested in it:
+        // what was just charged to mpi is that call's, and the stage under
+        // it on the stack made the call
+        const stage caller = t.stack[t.depth - 1];
+        if (t.stack[t.depth] == Foam::stageTimers::mpi)
+        {
+            t.mpiWall[caller] += dWall;
+            t.mpiCpu[caller] += dCpu;
+            ++t.mpiCalls[caller];
+        }
         --t.depth;
     }
 }
@@ -174,15 +194,6 @@ Foam::label Foam::stageTimers::calls(stage s)
     return the().calls[s];
 }
 
-
-void Foam::stageTimers::chargeMpiCall(stage caller, double wallS, double cpuS)
-{
-    timers& t = the();
-    if (!t.running || caller < 0 || caller >= nStages) return;
-    t.mpiWall[caller] += wallS;
-    t.mpiCpu[caller] += cpuS;
-    ++t.mpiCalls[caller];
-}
 
 
 void Foam::stageTimers::write(const Time& runTime, const fvMesh& mesh)

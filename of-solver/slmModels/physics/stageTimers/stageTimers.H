@@ -76,7 +76,8 @@ void start();
 //- Whether start() was called
 bool running();
 
-//- Enter / leave a stage (prefer scope)
+//- Enter / leave a stage (prefer scope). Leaving an mpi scope also books
+//  its time to the stage under it, the caller (the rows mpiOf:<stage>)
 void push(stage s);
 void pop();
 
@@ -87,10 +88,6 @@ stage current();
 double wall(stage s);
 double cpu(stage s);
 label calls(stage s);
-
-//- Charge the time of one blocking MPI call (already in stage mpi) to the
-//  stage that made it as well, for the table of MPI time by caller
-void chargeMpiCall(stage caller, double wallS, double cpuS);
 
 //- Write this rank's table into postProcessing/stageTimes/ and the
 //  summary over ranks (collective: every rank calls it) into the log
