@@ -741,6 +741,12 @@ fn couple<'a>(
     let mut progress = Progress::new(opts.progress_every, case.n_coupling_steps);
     progress.first = first_step;
     catch_stop_signals();
+    if resume.is_some() {
+        // in the progress line's form, once a stop signal is caught: a scheduler (or a
+        // test) that waits for "step K/" to stop the run while step K + 1 runs sees it for
+        // a continued run's first step too
+        say(&format!("step {first_step}/{} from the checkpoint: continuing", case.n_coupling_steps));
+    }
     for k in first_step..case.n_coupling_steps {
         if let (Some(r), true) = (resume, k == first_step) {
             summary.continued.push(crate::summary::Continued {

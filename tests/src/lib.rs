@@ -187,23 +187,10 @@ pub fn figure_value(line: &str) -> f64 {
     line.split("value=").nth(1).and_then(|s| s.split_whitespace().next()).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
 }
 
-/// `slm-couple run CASE`, with SIGTERM sent once slmFoam's log shows coupling step `step`
-/// (a scheduler's preemption in the middle of a run); the run's output after it ends.
+/// `slm-couple run CASE`, with SIGTERM sent while coupling step `step` (0-based) runs (a
+/// scheduler's preemption in the middle of a run); the run's output after it ends.
 pub fn run_stopped_by_sigterm_at_step(case: &Path, step: u32) -> Output {
-    let mut c = Command::new(slm_couple());
-    foam_env(&mut c).args(["run", case.to_str().unwrap(), "--progress-every", "1"]);
-    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
-    let mut child = c.spawn().unwrap();
-    let log = case.join("log.slmFoam");
-    let marker = format!("Coupling: step {step} ");
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
-    while !std::fs::read_to_string(&log).unwrap_or_default().contains(&marker) {
-        assert!(std::time::Instant::now() < deadline, "slmFoam did not reach coupling step {step}");
-        assert!(child.try_wait().unwrap().is_none(), "the run ended before the signal");
-        std::thread::sleep(std::time::Duration::from_millis(100));
-    }
-    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-    child.wait_with_output().unwrap()
+    run_with_sigterm_at_step(case, &[], step)
 }
 
 /// The rows of a run's particles.csv as (step, id, centre, radius), in file order.
@@ -220,23 +207,49 @@ pub fn particle_rows(case: &Path) -> Vec<(i64, i64, [f64; 3], f64)> {
 }
 
 /// `slm-couple run CASE ARGS` (ARGS e.g. `--restart`, `--mpi-yield on`), stopped by SIGTERM
-/// once slmFoam's log shows coupling step `step` once more than before it started (a
-/// continued run appends to the log; step numbers count the whole run).
+/// while coupling step `step` (0-based, counting the whole run across continued parts) runs.
 pub fn run_with_sigterm_at_step(case: &Path, args: &[&str], step: u32) -> Output {
+    use std::io::{BufRead, Read};
     let mut c = Command::new(slm_couple());
     foam_env(&mut c).args(["run", case.to_str().unwrap(), "--progress-every", "1"]).args(args);
     c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
-    let marker = format!("Coupling: step {step} ");
-    let seen = || std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
-    let before = seen();
+    // The driver's own progress line after `step` steps (or, for a continued run's first
+    // step, its "step K/N from the checkpoint" line), on its unbuffered stderr: the signal
+    // then comes while step `step` (0-based) runs. slmFoam's log reaches its file in blocks,
+    // seconds late on a fast case, so it is no clock to stop by.
+    let marker = format!("slm-couple: step {step}/");
     let mut child = c.spawn().unwrap();
+    let mut out = child.stdout.take().unwrap();
+    let stdout = std::thread::spawn(move || {
+        let mut b = Vec::new();
+        out.read_to_end(&mut b).ok();
+        b
+    });
+    let (tx, rx) = std::sync::mpsc::channel();
+    let err = std::io::BufReader::new(child.stderr.take().unwrap());
+    let stderr = std::thread::spawn(move || {
+        let mut b = Vec::new();
+        for line in err.split(b'\n').map_while(Result::ok) {
+            if line.starts_with(marker.as_bytes()) {
+                tx.send(()).ok();
+            }
+            b.extend_from_slice(&line);
+            b.push(b'\n');
+        }
+        b
+    });
     // 2-rank steps of the flow take up to a minute each under this machine's load
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(900);
-    while seen() <= before {
-        assert!(std::time::Instant::now() < deadline, "{}: slmFoam did not reach coupling step {step}", case.display());
-        assert!(child.try_wait().unwrap().is_none(), "{}: the run ended before the signal", case.display());
-        std::thread::sleep(std::time::Duration::from_millis(100));
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(1200);
+    loop {
+        match rx.recv_timeout(std::time::Duration::from_millis(100)) {
+            Ok(()) => break,
+            Err(_) => {
+                assert!(std::time::Instant::now() < deadline, "{}: the driver did not report step {step}", case.display());
+                assert!(child.try_wait().unwrap().is_none(), "{}: the run ended before the signal", case.display());
+            }
+        }
     }
     unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-    child.wait_with_output().unwrap()
+    let status = child.wait().unwrap();
+    Output { status, stdout: stdout.join().unwrap(), stderr: stderr.join().unwrap() }
 }

@@ -238,25 +238,7 @@ fn straight_and_stopped(whole: &Path, parted: &Path, step: u32) -> (serde_json::
 /// the end); its exit code must be `code`.
 fn continue_run(case: &Path, stop: Option<u32>, code: i32) -> serde_json::Value {
     let o = match stop {
-        Some(k) => {
-            // run_stopped_by_sigterm_at_step with --restart: the log is appended, so the
-            // signal waits for this part's own marker of the step
-            let mut c = std::process::Command::new(slm_couple());
-            foam_env(&mut c).args(["run", case.to_str().unwrap(), "--restart", "--progress-every", "1"]);
-            c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
-            let mut child = c.spawn().unwrap();
-            let marker = format!("Coupling: step {k} ");
-            let seen = |case: &Path| std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().matches(&marker).count();
-            let before = seen(case);
-            let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
-            while seen(case) <= before {
-                assert!(std::time::Instant::now() < deadline, "slmFoam did not reach coupling step {k}");
-                assert!(child.try_wait().unwrap().is_none(), "the continued run ended before the signal");
-                std::thread::sleep(std::time::Duration::from_millis(100));
-            }
-            unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-            child.wait_with_output().unwrap()
-        }
+        Some(k) => run_with_sigterm_at_step(case, &["--restart"], k),
         None => run(&["run", case.to_str().unwrap(), "--restart", "--quiet"]),
     };
     assert_eq!(o.status.code(), Some(code), "continued run: expected exit {code}:\n{}", text(&o));
@@ -337,22 +319,9 @@ fn the_main_job_stopped_twice_and_continued_ends_as_the_uninterrupted_run() {
     assert!(worst.0 <= 0.01, "particle {} ends {:.3} % of its diameter from the uninterrupted run's position\n{figures}", worst.1, 100.0 * worst.0);
 }
 
-/// `slm-couple run CASE`, SIGTERM once slmFoam's log shows coupling step `step`: as
-/// run_stopped_by_sigterm_at_step, with a deadline for 2-rank steps on the loaded machine.
+/// `slm-couple run CASE`, SIGTERM while coupling step `step` runs.
 fn stopped_at_step(case: &Path, step: u32) -> std::process::Output {
-    let mut c = std::process::Command::new(slm_couple());
-    foam_env(&mut c).args(["run", case.to_str().unwrap(), "--progress-every", "1"]);
-    c.stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped());
-    let mut child = c.spawn().unwrap();
-    let marker = format!("Coupling: step {step} ");
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(1200);
-    while !std::fs::read_to_string(case.join("log.slmFoam")).unwrap_or_default().contains(&marker) {
-        assert!(std::time::Instant::now() < deadline, "slmFoam did not reach coupling step {step}");
-        assert!(child.try_wait().unwrap().is_none(), "the run ended before the signal");
-        std::thread::sleep(std::time::Duration::from_millis(100));
-    }
-    unsafe { libc::kill(child.id() as i32, libc::SIGTERM) };
-    child.wait_with_output().unwrap()
+    run_with_sigterm_at_step(case, &[], step)
 }
 
 /// The main job's first 7 coupling steps on 2 CFD ranks (the tutorial's simple (2 1 1), a cut
