@@ -21,6 +21,37 @@ fn which(name: &str) -> Option<PathBuf> {
     std::env::split_paths(&path).map(|d| d.join(name)).find(|p| p.is_file())
 }
 
+/// foamDictionary's significant digits, printing a value or writing a file back: 15 give
+/// back any literal of up to 15 digits as written, and so the double slmFoam parses from it
+/// (17 would be exact for any double but turn 0.1 into 0.10000000000000001 in messages and
+/// in the files a study or `resize` writes).
+pub const FOAM_DICTIONARY_DIGITS: u32 = 15;
+
+/// A site directory whose etc/controlDict sets `writePrecision digits`, made once per user
+/// and precision in the temporary directory (written to a temporary name and renamed, so
+/// that processes at once never read half a file). None if it cannot be written: then
+/// OpenFOAM's 6 digits.
+fn foam_precision_site(digits: u32) -> Option<PathBuf> {
+    let uid = unsafe { libc::getuid() };
+    let site = std::env::temp_dir().join(format!("slm-couple-foam-site-{uid}-{digits}"));
+    let dict = site.join("etc/controlDict");
+    let text = format!(
+        "FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\n\
+         // slm-couple: foamDictionary's number precision (driver/src/env.rs)\n\
+         InfoSwitches {{ writePrecision {digits}; }}\n"
+    );
+    let written = || std::fs::read_to_string(&dict).ok().as_deref() == Some(text.as_str());
+    if !written() {
+        // one temporary name per process and call: threads of a study write at once
+        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let tmp = dict.with_extension(format!("tmp{}-{n}", std::process::id()));
+        let _ = std::fs::create_dir_all(dict.parent()?).and_then(|_| std::fs::write(&tmp, &text)).and_then(|_| std::fs::rename(&tmp, &dict));
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written().then_some(site)
+}
+
 fn first_file(cands: impl IntoIterator<Item = PathBuf>) -> Option<PathBuf> {
     cands.into_iter().find(|p| p.is_file())
 }
@@ -63,6 +94,22 @@ impl Environment {
         c.envs(self.foam_vars()).current_dir(dir).env("PWD", dir);
         if let Some(p) = self.foam_library_path() {
             c.env("LD_LIBRARY_PATH", p);
+        }
+        c
+    }
+
+    /// foamDictionary, run in `dir`, printing and writing numbers at FOAM_DICTIONARY_DIGITS
+    /// significant digits instead of OpenFOAM's 6 (etc/controlDict `InfoSwitches/
+    /// writePrecision`). At 6, `-value` reads 60.00000006 as 60, and `-set` writes the whole
+    /// file back with every number rounded: 1.23456789012 becomes 1.23457. The switch is read
+    /// once at start-up (a static, before `-info-switch` is parsed), so it comes from a site
+    /// etc/controlDict: this process's own WM_PROJECT_SITE, whose controlDict holds nothing
+    /// but the precision (the rest of etc/ still comes from WM_PROJECT_DIR; a user's own
+    /// WM_PROJECT_SITE is not seen by these calls).
+    pub fn foam_dictionary_command(&self, dir: &Path) -> std::process::Command {
+        let mut c = self.foam_command(&self.foam_dictionary, dir);
+        if let Some(site) = foam_precision_site(FOAM_DICTIONARY_DIGITS) {
+            c.env("WM_PROJECT_SITE", site);
         }
         c
     }

@@ -23,7 +23,7 @@ impl<'e> FoamDict<'e> {
         let dir = self.path.parent().filter(|d| d.is_dir()).unwrap_or(Path::new("/"));
         let out = self
             .env
-            .foam_command(&self.env.foam_dictionary, dir)
+            .foam_dictionary_command(dir)
             .args(args)
             .arg(&self.path)
             .output()
@@ -154,6 +154,27 @@ fn edit_distance(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// OpenFOAM's foamDictionary prints and writes 6 digits unless told otherwise: -value read
+    /// 60.00000006 as 60, and -set wrote a whole file back with 1.23456789012 as 1.23457
+    /// (a study's `--vary FILE:ENTRY` lost its value and rounded the file's other numbers).
+    #[test]
+    fn numbers_keep_their_digits_through_foam_dictionary() {
+        let d = tempfile::tempdir().unwrap();
+        let f = d.path().join("d");
+        let head = "FoamFile { version 2.0; format ascii; class dictionary; object d; }\n";
+        std::fs::write(&f, format!("{head}a 1.23456789012;\nb 60;\nc {{ n 1500000; x -2.6e-4; }}\n")).unwrap();
+        let env = Environment::discover();
+        crate::verify::harness::foam::set_entry(&f, "b", "60.00000006").unwrap();
+        let text = std::fs::read_to_string(&f).unwrap();
+        assert!(text.contains("1.23456789012;") && text.contains("60.00000006;"), "{text}");
+        let dict = FoamDict::open(&env, &f).unwrap();
+        assert_eq!(dict.scalar("a", "").unwrap(), Some(1.23456789012));
+        assert_eq!(dict.scalar("b", "").unwrap(), Some(60.00000006));
+        // 6 digits printed 1500000 as 1e+06, which is not a whole number to parse
+        assert_eq!(dict.integer("c/n", "").unwrap(), Some(1500000));
+        assert_eq!(dict.scalar("c/x", "").unwrap(), Some(-2.6e-4));
+    }
 
     #[test]
     fn closest_finds_a_typo() {

@@ -161,7 +161,7 @@ fn fmt(v: f64) -> String {
 }
 
 fn set(env: &Environment, file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
-    let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
+    let out = env.foam_dictionary_command(file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
     if !out.status.success() {
         return Err(Failure::Entry {
             file: file.to_path_buf(),

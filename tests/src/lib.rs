@@ -46,10 +46,28 @@ pub fn run(args: &[&str]) -> Output {
     c.output().unwrap()
 }
 
+/// A site directory whose etc/controlDict sets foamDictionary's `writePrecision` (OpenFOAM's
+/// 6 digits round every number of a file it writes back, and every value it prints), as the
+/// driver's (driver/src/env.rs `foam_dictionary_command`): 15 digits.
+fn foam_dictionary(digits: u32) -> Command {
+    let site = std::env::temp_dir().join(format!("slm-tests-foam-site-{}-{digits}", unsafe { libc::getuid() }));
+    let dict = site.join("etc/controlDict");
+    let text = format!("FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\nInfoSwitches {{ writePrecision {digits}; }}\n");
+    if std::fs::read_to_string(&dict).ok().as_deref() != Some(text.as_str()) {
+        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let tmp = dict.with_extension(format!("tmp{}-{}", std::process::id(), CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed)));
+        std::fs::create_dir_all(dict.parent().unwrap()).unwrap();
+        std::fs::write(&tmp, &text).unwrap();
+        std::fs::rename(&tmp, &dict).unwrap();
+    }
+    let mut c = Command::new("foamDictionary");
+    foam_env(&mut c).env("WM_PROJECT_SITE", site);
+    c
+}
+
 /// Set a dictionary entry with OpenFOAM's own foamDictionary.
 pub fn set_entry(file: &Path, entry: &str, value: &str) {
-    let mut c = Command::new("foamDictionary");
-    let st = foam_env(&mut c).args(["-entry", entry, "-set", value]).arg(file).output().unwrap();
+    let st = foam_dictionary(15).args(["-entry", entry, "-set", value]).arg(file).output().unwrap();
     assert!(st.status.success(), "foamDictionary -set {entry} {value} {}: {}", file.display(), String::from_utf8_lossy(&st.stderr));
 }
 
@@ -142,9 +160,13 @@ pub fn text(o: &Output) -> String {
 
 /// The value of a dictionary entry, read with OpenFOAM's own foamDictionary.
 pub fn entry(file: &Path, entry: &str) -> String {
-    let mut c = Command::new("foamDictionary");
-    let o =
-        foam_env(&mut c).current_dir(file.parent().unwrap()).env("PWD", file.parent().unwrap()).args(["-entry", entry, "-value"]).arg(file).output().unwrap();
+    let o = foam_dictionary(15)
+        .current_dir(file.parent().unwrap())
+        .env("PWD", file.parent().unwrap())
+        .args(["-entry", entry, "-value"])
+        .arg(file)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "foamDictionary -entry {entry} {}", file.display());
     String::from_utf8_lossy(&o.stdout).trim().to_string()
 }

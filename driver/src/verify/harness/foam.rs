@@ -81,7 +81,7 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
         });
     }
     let env = crate::env::Environment::discover();
-    let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
+    let out = env.foam_dictionary_command(file.parent().unwrap_or(Path::new("/"))).args(["-entry", entry, "-set", value]).arg(file).output()?;
     if !out.status.success() {
         return Err(Failure::Entry {
             file: file.to_path_buf(),
@@ -95,7 +95,7 @@ pub fn set_entry(file: &Path, entry: &str, value: &str) -> Result<(), Failure> {
 /// An entry's value on one line (foamDictionary -value; a sub-dictionary in braces).
 pub fn entry(file: &Path, e: &str) -> Result<String, Failure> {
     let env = crate::env::Environment::discover();
-    let out = env.foam_command(&env.foam_dictionary, file.parent().unwrap_or(Path::new("/"))).args(["-entry", e, "-value"]).arg(file).output()?;
+    let out = env.foam_dictionary_command(file.parent().unwrap_or(Path::new("/"))).args(["-entry", e, "-value"]).arg(file).output()?;
     let v = String::from_utf8_lossy(&out.stdout).trim().to_string();
     if !out.status.success() || v.is_empty() {
         return Err(Failure::Entry { file: file.to_path_buf(), entry: e.into(), message: "foamDictionary -value failed".into() });
