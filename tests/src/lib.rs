@@ -49,7 +49,8 @@ pub fn run(args: &[&str]) -> Output {
 /// A site directory whose etc/controlDict sets foamDictionary's `writePrecision` (OpenFOAM's
 /// 6 digits round every number of a file it writes back, and every value it prints), as the
 /// driver's (driver/src/env.rs `foam_dictionary_command`): 15 digits.
-fn foam_dictionary(digits: u32) -> Command {
+fn foam_dictionary() -> Command {
+    let digits = 15;
     let site = std::env::temp_dir().join(format!("slm-tests-foam-site-{}-{digits}", unsafe { libc::getuid() }));
     let dict = site.join("etc/controlDict");
     let text = format!("FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\nInfoSwitches {{ writePrecision {digits}; }}\n");
@@ -67,7 +68,7 @@ fn foam_dictionary(digits: u32) -> Command {
 
 /// Set a dictionary entry with OpenFOAM's own foamDictionary.
 pub fn set_entry(file: &Path, entry: &str, value: &str) {
-    let st = foam_dictionary(15).args(["-entry", entry, "-set", value]).arg(file).output().unwrap();
+    let st = foam_dictionary().args(["-entry", entry, "-set", value]).arg(file).output().unwrap();
     assert!(st.status.success(), "foamDictionary -set {entry} {value} {}: {}", file.display(), String::from_utf8_lossy(&st.stderr));
 }
 
@@ -160,13 +161,8 @@ pub fn text(o: &Output) -> String {
 
 /// The value of a dictionary entry, read with OpenFOAM's own foamDictionary.
 pub fn entry(file: &Path, entry: &str) -> String {
-    let o = foam_dictionary(15)
-        .current_dir(file.parent().unwrap())
-        .env("PWD", file.parent().unwrap())
-        .args(["-entry", entry, "-value"])
-        .arg(file)
-        .output()
-        .unwrap();
+    let o =
+        foam_dictionary().current_dir(file.parent().unwrap()).env("PWD", file.parent().unwrap()).args(["-entry", entry, "-value"]).arg(file).output().unwrap();
     assert!(o.status.success(), "foamDictionary -entry {entry} {}", file.display());
     String::from_utf8_lossy(&o.stdout).trim().to_string()
 }
