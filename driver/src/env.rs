@@ -27,29 +27,30 @@ fn which(name: &str) -> Option<PathBuf> {
 /// in the files a study or `resize` writes).
 pub const FOAM_DICTIONARY_DIGITS: u32 = 15;
 
-/// A site directory whose etc/controlDict sets `writePrecision digits`, made once per user
-/// and precision in the temporary directory (written to a temporary name and renamed, so
-/// that processes at once never read half a file). None if it cannot be written: then
-/// OpenFOAM's 6 digits.
-fn foam_precision_site(digits: u32) -> Option<PathBuf> {
-    let uid = unsafe { libc::getuid() };
-    let site = std::env::temp_dir().join(format!("slm-couple-foam-site-{uid}-{digits}"));
-    let dict = site.join("etc/controlDict");
-    let text = format!(
-        "FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\n\
-         // slm-couple: foamDictionary's number precision (driver/src/env.rs)\n\
-         InfoSwitches {{ writePrecision {digits}; }}\n"
-    );
-    let written = || std::fs::read_to_string(&dict).ok().as_deref() == Some(text.as_str());
-    if !written() {
-        // one temporary name per process and call: threads of a study write at once
-        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let n = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let tmp = dict.with_extension(format!("tmp{}-{n}", std::process::id()));
-        let _ = std::fs::create_dir_all(dict.parent()?).and_then(|_| std::fs::write(&tmp, &text)).and_then(|_| std::fs::rename(&tmp, &dict));
-        let _ = std::fs::remove_file(&tmp);
-    }
-    written().then_some(site)
+/// A site directory whose etc/controlDict sets `writePrecision` FOAM_DICTIONARY_DIGITS, in
+/// the temporary directory per user, checked or written once per process (to a temporary
+/// name and renamed, so that processes at once never read half a file). None if it cannot
+/// be written: then OpenFOAM's 6 digits.
+fn foam_precision_site() -> Option<&'static PathBuf> {
+    static SITE: std::sync::OnceLock<Option<PathBuf>> = std::sync::OnceLock::new();
+    SITE.get_or_init(|| {
+        let digits = FOAM_DICTIONARY_DIGITS;
+        let site = std::env::temp_dir().join(format!("slm-couple-foam-site-{}-{digits}", unsafe { libc::getuid() }));
+        let dict = site.join("etc/controlDict");
+        let text = format!(
+            "FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\n\
+             // slm-couple: foamDictionary's number precision (driver/src/env.rs)\n\
+             InfoSwitches {{ writePrecision {digits}; }}\n"
+        );
+        let written = || std::fs::read_to_string(&dict).ok().as_deref() == Some(text.as_str());
+        if !written() {
+            let tmp = dict.with_extension(format!("tmp{}", std::process::id()));
+            let _ = std::fs::create_dir_all(dict.parent()?).and_then(|_| std::fs::write(&tmp, &text)).and_then(|_| std::fs::rename(&tmp, &dict));
+            let _ = std::fs::remove_file(&tmp);
+        }
+        written().then_some(site)
+    })
+    .as_ref()
 }
 
 fn first_file(cands: impl IntoIterator<Item = PathBuf>) -> Option<PathBuf> {
@@ -108,7 +109,7 @@ impl Environment {
     /// WM_PROJECT_SITE is not seen by these calls).
     pub fn foam_dictionary_command(&self, dir: &Path) -> std::process::Command {
         let mut c = self.foam_command(&self.foam_dictionary, dir);
-        if let Some(site) = foam_precision_site(FOAM_DICTIONARY_DIGITS) {
+        if let Some(site) = foam_precision_site() {
             c.env("WM_PROJECT_SITE", site);
         }
         c

@@ -50,17 +50,19 @@ pub fn run(args: &[&str]) -> Output {
 /// 6 digits round every number of a file it writes back, and every value it prints), as the
 /// driver's (driver/src/env.rs `foam_dictionary_command`): 15 digits.
 fn foam_dictionary() -> Command {
-    let digits = 15;
-    let site = std::env::temp_dir().join(format!("slm-tests-foam-site-{}-{digits}", unsafe { libc::getuid() }));
-    let dict = site.join("etc/controlDict");
-    let text = format!("FoamFile {{ version 2.0; format ascii; class dictionary; object controlDict; }}\nInfoSwitches {{ writePrecision {digits}; }}\n");
-    if std::fs::read_to_string(&dict).ok().as_deref() != Some(text.as_str()) {
-        static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let tmp = dict.with_extension(format!("tmp{}-{}", std::process::id(), CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed)));
-        std::fs::create_dir_all(dict.parent().unwrap()).unwrap();
-        std::fs::write(&tmp, &text).unwrap();
-        std::fs::rename(&tmp, &dict).unwrap();
-    }
+    static SITE: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    let site = SITE.get_or_init(|| {
+        let site = std::env::temp_dir().join(format!("slm-tests-foam-site-{}-15", unsafe { libc::getuid() }));
+        let dict = site.join("etc/controlDict");
+        let text = "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\nInfoSwitches { writePrecision 15; }\n";
+        if std::fs::read_to_string(&dict).ok().as_deref() != Some(text) {
+            let tmp = dict.with_extension(format!("tmp{}", std::process::id()));
+            std::fs::create_dir_all(dict.parent().unwrap()).unwrap();
+            std::fs::write(&tmp, text).unwrap();
+            std::fs::rename(&tmp, &dict).unwrap();
+        }
+        site
+    });
     let mut c = Command::new("foamDictionary");
     foam_env(&mut c).env("WM_PROJECT_SITE", site);
     c
