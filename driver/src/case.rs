@@ -20,6 +20,7 @@ pub const COUPLING_ENTRIES: &[(&str, &str)] = &[
     ("demScript", "LIGGGHTS input script in DEM/ that slm-dem runs (default in.liggghts_run)"),
     ("meltCriterion", "liquidus or solidus: the temperature at which a particle is deleted"),
     ("checkpointInterval", "coupling steps between checkpoints in case/checkpoints/ (a whole number >= 0; 0 or absent: none)"),
+    ("endWhenSolid", "yes/no (default no): end the run after the first coupling step that ends after the scan path and in which no metal cell reached the solidus; endTime is the latest end (docs/run-control.md)"),
     ("particleTrackInterval", "coupling steps between records of every particle in case/particles.csv (0: none; default 1)"),
     ("voidFractionSamples", "slmFoam: sub-cell samples per direction when painting partly covered cells (>= 1)"),
     ("immersedBoundary", "slmFoam: on/off (default off): impose the particles' rigid-body velocity in the flow (IB correction and projection)"),
@@ -65,6 +66,8 @@ pub struct Case {
     /// couplingProperties adaptiveCoupling (default on) and maxDisplacementCells (0.5).
     pub adaptive_coupling: bool,
     pub max_displacement_cells: f64,
+    /// couplingProperties endWhenSolid yes: the solidus and the scan path's end it stops at.
+    pub end_when_solid: Option<crate::solid_end::SolidEnd>,
 }
 
 /// How many whole `step`s fit in `span`, or None if it is not (close to) a whole number.
@@ -256,6 +259,10 @@ impl Case {
                 return Err(CaseError::entry(&coupling.path, "contactSpeed", format!("{v}: expected {}", expect("contactSpeed"))));
             }
         }
+        let end_when_solid = match coupling.switch("endWhenSolid")? {
+            Some(true) => Some(crate::solid_end::SolidEnd::read(env, &cfd, &coupling.path)?),
+            _ => None,
+        };
         let script_name = coupling.value("demScript")?.unwrap_or_else(|| "in.liggghts_run".into());
         let dem_dir = root.join("DEM");
         let dem_script = dem_dir.join(&script_name);
@@ -325,6 +332,7 @@ impl Case {
             contact_speed,
             adaptive_coupling,
             max_displacement_cells,
+            end_when_solid,
         })
     }
 }

@@ -21,6 +21,7 @@ mod preprocess;
 mod resize;
 mod results;
 mod run;
+mod solid_end;
 mod solver;
 mod study;
 mod summary;

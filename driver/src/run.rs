@@ -476,9 +476,10 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
             drop(universe);
             say(&format!(
                 "{}: {} coupling steps in {:.2} s; summary in {}",
-                match &summary.interrupted {
-                    Some(sig) => format!("stopped by {sig}"),
-                    None => "done".into(),
+                match (&summary.interrupted, &summary.ended_solid) {
+                    (Some(sig), _) => format!("stopped by {sig}"),
+                    (None, Some(e)) => format!("done, solid at t = {:e} s (endWhenSolid; endTime {:e} s)", e.t, e.end_time),
+                    (None, None) => "done".into(),
                 },
                 summary.steps_completed,
                 summary.wall_seconds,
@@ -738,6 +739,15 @@ fn couple<'a>(
             }
         }
     }
+    if let Some(se) = &case.end_when_solid {
+        say(&format!(
+            "endWhenSolid: the run ends after the first coupling step that ends after the scan path (t = {:.6e} s) with no metal at or above the solidus {} K ({}); endTime {:e} s at the latest",
+            se.scan_end, se.solidus, se.solidus_from, case.end_time
+        ));
+        if se.scan_end >= case.end_time {
+            say("endWhenSolid: the scan path ends at or after endTime: the run ends at endTime");
+        }
+    }
     let mut progress = Progress::new(opts.progress_every, case.n_coupling_steps);
     progress.first = first_step;
     catch_stop_signals();
@@ -912,6 +922,27 @@ fn couple<'a>(
         summary.steps_completed = k + 1;
         summary.t_completed = t1;
         summary.wall_seconds = resume.map_or(0.0, |r| r.state.summary.wall_seconds) + t_start.elapsed().as_secs_f64();
+        if let Some(se) = case.end_when_solid.as_ref().filter(|se| k + 1 < case.n_coupling_steps && se.reached(t1, rec.peak_metal_temperature)) {
+            say(&format!(
+                "endWhenSolid: the metal is solid after coupling step {} of {} (t = {t1:.6e} s; highest metal T of the step {:.1} K < solidus {} K; the scan ended at {:.6e} s): ending the run before endTime {:e} s",
+                k + 1,
+                case.n_coupling_steps,
+                rec.peak_metal_temperature,
+                se.solidus,
+                se.scan_end,
+                case.end_time
+            ));
+            summary.ended_solid = Some(crate::solid_end::EndedSolid {
+                step: k,
+                t: t1,
+                peak_metal_temperature: rec.peak_metal_temperature,
+                solidus: se.solidus,
+                scan_end: se.scan_end,
+                end_time: case.end_time,
+            });
+            summary.last_exchange = Some(Exchange::new(k, &particles, &forces));
+            break;
+        }
         let signal = stop_signal();
         if signal != 0 && k + 1 < case.n_coupling_steps {
             let name = if signal == libc::SIGINT { "SIGINT" } else { "SIGTERM" };

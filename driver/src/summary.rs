@@ -213,6 +213,10 @@ pub struct Summary {
     pub melted_ids: Vec<i64>,
     /// The signal that stopped the run after the step under way ("SIGTERM", "SIGINT").
     pub interrupted: Option<String>,
+    /// The run ended before endTime because the metal was solid (couplingProperties
+    /// endWhenSolid, driver/src/solid_end.rs).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ended_solid: Option<crate::solid_end::EndedSolid>,
     /// Each time the run was continued from a checkpoint (`run --restart`), in order.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub continued: Vec<Continued>,

@@ -205,3 +205,20 @@ pub fn dem_timestep(case: &Path) -> f64 {
         .find_map(|l| l.trim().strip_prefix("timestep").map(|v| v.split_whitespace().next().unwrap().parse().unwrap()))
         .expect("tutorial script writes its timestep as a number")
 }
+
+#[test]
+fn end_when_solid_not_a_switch() {
+    let (_d, case) = scratch_case("fallingParticles");
+    set_entry(&case.join("CFD/constant/couplingProperties"), "endWhenSolid", "maybe");
+    expect_bad(&case, &["couplingProperties", "endWhenSolid", "maybe"]);
+}
+
+#[test]
+fn end_when_solid_without_a_scan_speed() {
+    // the stop needs the scan path's end: a line without a speed has none
+    let d = tempfile::tempdir().unwrap();
+    let case = coupled_bare_plate(d.path(), "plate");
+    set_entry(&case.join("CFD/constant/couplingProperties"), "endWhenSolid", "yes");
+    set_entry(&case.join("CFD/constant/slmProperties"), "laser/path", "{ type line; start (1e-4 0); end (2.5e-4 0); }");
+    expect_bad(&case, &["slmProperties", "laser/path/speed", "missing"]);
+}

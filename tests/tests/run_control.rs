@@ -248,3 +248,84 @@ fn sigterm_to_a_study_is_passed_on_to_its_run() {
     let left = processes_in(d.path());
     assert!(left.is_empty(), "left running: {left:?}");
 }
+
+/// The bare plate without particles (tests/src/lib.rs `coupled_bare_plate`), 18 x 10 x 10
+/// cells of 20 um, 200 W along 0.15 mm at 0.6 m/s (the beam leaves at 2.5e-4 s), to `end`
+/// s; writeInterval 3e-3 s whatever the end (so that the time steps do not depend on it: a
+/// coupled slmFoam writes at its stop).
+fn short_track(dir: &Path, name: &str, end: &str, end_when_solid: bool) -> std::path::PathBuf {
+    let case = coupled_bare_plate(dir, name);
+    let cfd = case.join("CFD");
+    set_block_macro(&cfd.join("system/blockMeshDict"), "nx", "18");
+    set_block_macro(&cfd.join("system/blockMeshDict"), "xmax", "0.36");
+    set_entry(&cfd.join("constant/slmProperties"), "laser/path/end", "(2.5e-4 0)");
+    set_entry(&cfd.join("system/controlDict"), "endTime", end);
+    set_entry(&cfd.join("system/controlDict"), "writeInterval", "3e-3");
+    if end_when_solid {
+        set_entry(&cfd.join("constant/couplingProperties"), "endWhenSolid", "yes");
+    }
+    case
+}
+
+/// `endWhenSolid yes` (docs/run-control.md): the run ends after the first coupling step
+/// that ends after the scan path and whose hottest metal is below the solidus (1878 K,
+/// materialProperties Ti6Al4V), long before endTime; every step before it that ended after
+/// the path was still at or above the solidus. The fields slmFoam writes at that stop must
+/// hold no metal (alpha.metal > 0.5) at or above the solidus, no station of the track is
+/// left out as molten, and they must be those of the same case run to endTime = that step's
+/// end (T to 1e-9 K relative: the same steps, one write).
+#[test]
+fn end_when_solid_ends_the_run_at_the_first_solid_step_with_the_fields_of_that_time() {
+    let d = tempfile::tempdir().unwrap();
+    let case = short_track(d.path(), "solid", "3e-3", true);
+    let o = run(&["run", case.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "run failed:\n{}", text(&o));
+    let s = summary(&case);
+    let e = &s["ended_solid"];
+    assert!(e.is_object(), "summary.json has no ended_solid:\n{s}");
+    let (solidus, scan_end) = (e["solidus"].as_f64().unwrap(), e["scan_end"].as_f64().unwrap());
+    assert_eq!(solidus, 1878.0);
+    assert!((scan_end - 2.5e-4).abs() < 1e-12, "scan end {scan_end}");
+    let steps = s["steps"].as_array().unwrap();
+    let k = e["step"].as_i64().unwrap() as usize;
+    assert_eq!(steps.len(), k + 1);
+    let t_end = s["t_completed"].as_f64().unwrap();
+    assert!(t_end < 1.5e-3, "ended at {t_end} s: the plate should be solid within 1.25 ms of the beam leaving");
+    let peak = |i: usize| steps[i]["peak_metal_temperature"].as_f64().unwrap();
+    let t1 = |i: usize| steps[i]["t1"].as_f64().unwrap();
+    assert!(peak(k) < solidus && t1(k) >= scan_end);
+    assert!(steps.iter().any(|st| st["peak_metal_temperature"].as_f64().unwrap() > solidus), "the plate never melted: nothing tested");
+    for i in 0..k {
+        assert!(t1(i) < scan_end || peak(i) >= solidus, "step {i} (t1 {}) was already solid ({} K)", t1(i), peak(i));
+    }
+    // the written fields at the stop
+    let dir = time_dir(&case, t_end);
+    let (temp, alpha) = (internal_field(&dir.join("T")), internal_field(&dir.join("alpha.metal")));
+    let hottest = temp.iter().zip(&alpha).filter(|(_, a)| **a > 0.5).map(|(t, _)| *t).fold(0.0, f64::max);
+    assert!(hottest > 0.0 && hottest < solidus, "hottest metal in {}: {hottest} K", dir.display());
+    for t in s["track_metrics"]["tracks"].as_array().expect("no track metrics") {
+        assert_eq!(t["molten_stations"].as_i64(), Some(0), "{t}");
+    }
+    // the same case to endTime = the stop's time, without endWhenSolid
+    let twin = short_track(d.path(), "twin", &format!("{t_end:e}"), false);
+    let o = run(&["run", twin.to_str().unwrap(), "--quiet"]);
+    assert!(o.status.success(), "run failed:\n{}", text(&o));
+    let s2 = summary(&twin);
+    assert!(s2["ended_solid"].is_null());
+    assert_eq!(s2["steps_completed"].as_i64().unwrap() as usize, k + 1);
+    let temp2 = internal_field(&time_dir(&twin, t_end).join("T"));
+    assert_eq!(temp.len(), temp2.len());
+    let worst = temp.iter().zip(&temp2).map(|(a, b)| (a - b).abs() / b.abs()).fold(0.0, f64::max);
+    assert!(worst < 1e-9, "T differs from the run to endTime by {worst:e} relative");
+}
+
+/// CASE/CFD's time directory of time t.
+fn time_dir(case: &Path, t: f64) -> std::path::PathBuf {
+    std::fs::read_dir(case.join("CFD"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().parse::<f64>().map_or(false, |x| (x - t).abs() <= 1e-9 * t))
+        .map(|e| e.path())
+        .next()
+        .unwrap_or_else(|| panic!("no time directory for t = {t} s in {}", case.join("CFD").display()))
+}

@@ -66,12 +66,14 @@ const QUICK_POWER_END: f64 = 7e-4; // s: the track ends at 3.33e-4 s; 35 couplin
 /// s: the pool history's resolution (the remelt depth is slmFoam's Tpeak, every time step,
 /// since 2026-12-17; before, the deepest melt over these writes)
 const QUICK_POWER_WRITE: f64 = 4e-5;
-/// The quick hatch scene: tutorials/paper/multiTrack's domain and tracks (0.32 x 0.56 x 0.24
-/// mm: 20 x 35 x 15 cells of 16 um), with 280 us without the beam after the third track, as
-/// the full form (the tutorial's 8 um cells)
-/// (the tutorial's 6.2e-4 s leaves it 20 us: molten, as the power scene's 67 us left its
-/// track; 280 us is near the 307 us the power scene first gave 300 W, more than 200 W should need).
-const HATCH_END: f64 = 8.8e-4; // s: the third track ends at 6.0e-4 s
+/// The hatch scenes, quick (tutorials/paper/multiTrack's domain and tracks, 0.32 x 0.56 x
+/// 0.24 mm: 20 x 35 x 15 cells of 16 um) and full (the tutorial's 8 um cells), run with
+/// `endWhenSolid yes` (couplingProperties): each ends at the first coupling step after the
+/// third track (which ends at 6.0e-4 s) with no metal at or above the solidus, and at
+/// HATCH_END at the latest. The tutorial's 6.2e-4 s leaves the third track molten; a fixed
+/// 8.8e-4 s (280 us of cooling, near the 307 us the power scene first gave 300 W) left four
+/// stations of track 2 molten at 105 um on 8 um cells (docs/paper-studies.md).
+const HATCH_END: f64 = 1.2e-3; // s: the latest end, 600 us after the third track
 /// The full power scene: the tutorial's 8 um cells, x 0..0.4 mm, y 0..0.304 mm (38 cells:
 /// an even count, so the (1 2 1) cut is the track's mirror plane), z as the tutorial's; the
 /// track along y = 0.152 mm, then 667 us without the beam. The tutorial's 0.2 mm bed held the
@@ -326,8 +328,8 @@ fn power_case(case: &Path, power: f64, quick: bool) -> Result<(), Failure> {
 }
 
 /// Make a copy of tutorials/paper/multiTrack into the hatch scene at `hatch` m: the
-/// tutorial's mesh and ranks (full) or 16 um on one slmFoam rank (quick), both run on to
-/// HATCH_END.
+/// tutorial's mesh and ranks (full) or 16 um on one slmFoam rank (quick), both run on until
+/// the metal is solid (endWhenSolid), HATCH_END at the latest.
 fn hatch_case(case: &Path, hatch: f64, quick: bool) -> Result<(), Failure> {
     foam::set_entry(&case.join("CFD/constant/slmProperties"), "laser/path/hatch", &format!("{hatch:e}"))?;
     if quick {
@@ -335,6 +337,7 @@ fn hatch_case(case: &Path, hatch: f64, quick: bool) -> Result<(), Failure> {
         serial(case)?;
     }
     // both forms: the tutorial's 6.2e-4 s leaves the third track molten
+    foam::set_entry(&case.join("CFD/constant/couplingProperties"), "endWhenSolid", "yes")?;
     foam::set_entry(&case.join("CFD/system/controlDict"), "endTime", &format!("{HATCH_END:e}"))
 }
 
@@ -551,6 +554,7 @@ mod tests {
             assert_eq!(bed(&case), bed0);
             assert!(close(num(&case, "CFD/constant/slmProperties", "laser/path/hatch"), 1.05e-4));
             assert!(close(num(&case, "CFD/system/controlDict", "endTime"), HATCH_END));
+            assert_eq!(foam::entry(&case.join("CFD/constant/couplingProperties"), "endWhenSolid").unwrap(), "yes");
             assert_eq!(num(&case, "CFD/constant/couplingProperties", "cfdProcs"), if quick { 1.0 } else { 2.0 });
         }
     }
