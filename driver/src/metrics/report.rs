@@ -174,6 +174,10 @@ fn costs(case: &Case) -> Vec<String> {
         v["steps_completed"],
         v["n_coupling_steps"]
     )];
+    if let Some(t) = v["ended_solid"]["t"].as_f64() {
+        // endWhenSolid: fewer steps than endTime's because the metal was solid, not a failure
+        out[0] = format!("{} (endWhenSolid: solid at t = {t:e} s, before endTime {:e} s) |", out[0].trim_end_matches(" |"), case.end_time);
+    }
     if let Some(p) = v["programs"].as_object() {
         for (name, c) in p {
             let cpu: f64 = c["user_cpu_seconds"].as_array().map_or(0.0, |a| a.iter().filter_map(|x| x.as_f64()).sum());
