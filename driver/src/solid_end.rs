@@ -19,7 +19,7 @@ pub struct SolidEnd {
     pub solidus: f64,
     /// Where the solidus was read, "FILE: ENTRY".
     pub solidus_from: String,
-    /// s: when the scan path ends (its last segment's end).
+    /// s: when the scan path ends (its last segment's end); 0 without a beam.
     pub scan_end: f64,
 }
 
@@ -49,10 +49,12 @@ impl SolidEnd {
     pub fn read(env: &Environment, cfd: &Path, coupling: &Path) -> Result<SolidEnd, CaseError> {
         let slm_path = cfd.join("constant/slmProperties");
         if !slm_path.is_file() {
-            return Err(CaseError::entry(coupling, "endWhenSolid", format!("yes needs a laser scan path, and {} does not exist", slm_path.display())));
+            return Err(CaseError::entry(coupling, "endWhenSolid", format!("yes needs the metal's solidus and the scan path, and {} does not exist", slm_path.display())));
         }
         let slm = FoamDict::open(env, &slm_path)?;
-        let scan_end = scan_end(&slm)?;
+        // no beam (no laser dictionary, or physics.laser off): solid from the start is the end
+        let beam = slm.sub_keywords("laser")?.is_some() && slm.switch("physics/laser")?.unwrap_or(true);
+        let scan_end = if beam { scan_end(&slm)? } else { 0.0 };
         let (solidus, solidus_from) = solidus(env, cfd, &slm)?.ok_or_else(|| {
             CaseError::entry(
                 coupling,
@@ -168,6 +170,30 @@ mod tests {
         let d = slm_dict(dir.path(), "{ type line; start (1e-4 0); end (2.5e-4 0); }");
         let e = scan_end(&d).unwrap_err().to_string();
         assert!(e.contains("laser/path/speed") && e.contains("slmProperties"), "{e}");
+    }
+
+    #[test]
+    fn without_a_beam_the_end_is_the_first_solid_step_and_the_solidus_is_named() {
+        let env = Environment::discover();
+        let dir = tempfile::tempdir().unwrap();
+        let cfd = dir.path();
+        std::fs::create_dir_all(cfd.join("constant")).unwrap();
+        let head = "FoamFile { version 2.0; format ascii; class dictionary; object slmProperties; }\n";
+        let write = |body: &str| std::fs::write(cfd.join("constant/slmProperties"), format!("{head}{body}")).unwrap();
+        let coupling = cfd.join("constant/couplingProperties");
+        // physics.laser off: a path that could not be read does not matter
+        write("physics { laser off; }\nlaser { path { type spiral; } }\nflow { Tsolidus 1878; }\n");
+        let s = SolidEnd::read(&env, cfd, &coupling).unwrap();
+        assert_eq!((s.solidus, s.scan_end), (1878.0, 0.0));
+        assert!(s.solidus_from.ends_with("slmProperties: flow/Tsolidus"), "{}", s.solidus_from);
+        // the beam on: the path is read, and its type named when unknown
+        write("laser { path { type spiral; } }\nflow { Tsolidus 1878; }\n");
+        let e = SolidEnd::read(&env, cfd, &coupling).unwrap_err().to_string();
+        assert!(e.contains("laser/path/type") && e.contains("spiral"), "{e}");
+        // no solidus anywhere: the entry that asked for it is named
+        write("physics { laser off; }\n");
+        let e = SolidEnd::read(&env, cfd, &coupling).unwrap_err().to_string();
+        assert!(e.contains("couplingProperties") && e.contains("endWhenSolid") && e.contains("solidus"), "{e}");
     }
 
     #[test]
