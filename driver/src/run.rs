@@ -478,7 +478,7 @@ pub fn run(opts: &RunOptions) -> Result<Summary, Failure> {
                 "{}: {} coupling steps in {:.2} s; summary in {}",
                 match (&summary.interrupted, &summary.ended_solid) {
                     (Some(sig), _) => format!("stopped by {sig}"),
-                    (None, Some(e)) => format!("done, solid at t = {:e} s (endWhenSolid; endTime {:e} s)", e.t, e.end_time),
+                    (None, Some(e)) => format!("done, solid at t = {:.6e} s (endWhenSolid; endTime {:e} s)", e.t, e.end_time),
                     (None, None) => "done".into(),
                 },
                 summary.steps_completed,

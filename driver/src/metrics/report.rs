@@ -176,7 +176,7 @@ fn costs(case: &Case) -> Vec<String> {
     )];
     if let Some(t) = v["ended_solid"]["t"].as_f64() {
         // endWhenSolid: fewer steps than endTime's because the metal was solid, not a failure
-        out[0] = format!("{} (endWhenSolid: solid at t = {t:e} s, before endTime {:e} s) |", out[0].trim_end_matches(" |"), case.end_time);
+        out[0] = format!("{} (endWhenSolid: solid at t = {t:.6e} s, before endTime {:e} s) |", out[0].trim_end_matches(" |"), case.end_time);
     }
     if let Some(p) = v["programs"].as_object() {
         for (name, c) in p {
