@@ -273,7 +273,8 @@ fn short_track(dir: &Path, name: &str, end: &str, end_when_solid: bool) -> std::
 /// the path was still at or above the solidus. The fields slmFoam writes at that stop must
 /// hold no metal (alpha.metal > 0.5) at or above the solidus, no station of the track is
 /// left out as molten, and they must be those of the same case run to endTime = that step's
-/// end (T to 1e-9 K relative: the same steps, one write).
+/// end (T to 1e-9 K relative: the same steps, one write). On 2 CFD ranks it ends at the same
+/// step.
 #[test]
 fn end_when_solid_ends_the_run_at_the_first_solid_step_with_the_fields_of_that_time() {
     let d = tempfile::tempdir().unwrap();
@@ -306,6 +307,15 @@ fn end_when_solid_ends_the_run_at_the_first_solid_step_with_the_fields_of_that_t
     for t in s["track_metrics"]["tracks"].as_array().expect("no track metrics") {
         assert_eq!(t["molten_stations"].as_i64(), Some(0), "{t}");
     }
+    // on 2 CFD ranks (barePlate's decomposeParDict: simple, (1 1 2), the laser's columns cut)
+    // the stop is at the same step: the hottest metal is reduced over the ranks (measured:
+    // the last step's 1,690.6 K serial, 1,691.2 K on 2 ranks, against the solidus 1,878 K)
+    let par = short_track(d.path(), "two_ranks", "3e-3", true);
+    let o = run(&["run", par.to_str().unwrap(), "--quiet", "--cfd-procs", "2"]);
+    assert!(o.status.success(), "2-rank run failed:\n{}", text(&o));
+    let p = summary(&par);
+    assert_eq!(p["ended_solid"]["step"], e["step"], "2 ranks ended at another step:\n{}", p["ended_solid"]);
+    assert_eq!(p["t_completed"].as_f64(), Some(t_end));
     // the same case to endTime = the stop's time, without endWhenSolid
     let twin = short_track(d.path(), "twin", &format!("{t_end:e}"), false);
     let o = run(&["run", twin.to_str().unwrap(), "--quiet"]);
