@@ -220,6 +220,13 @@ Foam::scalar Foam::slmMaterial::dLiquidFraction(scalar T) const
 {
     const scalar s = 4/(Tl_ - Ts_);
     const scalar x = s*(T - 0.5*(Ts_ + Tl_));
+    // exp(-x^2) is exactly 0 in double beyond x^2 = 746 (below half the least
+    // subnormal), and libm reaches that 0 by its slow underflow path: 1 % of
+    // slmFoam's CPU, for every cell far from the mushy range (docs/scaling.md)
+    if (x*x > 746)
+    {
+        return 0;
+    }
     return s*std::exp(-x*x)/std::sqrt(constant::mathematical::pi);
 }
 

@@ -128,21 +128,68 @@ void Foam::slmThermo::correct
 {
     const slmMaterial& m = metal_;
     const slmMaterial& g = gas_;
-    apply(rhoMetal_, T, a, [&](scalar t, scalar) { return m.rho(t); });
-    apply(CMetal_, T, a, [&](scalar t, scalar) { return m.C(t); });
-    apply(kMetal_, T, a, [&](scalar t, scalar) { return m.k(t); });
-    apply(rhoT_, T, a, [&](scalar t, scalar x)
-        { return x*m.rho(t) + (1 - x)*g.rho(t); });
-    apply(rhoCp_, T, a, [&](scalar t, scalar x)
-        { return x*m.rhoC(t) + (1 - x)*g.rhoC(t); });
-    apply(kappa_, T, a, [&](scalar t, scalar x)
-        { return x*m.k(t) + (1 - x)*g.k(t); });
-    apply(liquidFraction_, T, a, [&](scalar t, scalar)
-        { return m.liquidFraction(t); });
-    apply(rhoCsum_, T, a, [&](scalar t, scalar)
-        { return m.rhoC(t) + g.rhoC(t); });
-    apply(alpha_m_, T, alpha1, [&](scalar t, scalar x)
-        { return x*m.liquidFraction(t); });
+    // Each property once per cell or face (they were evaluated per field:
+    // rho four times, C three, k and the liquid fraction twice), the same
+    // products in the same order, so the same values to the bit
+    struct fields
+    {
+        scalarField& rM; scalarField& cM; scalarField& kM; scalarField& rT;
+        scalarField& rC; scalarField& ka; scalarField& lF; scalarField& rS;
+        scalarField& aM;
+    };
+    const auto fill = [&]
+    (
+        const fields& f,
+        const scalarField& t,
+        const scalarField& x,
+        const scalarField& x1
+    )
+    {
+        forAll(t, i)
+        {
+            const scalar rm = m.rho(t[i]), cm = m.C(t[i]), km = m.k(t[i]);
+            const scalar rg = g.rho(t[i]), cg = g.C(t[i]), kg = g.k(t[i]);
+            const scalar lf = m.liquidFraction(t[i]);
+            const scalar rcm = rm*cm, rcg = rg*cg;
+            f.rM[i] = rm;
+            f.cM[i] = cm;
+            f.kM[i] = km;
+            f.rT[i] = x[i]*rm + (1 - x[i])*rg;
+            f.rC[i] = x[i]*rcm + (1 - x[i])*rcg;
+            f.ka[i] = x[i]*km + (1 - x[i])*kg;
+            f.lF[i] = lf;
+            f.rS[i] = rcm + rcg;
+            f.aM[i] = x1[i]*lf;
+        }
+    };
+    fill
+    (
+        fields
+        {
+            rhoMetal_.primitiveFieldRef(), CMetal_.primitiveFieldRef(),
+            kMetal_.primitiveFieldRef(), rhoT_.primitiveFieldRef(),
+            rhoCp_.primitiveFieldRef(), kappa_.primitiveFieldRef(),
+            liquidFraction_.primitiveFieldRef(), rhoCsum_.primitiveFieldRef(),
+            alpha_m_.primitiveFieldRef()
+        },
+        T.primitiveField(), a.primitiveField(), alpha1.primitiveField()
+    );
+    forAll(T.boundaryField(), p)
+    {
+        fill
+        (
+            fields
+            {
+                rhoMetal_.boundaryFieldRef()[p], CMetal_.boundaryFieldRef()[p],
+                kMetal_.boundaryFieldRef()[p], rhoT_.boundaryFieldRef()[p],
+                rhoCp_.boundaryFieldRef()[p], kappa_.boundaryFieldRef()[p],
+                liquidFraction_.boundaryFieldRef()[p],
+                rhoCsum_.boundaryFieldRef()[p], alpha_m_.boundaryFieldRef()[p]
+            },
+            T.boundaryField()[p], a.boundaryField()[p],
+            alpha1.boundaryField()[p]
+        );
+    }
 }
 
 
