@@ -49,7 +49,11 @@ impl SolidEnd {
     pub fn read(env: &Environment, cfd: &Path, coupling: &Path) -> Result<SolidEnd, CaseError> {
         let slm_path = cfd.join("constant/slmProperties");
         if !slm_path.is_file() {
-            return Err(CaseError::entry(coupling, "endWhenSolid", format!("yes needs the metal's solidus and the scan path, and {} does not exist", slm_path.display())));
+            return Err(CaseError::entry(
+                coupling,
+                "endWhenSolid",
+                format!("yes needs the metal's solidus and the scan path, and {} does not exist", slm_path.display()),
+            ));
         }
         let slm = FoamDict::open(env, &slm_path)?;
         // no beam (no laser dictionary, or physics.laser off): solid from the start is the end
@@ -98,7 +102,9 @@ fn positive(t: f64, file: &Path, entry: &str) -> Result<f64, CaseError> {
 /// last time.
 fn scan_end(slm: &FoamDict) -> Result<f64, CaseError> {
     let file = &slm.path;
-    let kind = slm.value("laser/path/type")?.ok_or_else(|| CaseError::entry(file, "laser/path/type", "missing; endWhenSolid yes needs the scan path (line, tracks or table)"))?;
+    let kind = slm
+        .value("laser/path/type")?
+        .ok_or_else(|| CaseError::entry(file, "laser/path/type", "missing; endWhenSolid yes needs the scan path (line, tracks or table)"))?;
     let need = |entry: &str, what: &str| -> Result<f64, CaseError> {
         slm.scalar(entry, what)?.ok_or_else(|| CaseError::entry(file, entry, format!("missing; expected {what}")))
     };
@@ -150,7 +156,11 @@ mod tests {
     fn slm_dict(dir: &Path, path: &str) -> FoamDict<'static> {
         let env: &'static Environment = Box::leak(Box::new(Environment::discover()));
         let file = dir.join("slmProperties");
-        std::fs::write(&file, format!("FoamFile {{ version 2.0; format ascii; class dictionary; object slmProperties; }}\nlaser {{ power 100; path {path} }}\n")).unwrap();
+        std::fs::write(
+            &file,
+            format!("FoamFile {{ version 2.0; format ascii; class dictionary; object slmProperties; }}\nlaser {{ power 100; path {path} }}\n"),
+        )
+        .unwrap();
         FoamDict::open(env, &file).unwrap()
     }
 
